@@ -1,0 +1,100 @@
+# cmsim - command-line vehicle test-run simulator
+# Targets: all test sanitize clang fuzz bench run install clean
+# Everything builds out of tree into $(B) (build/ by default); binaries go to bin/.
+
+CC      ?= cc
+PREFIX  ?= /usr/local
+B       ?= build
+BIN     ?= bin
+VERSION := 0.1.0
+
+WARN    := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+           -Wconversion -Wwrite-strings -Wformat=2
+OPT     ?= -O2 -g
+CPPFLAGS += -Icore -Iparser -DCMSIM_VERSION='"$(VERSION)"' \
+            -DCMSIM_DATADIR='"$(CURDIR)/data"' -D_POSIX_C_SOURCE=200809L
+CFLAGS  ?=
+CFLAGS  += -std=c11 $(WARN) $(OPT)
+LDLIBS  += -lz -lm
+
+PARSER_SRC := $(wildcard parser/*.c)
+CORE_SRC   := $(wildcard core/*.c core/*/*.c)
+LIB_SRC    := $(PARSER_SRC) $(CORE_SRC)
+LIB_OBJ    := $(LIB_SRC:%.c=$(B)/%.o)
+TEST_SRC   := $(wildcard tests/test_*.c) tests/runner.c
+TEST_OBJ   := $(TEST_SRC:%.c=$(B)/%.o)
+CLI_TOOLS  := cmsim
+
+.PHONY: all test unit sanitize clang fuzz bench run install clean
+all: $(BIN)/cmsim
+
+$(B)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -MMD -MP -c $< -o $@
+
+$(B)/libcmsim.a: $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BIN)/cmsim: $(B)/cli/cmsim.o $(B)/cli/cli_ifile.o $(B)/cli/cli_util.o $(B)/libcmsim.a
+	@mkdir -p $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
+
+# the suite list: one X(name) per tests/test_*.c (no hand-kept table to forget)
+$(B)/tests/suites.h: $(wildcard tests/test_*.c) tests/gen_suites.sh
+	@mkdir -p $(dir $@)
+	@sh tests/gen_suites.sh $(wildcard tests/test_*.c) > $@.tmp && mv $@.tmp $@
+
+$(B)/tests/runner.o: tests/runner.c $(B)/tests/suites.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -I$(B)/tests $(CFLAGS) -MMD -MP -c $< -o $@
+
+$(B)/tests/runner: $(TEST_OBJ) $(B)/libcmsim.a
+	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
+
+# unit tests, CLI tests, bad-input fixtures; one combined "N passed, N failed" line last
+test: $(BIN)/cmsim $(B)/tests/runner
+	@sh tests/run.sh $(B)/tests/runner $(BIN)/cmsim
+
+# the same tests under ASan+UBSan, in a separate build tree
+sanitize:
+	$(MAKE) --no-print-directory B=build-san BIN=build-san/bin \
+	  OPT='-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all' \
+	  LDFLAGS='-fsanitize=address,undefined' test
+
+# zero-warning build with clang (the default build uses $(CC), normally gcc)
+clang:
+	$(MAKE) --no-print-directory CC=clang B=build-clang BIN=build-clang/bin all
+
+# libFuzzer on the infofile reader; FUZZ_SECONDS bounds the run (not part of CI)
+FUZZ_SECONDS ?= 60
+fuzz:
+	@mkdir -p build-fuzz tests/fuzz/corpus
+	clang $(CPPFLAGS) -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined \
+	  tests/fuzz/fuzz_infofile.c $(PARSER_SRC) $(CORE_SRC) $(LDLIBS) -o build-fuzz/fuzz_infofile
+	sh tests/fuzz/seed.sh tests/fuzz/corpus
+	build-fuzz/fuzz_infofile -max_total_time=$(FUZZ_SECONDS) -max_len=65536 \
+	  -dict=tests/fuzz/infofile.dict tests/fuzz/corpus
+
+bench: $(BIN)/cmsim $(B)/bench/bench
+	@$(B)/bench/bench
+
+$(B)/bench/bench: $(B)/bench/bench.o $(B)/libcmsim.a
+	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
+
+# until the vehicle model lands, "run" validates the built-in demo project
+run: $(BIN)/cmsim
+	$(BIN)/cmsim check -p data DemoRun
+
+install: $(BIN)/cmsim
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 \
+	  $(DESTDIR)$(PREFIX)/share/man/man5 $(DESTDIR)$(PREFIX)/share/cmsim
+	install -m 755 $(BIN)/cmsim $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/
+	install -m 644 man/*.5 $(DESTDIR)$(PREFIX)/share/man/man5/
+	cp -R data $(DESTDIR)$(PREFIX)/share/cmsim/
+
+clean:
+	rm -rf build build-san build-clang build-fuzz bin
+
+-include $(shell find $(B) -name '*.d' 2>/dev/null)

@@ -1,0 +1,40 @@
+/* cmsim.c - command-line entry: argv -> library calls -> exit status.
+ * Exit status: 0 success, 1 a run ended with a simulation error, 2 bad usage
+ * or bad input files. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli_util.h"
+
+static const char usage[] =
+    "usage: cmsim [run] [OPTIONS] TESTRUN...   run test runs (not yet available)\n"
+    "       cmsim check [-p DIR] [-D [CLASS:]KEY=VALUE] TESTRUN|FILE...\n"
+    "       cmsim ifile keys [-v] FILE...\n"
+    "       cmsim ifile get [--raw] [-D '$Name=VALUE'] FILE KEY...\n"
+    "       cmsim ifile set FILE KEY=VALUE...\n"
+    "       cmsim ifile fmt FILE\n"
+    "       cmsim ifile named FILE...\n"
+    "       cmsim --help | --version\n"
+    "See cmsim(1) and cmsim-infofile(5).\n";
+
+int main(int argc, char** argv) {
+  if (argc < 2) { fputs(usage, stderr); return EXIT_INPUT; }
+  const char* cmd = argv[1];
+  if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
+    fputs(usage, stdout);
+    return EXIT_OK;
+  }
+  if (strcmp(cmd, "--version") == 0) {
+    printf("cmsim %s\n", CMSIM_VERSION);
+    return EXIT_OK;
+  }
+  if (strcmp(cmd, "check") == 0) return cli_check(argc - 2, argv + 2);
+  if (strcmp(cmd, "ifile") == 0) return cli_ifile(argc - 2, argv + 2);
+  if (strcmp(cmd, "run") == 0 || cmd[0] != '-') {
+    cli_error("run: the simulation core is not built yet (issue 3); use 'cmsim check' to validate inputs");
+    return EXIT_INPUT;
+  }
+  cli_error("unknown option '%s'", cmd);
+  fputs(usage, stderr);
+  return EXIT_INPUT;
+}
