@@ -68,12 +68,13 @@ clang:
 
 # libFuzzer on the infofile reader; FUZZ_SECONDS bounds the run (not part of CI)
 FUZZ_SECONDS ?= 60
+FUZZ_MAXLEN ?= 8192
 fuzz:
 	@mkdir -p build-fuzz tests/fuzz/corpus
 	clang $(CPPFLAGS) -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined \
 	  tests/fuzz/fuzz_infofile.c $(PARSER_SRC) $(CORE_SRC) $(LDLIBS) -o build-fuzz/fuzz_infofile
 	sh tests/fuzz/seed.sh tests/fuzz/corpus
-	build-fuzz/fuzz_infofile -max_total_time=$(FUZZ_SECONDS) -max_len=65536 \
+	build-fuzz/fuzz_infofile -max_total_time=$(FUZZ_SECONDS) -max_len=$(FUZZ_MAXLEN) \
 	  -dict=tests/fuzz/infofile.dict tests/fuzz/corpus
 
 bench: $(BIN)/cmsim $(B)/bench/bench
@@ -84,7 +85,7 @@ $(B)/bench/bench: $(B)/bench/bench.o $(B)/libcmsim.a
 
 # until the vehicle model lands, "run" validates the built-in demo project
 run: $(BIN)/cmsim
-	$(BIN)/cmsim check -p data DemoRun
+	$(BIN)/cmsim check -p . DemoRun
 
 install: $(BIN)/cmsim
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 \

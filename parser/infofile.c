@@ -35,8 +35,17 @@ static int hasText(const char* text, size_t n, const char* s) {
 cmitFileKind cmi_sniff(const char* text, size_t n) {
   const char* end = text + n;
   if (n >= 6 && memcmp(text, "CM-ERG", 6) == 0) return CMI_FILE_ERG;
-  size_t head = n < 1024 ? n : 1024;
-  if (memchr(text, '\0', head)) return CMI_FILE_BINARY;
+  /* binary: a NUL first, or a NUL among many control bytes in the first KiB
+   * (random data has ~11% of them, text none); a single stray NUL in a text
+   * file is reported at its line instead */
+  size_t head = n < 1024 ? n : 1024, nnul = 0, nctl = 0;
+  for (size_t i = 0; i < head; i++) {
+    unsigned char c = (unsigned char)text[i];
+    nnul += c == 0;
+    nctl += (c > 0 && c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F;
+  }
+  if ((n > 0 && text[0] == '\0') || nnul >= 4 || (nnul > 0 && nctl * 20 > head))
+    return CMI_FILE_BINARY;
   /* look at the first non-blank lines */
   const char* p = text;
   int seen = 0, plain = 1, nplain = 0;
@@ -516,6 +525,7 @@ int cmi_readMem(const char* path, const char* text, size_t n, cmiDiag* dg, cmiFi
   if (r.nerr == 0) checkDuplicates(&r);
   if (r.nerr > 0) { cmi_free(f); return -1; }
   fillXlines(f);
+  if (cmi_setNames(f, NULL, dg) < 0) { cmi_free(f); return -1; }
   *out = f;
   return 0;
 }

@@ -96,6 +96,8 @@ int cmi_editSet(const cmiFile* f, const char* key, const char* value, char** out
   if (e && e->line > 0 && e->type == CMI_KV) {
     /* keep "Key =<sep>" as written, replace only the value text */
     size_t sepEnd = e->voff;
+    if (!value[0])                          /* "Key =" for an empty value, no trailing blank */
+      while (sepEnd > e->off && cmu_isBlank(f->text[sepEnd - 1])) sepEnd--;
     put(&b, f->text, sepEnd);
     if (value[0] && (e->vlen == 0)) {
       /* "Key =" had no separator after '=': add one blank */
