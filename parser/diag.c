@@ -31,21 +31,38 @@ static void append(cmiDiag* dg, const char* s, size_t n) {
   dg->buf[dg->len] = '\0';
 }
 
+/* append formatted text to msg, never past its end */
+static void addf(char* msg, size_t cap, size_t* n, const char* fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static void addf(char* msg, size_t cap, size_t* n, const char* fmt, ...) {
+  if (*n >= cap - 1) return;
+  va_list ap;
+  va_start(ap, fmt);
+  int w = vsnprintf(msg + *n, cap - *n, fmt, ap);
+  va_end(ap);
+  if (w > 0) *n = *n + (size_t)w < cap - 1 ? *n + (size_t)w : cap - 1;
+}
+
+static void vreport(cmiDiag* dg, const char* level, const char* path, int line,
+                    const char* key, const char* fmt, va_list ap)
+    __attribute__((format(printf, 6, 0)));
 static void vreport(cmiDiag* dg, const char* level, const char* path, int line,
                     const char* key, const char* fmt, va_list ap) {
   if (dg->nmsg >= CMI_DIAG_MAXMSG) return;
-  char msg[1024];
-  int n = 0;
-  if (path) n += snprintf(msg + n, sizeof msg - (size_t)n, "%s:", path);
-  if (path && line > 0) n += snprintf(msg + n, sizeof msg - (size_t)n, "%d:", line);
-  if (n > 0) n += snprintf(msg + n, sizeof msg - (size_t)n, " ");
-  if (key) n += snprintf(msg + n, sizeof msg - (size_t)n, "%s: ", key);
-  if (level) n += snprintf(msg + n, sizeof msg - (size_t)n, "%s", level);
-  if (n < (int)sizeof msg) vsnprintf(msg + n, sizeof msg - (size_t)n, fmt, ap);
-  msg[sizeof msg - 2] = '\0';
-  size_t len = strlen(msg);
-  msg[len++] = '\n';
-  append(dg, msg, len);
+  char msg[2048];
+  size_t n = 0, cap = sizeof msg - 1;       /* keep one byte for the '\n' */
+  msg[0] = '\0';
+  if (path) addf(msg, cap, &n, "%s:", path);
+  if (path && line > 0) addf(msg, cap, &n, "%d:", line);
+  if (n > 0) addf(msg, cap, &n, " ");
+  if (key) addf(msg, cap, &n, "%s: ", key);
+  if (level) addf(msg, cap, &n, "%s", level);
+  if (n < cap - 1) {
+    int w = vsnprintf(msg + n, cap - n, fmt, ap);
+    if (w > 0) n = n + (size_t)w < cap - 1 ? n + (size_t)w : cap - 1;
+  }
+  msg[n++] = '\n';
+  append(dg, msg, n);
   dg->nmsg++;
 }
 
