@@ -18,6 +18,7 @@
 
 #define CMI_MAXLINE 65536     /* longest accepted line in bytes (corpus max: 471) */
 #define CMI_MAXERR 20         /* a reader gives up on a file after this many errors */
+#define CMI_MAXCOL 32         /* widest table (Aero.Coeff has 7 columns) */
 
 typedef enum cmitEntry {
   CMI_KV = 0,                 /* Key = value */
@@ -119,7 +120,7 @@ int cmi_getKind(cmiFile* f, const char* key, cmiKind* out, cmiDiag* dg);
 
 /* a table: rows of ncol numbers from a Key: block, or the scalar form
  * "Key = v" (scalar = 1, nrow = 1, ncol = 1). ncol = 0 accepts any count that
- * is the same in every row. '#' lines and blank lines inside the block are
+ * is the same in every row, at most CMI_MAXCOL. '#' lines and blank lines inside the block are
  * skipped. The caller frees with cmi_tableFree. */
 typedef struct cmiTable {
   int nrow, ncol;

@@ -179,19 +179,29 @@ int cmi_getTable(cmiFile* f, const char* key, int ncol, cmiTable* out, cmiDiag* 
     out->nrow = out->ncol = out->scalar = 1;
     return 1;
   }
-  int cap = ncol > 0 ? ncol : 32;
+  if (ncol > CMI_MAXCOL) {
+    cmi_entryError(f, e, dg, "tables have at most %d columns", CMI_MAXCOL);
+    return -1;
+  }
+  int cap = ncol > 0 ? ncol : CMI_MAXCOL;
   out->v = malloc((size_t)(e->nlines ? e->nlines : 1) * (size_t)cap * sizeof *out->v);
   out->line = malloc((size_t)(e->nlines ? e->nlines : 1) * sizeof *out->line);
   if (!out->v || !out->line) { cmi_tableFree(out); return -1; }
   out->ncol = ncol;
-  double row[33];
+  double row[CMI_MAXCOL + 1];
   for (int i = 0; i < e->nlines; i++) {
     const char* s = e->xlines[i];
     int line = e->line > 0 ? e->line + 1 + i : 0;
     const char* p = s;
     while (cmu_isBlank(*p)) p++;
     if (*p == '\0' || *p == '#') continue;
-    int c = parseNums(s, (ncol > 0 ? ncol : 32) + 1, row, why, sizeof why);
+    /* one more than the widest table, so that a too wide row is told apart */
+    int c = parseNums(s, CMI_MAXCOL + 1, row, why, sizeof why);
+    if (c > CMI_MAXCOL || (c < 0 && strncmp(why, "more than", 9) == 0)) {
+      cmi_error(dg, f->path, line, key, "row %d has more than %d columns", i + 1, CMI_MAXCOL);
+      cmi_tableFree(out);
+      return -1;
+    }
     if (c < 0) {
       cmi_error(dg, f->path, line, key, "row %d: %s", i + 1, why);
       cmi_tableFree(out);

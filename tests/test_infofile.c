@@ -211,6 +211,20 @@ static void tables(void) {
   ENSURE(cmi_getTable(f, "absent", 2, &t, &dg) == 0);
   cmi_free(f);
   cmi_diagFree(&dg);
+  /* too wide: 33 numbers with any column count, 3 where 2 are asked, 40 asked */
+  char wide[400] = "W:\n\t";
+  for (int i = 0; i < 33; i++) strcat(wide, "1 ");
+  strcat(wide, "\nN:\n\t1 2 3\n");
+  f = rd(wide, &dg);
+  ENSURE(f != NULL);
+  ENSURE(cmi_getTable(f, "W", 0, &t, &dg) == -1);
+  ENSURE(cmi_getTable(f, "N", 2, &t, &dg) == -1);
+  ENSURE(cmi_getTable(f, "N", 40, &t, &dg) == -1);
+  ENSURE_STR(cmi_diagText(&dg), "T:2: W: row 1 has more than 32 columns\n"
+                                "T:4: N: row 1 has 3 columns, expected 2\n"
+                                "T:3: N: tables have at most 32 columns\n");
+  cmi_free(f);
+  cmi_diagFree(&dg);
 }
 
 static void named_values(void) {

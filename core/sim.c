@@ -1,0 +1,159 @@
+/* sim.c - the run context and the step loop */
+#include "sim.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+cmSim* cm_simNew(const cmSimConfig* cfg, char* err, size_t nerr) {
+  if (!(cfg->dt > 0.0) || !(cfg->dt <= 1.0) || !isfinite(cfg->tend)) {
+    snprintf(err, nerr, "step %g s outside (0, 1] or end time not finite", cfg->dt);
+    return NULL;
+  }
+  cmSim* s = calloc(1, sizeof *s);
+  if (!s) { snprintf(err, nerr, "out of memory"); return NULL; }
+  s->cfg = *cfg;
+  s->dict = cm_dictNew();
+  s->dva = cm_dvaNew(cfg->dva_capacity);
+  if (!s->dict || !s->dva) {
+    snprintf(err, nerr, "out of memory");
+    cm_simFree(s);
+    return NULL;
+  }
+  s->deltat = cfg->dt;
+  /* the end as a cycle count: no drift from adding dt up */
+  if (cfg->tend > 0) s->nend = (long)ceil(cfg->tend / cfg->dt - 1e-9);
+  int rc = cm_dictAddGeneral(s->dict, &s->time, &s->deltat, &s->cycleno, &s->timeglobal, NULL);
+  if (rc != CM_DICT_OK) {
+    snprintf(err, nerr, "general quantities: %s", cm_dictStrError(rc));
+    cm_simFree(s);
+    return NULL;
+  }
+  return s;
+}
+
+void cm_simFree(cmSim* s) {
+  if (!s) return;
+  for (int i = 0; i < s->nmodel; i++)
+    if (s->model[i].kind->destroy) s->model[i].kind->destroy(s->model[i].self);
+  cm_dvaFree(s->dva);
+  cm_dictFree(s->dict);
+  free(s->checkidx);
+  free(s);
+}
+
+int cm_simAddModel(cmSim* s, const cmFamily* fam, const cmKind* kind, const double* prm,
+                   const char* prefix, char* err, size_t nerr) {
+  if (s->started) { snprintf(err, nerr, "%s: models are added before start", kind->name); return -1; }
+  if (s->nmodel >= CM_MAXMODEL) { snprintf(err, nerr, "more than %d models", CM_MAXMODEL); return -1; }
+  char msg[400] = "";
+  void* self = kind->create(prm, msg, sizeof msg);
+  if (!self) {
+    snprintf(err, nerr, "%s %s: %s", fam->name, kind->name, msg[0] ? msg : "cannot create");
+    return -1;
+  }
+  cmModelInst* m = &s->model[s->nmodel];
+  m->kind = kind;
+  m->family = fam;
+  m->self = self;
+  snprintf(m->prefix, sizeof m->prefix, "%s", prefix ? prefix : "");
+  s->nmodel++;
+  if (kind->reg && kind->reg(self, s->dict, m->prefix, msg, sizeof msg) < 0) {
+    snprintf(err, nerr, "%s %s: %s", fam->name, kind->name, msg);
+    return -1;
+  }
+  return 0;
+}
+
+/* stable order by cycle slot: insertion sort, the model count is small */
+static void orderModels(cmSim* s) {
+  for (int i = 1; i < s->nmodel; i++) {
+    cmModelInst m = s->model[i];
+    int j = i;
+    while (j > 0 && s->model[j - 1].family->slot > m.family->slot) {
+      s->model[j] = s->model[j - 1];
+      j--;
+    }
+    s->model[j] = m;
+  }
+}
+
+int cm_simStart(cmSim* s, char* err, size_t nerr) {
+  orderModels(s);
+  char msg[400];
+  for (int i = 0; i < s->nmodel; i++) {
+    const cmModelInst* m = &s->model[i];
+    msg[0] = '\0';
+    if (m->kind->start && m->kind->start(m->self, msg, sizeof msg) < 0) {
+      snprintf(err, nerr, "%s %s: %s", m->family->name, m->kind->name, msg);
+      return -1;
+    }
+  }
+  /* every double quantity is checked for NaN/Inf after each cycle */
+  int n = cm_dictCount(s->dict);
+  s->checkidx = malloc((size_t)(n > 0 ? n : 1) * sizeof *s->checkidx);
+  if (!s->checkidx) { snprintf(err, nerr, "out of memory"); return -1; }
+  s->ncheck = 0;
+  for (int i = 0; i < n; i++)
+    if (cm_dictType(s->dict, i) == CM_QDOUBLE || cm_dictType(s->dict, i) == CM_QFLOAT)
+      s->checkidx[s->ncheck++] = i;
+  s->started = 1;
+  return 0;
+}
+
+/* calculate the models of one slot; a fatal problem ends the run */
+static int calcSlot(cmSim* s, int* k, cmtSlot slot, const cmStepCtx* ctx) {
+  for (; *k < s->nmodel && s->model[*k].family->slot == slot; (*k)++) {
+    const cmModelInst* m = &s->model[*k];
+    ctx->err[0] = '\0';
+    int rc = m->kind->calc(m->self, ctx);
+    if (rc < 0) {
+      snprintf(s->err, sizeof s->err, "t = %.6g s: %s %s: %s", ctx->t, m->family->name,
+               m->kind->name, ctx->err[0] ? ctx->err : "failed");
+      return -1;
+    }
+    if (rc > 0) {
+      s->nwarn++;
+      snprintf(s->warn, sizeof s->warn, "%s", ctx->err);
+    }
+  }
+  return 0;
+}
+
+/* the state after the cycle: every double quantity finite */
+static int healthy(cmSim* s) {
+  for (int i = 0; i < s->ncheck; i++) {
+    double v = cm_qGet(s->dict, s->checkidx[i]);
+    if (!isfinite(v)) {
+      snprintf(s->err, sizeof s->err, "t = %.6g s: %s became %s", s->time,
+               cm_dictName(s->dict, s->checkidx[i]), isnan(v) ? "NaN" : "infinite");
+      return 0;
+    }
+  }
+  return 1;
+}
+
+int cm_simStep(cmSim* s) {
+  char msg[400];
+  cmStepCtx ctx = {s->time, s->cfg.dt, s->cycle, msg, sizeof msg};
+  int k = 0;
+  /* DESIGN.md: IO_In -> DVA(IO_In) -> DrivMan -> DVA(DM) -> steering, brake,
+   * powertrain, aerodynamics, tires, vehicle body, trailer -> DVA(IO_Out) -> IO_Out */
+  if (calcSlot(s, &k, CM_SLOT_IO_IN, &ctx) < 0) return CM_SIM_ERROR;
+  cm_dvaApply(s->dva, s->dict, CM_DVA_IO_IN);
+  if (calcSlot(s, &k, CM_SLOT_DRIVMAN, &ctx) < 0) return CM_SIM_ERROR;
+  cm_dvaApply(s->dva, s->dict, CM_DVA_DM);
+  for (int slot = CM_SLOT_STEER; slot <= CM_SLOT_TRAILER; slot++)
+    if (calcSlot(s, &k, (cmtSlot)slot, &ctx) < 0) return CM_SIM_ERROR;
+  cm_dvaApply(s->dva, s->dict, CM_DVA_IO_OUT);
+  if (calcSlot(s, &k, CM_SLOT_IO_OUT, &ctx) < 0) return CM_SIM_ERROR;
+  /* the cycle is done: time advances (as a product, so it never drifts) */
+  s->cycle++;
+  s->cycleno = (int)(s->cycle & 0x7FFFFFFF);
+  s->time = (double)s->cycle * s->cfg.dt;
+  s->timeglobal = s->time;
+  if (!healthy(s)) return CM_SIM_ERROR;
+  if (s->nend > 0 && s->cycle >= s->nend) return CM_SIM_ENDED;
+  return CM_SIM_RUNNING;
+}

@@ -1,0 +1,81 @@
+/* sim.h - one run context: parameters (read-only after build) and state.
+ *
+ * Phases: build (cm_simNew, cm_simAddModel) -> start (cm_simStart) -> simulate
+ * (cm_simStep until it returns non-zero) -> end (cm_simFree). Everything a run
+ * owns hangs off its cmSim; two runs in one process share nothing. The step
+ * never allocates, looks up a string or touches a file. */
+#ifndef CMSIM_SIM_H
+#define CMSIM_SIM_H
+
+#include <stddef.h>
+
+#include "dict.h"
+#include "dva.h"
+#include "model.h"
+
+#define CM_MAXMODEL 64
+
+typedef struct cmSimConfig {
+  double dt;                  /* fixed step [s] (default 1 ms) */
+  double tend;                /* end of the run [s]; <= 0: no time limit */
+  int dva_capacity;           /* simultaneous DVA writes (0 = default) */
+} cmSimConfig;
+
+/* step results */
+enum {
+  CM_SIM_RUNNING = 0,         /* go on */
+  CM_SIM_ENDED = 1,           /* the run reached its end (tend) */
+  CM_SIM_ERROR = -1           /* a model failed or a quantity became NaN/Inf: cm_simError */
+};
+
+typedef struct cmModelInst {
+  const cmKind* kind;
+  const cmFamily* family;
+  void* self;
+  char prefix[48];
+} cmModelInst;
+
+typedef struct cmSim {
+  cmSimConfig cfg;
+  cmDict* dict;
+  cmDva* dva;
+  cmModelInst model[CM_MAXMODEL];    /* in cycle order after cm_simStart (nmodel) */
+  int nmodel;
+  int started;
+  long cycle;                 /* cycles done */
+  long nend;                  /* cycle count at tend (0 = none) */
+  double time;                /* Time [s]: cycle * dt */
+  double deltat;              /* DeltaT [s] */
+  int cycleno;                /* CycleNo */
+  double timeglobal;          /* Time.Global [s] (= Time: one TestRun per process run) */
+  int nwarn;                  /* recoverable problems reported by models */
+  char err[512];              /* why the run ended with an error */
+  char warn[512];             /* the last warning text */
+  int* checkidx;              /* double quantities checked for NaN/Inf each cycle (ncheck) */
+  int ncheck;
+} cmSim;
+
+/* a new run context with the general quantities (Time, DeltaT, CycleNo, Time.Global)
+ * registered; NULL with a message on a bad configuration or out of memory */
+cmSim* cm_simNew(const cmSimConfig* cfg, char* err, size_t nerr);
+void cm_simFree(cmSim* s);
+
+/* build: instantiate kind of family with its parameters (SI, declaration order)
+ * and register its quantities with the name prefix; 0 or -1 with a message */
+int cm_simAddModel(cmSim* s, const cmFamily* fam, const cmKind* kind, const double* prm,
+                   const char* prefix, char* err, size_t nerr);
+
+/* start: order the models by cycle slot, start each, prepare the health check */
+int cm_simStart(cmSim* s, char* err, size_t nerr);
+
+/* one cycle in the fixed order of DESIGN.md: IO_In, DVA(IO_In), DrivMan, DVA(DM),
+ * steering, brake, powertrain, aerodynamics, tires, vehicle, trailer, DVA(IO_Out),
+ * IO_Out; then time advances and the state is checked. CM_SIM_* */
+int cm_simStep(cmSim* s);
+
+/* the quantities of this run */
+static inline cmDict* cm_simDict(cmSim* s) { return s->dict; }
+static inline cmDva* cm_simDva(cmSim* s) { return s->dva; }
+static inline const char* cm_simError(const cmSim* s) { return s->err; }
+
+#endif
