@@ -71,7 +71,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_MAXLEN ?= 8192
 fuzz:
 	@mkdir -p build-fuzz tests/fuzz/corpus
-	clang $(CPPFLAGS) -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined \
+	clang $(CPPFLAGS) -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
 	  tests/fuzz/fuzz_infofile.c $(PARSER_SRC) $(CORE_SRC) $(LDLIBS) -o build-fuzz/fuzz_infofile
 	sh tests/fuzz/seed.sh tests/fuzz/corpus
 	build-fuzz/fuzz_infofile -max_total_time=$(FUZZ_SECONDS) -max_len=$(FUZZ_MAXLEN) \

@@ -114,7 +114,8 @@ int cmi_getInt(cmiFile* f, const char* key, long def, long* out, cmiDiag* dg) {
   double v;
   int rc = cmi_getDbl(f, key, (double)def, &v, dg);
   if (rc <= 0) return rc;
-  if (v != (double)(long)v || v > 2147483647.0 || v < -2147483648.0) {
+  /* range first: converting an out-of-range double to long is undefined */
+  if (!(v <= 2147483647.0 && v >= -2147483648.0) || v != (double)(long)v) {
     cmi_entryError(f, cmi_find(f, key), dg, "expected an integer, got '%s'", cmi_find(f, key)->val);
     return -1;
   }

@@ -143,6 +143,21 @@ static void numeric_tail(void) {
   cmi_diagFree(&dg);
 }
 
+static void int_range(void) {
+  cmiDiag dg;
+  cmiFile* f = rd("big = 1.92e56\nneg = -3e9\nmax = 2147483647\nmin = -2147483648\n", &dg);
+  ENSURE(f != NULL);
+  long n;
+  ENSURE(cmi_getInt(f, "big", 0, &n, &dg) == -1);
+  ENSURE(cmi_getInt(f, "neg", 0, &n, &dg) == -1);
+  ENSURE(cmi_getInt(f, "max", 0, &n, &dg) == 1 && n == 2147483647L);
+  ENSURE(cmi_getInt(f, "min", 0, &n, &dg) == 1 && n == -2147483647L - 1);
+  ENSURE_STR(cmi_diagText(&dg), "T:1: big: expected an integer, got '1.92e56'\n"
+                                "T:2: neg: expected an integer, got '-3e9'\n");
+  cmi_free(f);
+  cmi_diagFree(&dg);
+}
+
 static void getters(void) {
   cmiDiag dg;
   cmiFile* f = rd("Body.pos = 2.43 0 0.60\nBody.I = 470 1500 1600 -0.0 -0.0 -0.0\nn = 3\nx = 2.5\n"
@@ -157,6 +172,8 @@ static void getters(void) {
   long n;
   ENSURE(cmi_getInt(f, "n", 0, &n, &dg) == 1 && n == 3);
   ENSURE(cmi_getInt(f, "absent", 42, &n, &dg) == 0 && n == 42);
+  ENSURE(cmi_getInt(f, "Body.I", 0, &n, &dg) == -1);      /* 6 values */
+  cmi_diagClear(&dg);
   double d;
   ENSURE(cmi_getDbl(f, "absent", 1.25, &d, &dg) == 0 && d == 1.25);
   cmiKind k;
@@ -410,6 +427,7 @@ const cmtTest test_infofile[] = {
     {"infofile.quoted_values", quoted_values},
     {"infofile.numeric_tail", numeric_tail},
     {"infofile.getters", getters},
+    {"infofile.int_range", int_range},
     {"infofile.tables", tables},
     {"infofile.named_values", named_values},
     {"infofile.set_override", set_override},
