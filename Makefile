@@ -11,7 +11,7 @@ VERSION := 0.1.0
 WARN    := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
            -Wconversion -Wwrite-strings -Wformat=2
 OPT     ?= -O2 -g
-CPPFLAGS += -Icore -Iparser -DCMSIM_VERSION='"$(VERSION)"' \
+CPPFLAGS += -Icore -Iparser -D_DEFAULT_SOURCE -DCMSIM_VERSION='"$(VERSION)"' \
             -DCMSIM_DATADIR='"$(CURDIR)/data"' -D_POSIX_C_SOURCE=200809L
 CFLAGS  ?=
 CFLAGS  += -std=c11 $(WARN) $(OPT)
@@ -36,7 +36,7 @@ $(B)/libcmsim.a: $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(BIN)/cmsim: $(B)/cli/cmsim.o $(B)/cli/cli_ifile.o $(B)/cli/cli_util.o $(B)/libcmsim.a
+$(BIN)/cmsim: $(B)/cli/cmsim.o $(B)/cli/cli_ifile.o $(B)/cli/cli_run.o $(B)/cli/cli_util.o $(B)/libcmsim.a
 	@mkdir -p $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
 

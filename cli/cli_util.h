@@ -27,5 +27,8 @@ int cli_project(const cliCommon* c, const char* file_hint, cmiProject* p);
 
 int cli_ifile(int argc, char** argv);
 int cli_check(int argc, char** argv);
+int cli_run(int argc, char** argv);
+int cli_quantities(int argc, char** argv);
+int cli_params(int argc, char** argv);
 
 #endif

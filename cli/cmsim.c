@@ -7,7 +7,11 @@
 #include "cli_util.h"
 
 static const char usage[] =
-    "usage: cmsim [run] [OPTIONS] TESTRUN...   run test runs (not yet available)\n"
+    "usage: cmsim [run] [OPTIONS] TESTRUN...   run test runs\n"
+    "         -p DIR  -o DIR  --name NAME  -f erg|csv|csv.gz  -D [CLASS:]KEY=VALUE\n"
+    "         -q PATTERN|@FILE  --dt S  --dtout S  --tend S  -j N  --quiet  --float\n"
+    "       cmsim quantities [OPTIONS] [TESTRUN]\n"
+    "       cmsim params [FAMILY [KIND]]\n"
     "       cmsim check [-p DIR] [-D [CLASS:]KEY=VALUE] TESTRUN|FILE...\n"
     "       cmsim ifile keys [-v] FILE...\n"
     "       cmsim ifile get [--raw] [-D '$Name=VALUE'] FILE KEY...\n"
@@ -30,10 +34,10 @@ int main(int argc, char** argv) {
   }
   if (strcmp(cmd, "check") == 0) return cli_check(argc - 2, argv + 2);
   if (strcmp(cmd, "ifile") == 0) return cli_ifile(argc - 2, argv + 2);
-  if (strcmp(cmd, "run") == 0 || cmd[0] != '-') {
-    cli_error("run: the simulation core is not built yet (issue 3); use 'cmsim check' to validate inputs");
-    return EXIT_INPUT;
-  }
+  if (strcmp(cmd, "quantities") == 0) return cli_quantities(argc - 2, argv + 2);
+  if (strcmp(cmd, "params") == 0) return cli_params(argc - 2, argv + 2);
+  if (strcmp(cmd, "run") == 0) return cli_run(argc - 2, argv + 2);
+  if (cmd[0] != '-') return cli_run(argc - 1, argv + 1);
   cli_error("unknown option '%s'", cmd);
   fputs(usage, stderr);
   return EXIT_INPUT;

@@ -1,0 +1,54 @@
+#!/bin/sh
+# test_run.sh - cmsim run, quantities, params from the command line
+. tests/cli/lib.sh
+export SOURCE_DATE_EPOCH=1700000000
+
+# a run writes <outdir>/<name>.erg, .erg.info and .log, prints one summary line
+run run 0 "$CMSIM" run -o "$TMP/a" DemoRun &&
+  has_text run-summary "DemoRun: completed at t = 30 s, 30000 steps" "$TMP/out"
+for f in DemoRun.erg DemoRun.erg.info DemoRun.log; do
+  [ -f "$TMP/a/$f" ] && ok || bad "run: $f missing"
+done
+# 16-byte header + 3001 rows (0..30 s at 10 ms) of Time, DeltaT, CycleNo, Time.Global (8+8+4+8)
+size=$(wc -c < "$TMP/a/DemoRun.erg")
+[ "$size" -eq $((16 + 3001 * 28)) ] && ok || bad "run: erg size $size"
+has_text run-info "SimEnd.Status = completed" "$TMP/a/DemoRun.erg.info"
+has_text run-log "completed at t = 30 s" "$TMP/a/DemoRun.log"
+ls "$TMP/a" | grep -q tmp && bad "run left temporary files" || ok
+
+# determinism: the same inputs give byte-identical results
+run run2 0 "$CMSIM" run -o "$TMP/b" DemoRun
+cmp -s "$TMP/a/DemoRun.erg" "$TMP/b/DemoRun.erg" && ok || bad "erg differs between two runs"
+cmp -s "$TMP/a/DemoRun.erg.info" "$TMP/b/DemoRun.erg.info" && ok || bad "erg.info differs"
+
+# options: name, formats, quantities, output step, end, step
+run opts 0 "$CMSIM" run -o "$TMP/c" --name sweep1 -f csv -f csv.gz -q 'Cycle*' --dtout 0.5 --tend 2 --dt 0.002 DemoRun
+printf 'Time,CycleNo\ns,-\n0,0\n0.5,250\n1,500\n1.5,750\n2,1000\n' > "$TMP/want"
+same_text opts-csv "$TMP/want" "$TMP/c/sweep1.csv"
+gzip -dc "$TMP/c/sweep1.csv.gz" > "$TMP/unz" && same_text opts-gz "$TMP/want" "$TMP/unz"
+printf 'CycleNo\n' > "$TMP/qlist"
+run qfile 0 "$CMSIM" run -o "$TMP/d" -f csv -q "@$TMP/qlist" --tend 0.02 DemoRun &&
+  has_text qfile "Time,CycleNo" "$TMP/d/DemoRun.csv"
+run qmiss 0 "$CMSIM" run -o "$TMP/d" -q 'No.Such.*' --tend 0.02 DemoRun &&
+  has_text qmiss "warning: output quantity pattern 'No.Such.*' matches no quantity" "$TMP/err"
+
+# -j: several runs in parallel, each its own result
+run jobs 0 "$CMSIM" run -j 2 -o "$TMP/e" --tend 1 DemoRun data/TestRun/DemoRun
+[ "$(grep -c 'completed at t = 1 s' "$TMP/out")" -eq 2 ] && ok || bad "jobs: two summary lines expected"
+
+# bad usage and bad input: exit 2, no result files
+run bad-f 2 "$CMSIM" run -f xls DemoRun && has_text bad-f "unknown format" "$TMP/err"
+run bad-dt 2 "$CMSIM" run --dt -1 DemoRun && has_text bad-dt "is not a positive number" "$TMP/err"
+run bad-j 2 "$CMSIM" run -j 0 DemoRun
+run no-run 2 "$CMSIM" run -o "$TMP/f" NoSuchRun
+[ -e "$TMP/f/NoSuchRun.erg" ] && bad "no-run wrote a result" || ok
+printf 'FileIdent = CarMaker-TestRun 10\nDrivMan.nDMan = 1\n' > "$TMP/noend"
+run no-end 2 "$CMSIM" run -o "$TMP/f" "$TMP/noend" && has_text no-end "the run has no end: give --tend" "$TMP/err"
+run bad-file 2 "$CMSIM" run -o "$TMP/f" tests/bad/dupkey.info && has_text bad-file "duplicate key" "$TMP/err"
+
+# quantities and params
+run quantities 0 "$CMSIM" quantities DemoRun && has_text quantities "CycleNo" "$TMP/out"
+run quantities-none 0 "$CMSIM" quantities && has_text quantities-none "Time " "$TMP/out"
+run params 0 "$CMSIM" params
+run params-bad 2 "$CMSIM" params Tire
+finish
