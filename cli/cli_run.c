@@ -28,6 +28,9 @@ typedef struct RunOpts {
   int nq;
   double dt, dtout, tend;     /* 0 = not given */
   int jobs, quiet, ergfloat;
+  int want_snapshot;
+  double snapshot_t;          /* --snapshot T */
+  const char* start;          /* --start FILE */
 } RunOpts;
 
 /* ------------------------------------------------------------------- options */
@@ -86,6 +89,16 @@ static int parseRunOpts(int argc, char** argv, RunOpts* o, const char* cmd) {
     } else if (strcmp(a, "--dt") == 0) { NEEDV(); if (parseDouble(a, v, &o->dt) < 0) return -1; }
     else if (strcmp(a, "--dtout") == 0) { NEEDV(); if (parseDouble(a, v, &o->dtout) < 0) return -1; }
     else if (strcmp(a, "--tend") == 0) { NEEDV(); if (parseDouble(a, v, &o->tend) < 0) return -1; }
+    else if (strcmp(a, "--snapshot") == 0) {
+      NEEDV();
+      char* end;
+      o->snapshot_t = strtod(v, &end);
+      if (*end || end == v || !(o->snapshot_t >= 0) || !isfinite(o->snapshot_t)) {
+        cli_error("%s: --snapshot %s: expected a time >= 0", cmd, v);
+        return -1;
+      }
+      o->want_snapshot = 1;
+    } else if (strcmp(a, "--start") == 0) { NEEDV(); o->start = v; }
     else if (strcmp(a, "-j") == 0) {
       NEEDV();
       char* end;
@@ -253,14 +266,53 @@ static long long pinnedDate(void) {
   return (long long)time(NULL);
 }
 
+/* keys of a start file that are bookkeeping, not state */
+static int startMeta(const char* key) {
+  return strcmp(key, "FileIdent") == 0 || strcmp(key, "VhclStartCond.Kind") == 0 ||
+         strncmp(key, "Snapshot.", 9) == 0 || strncmp(key, "TestRun", 7) == 0;
+}
+
+/* --start FILE: every state the run declares takes its value from the file */
+static int applyStart(cmSim* s, const char* path, Log* log, char* err, size_t nerr) {
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmiFile* f;
+  int bad = cmi_readFile(path, &dg, &f) < 0;
+  for (int i = 0; !bad && i < s->nstate; i++) {
+    cmStateVar* v = &s->state[i];
+    double val[16];
+    if (v->n > 16) continue;
+    int rc = cmi_getVec(f, v->name, v->n, v->ptr, val, &dg);
+    if (rc < 0) bad = 1;
+    else if (rc > 0) memcpy(v->ptr, val, (size_t)v->n * sizeof *val);
+  }
+  if (!bad) {
+    const cmiEntry* un[64];
+    int nu = cmi_unused(f, un, 64);
+    for (int i = 0; i < nu && i < 64; i++)
+      if (!startMeta(un[i]->key))
+        logf_(log, "warning", "%s:%d: %s: no state of this run has that name", path, un[i]->line,
+              un[i]->key);
+  }
+  if (!bad) cmi_free(f);
+  if (bad) snprintf(err, nerr, "%s", cmi_diagText(&dg));
+  size_t l = strlen(err);
+  if (bad && l > 0 && err[l - 1] == '\n') err[l - 1] = '\0';
+  cmi_diagFree(&dg);
+  return bad ? -1 : 0;
+}
+
 /* build the run context of a loaded TestRun */
-static cmSim* build(const Loaded* L, Log* log, char* err, size_t nerr) {
+static cmSim* build(const RunOpts* o, const Loaded* L, Log* log, char* err, size_t nerr) {
   cmSimConfig cfg = {L->dt, L->tend, 0};
   cmSim* s = cm_simNew(&cfg, err, nerr);
   if (!s) return NULL;
   if (!cm_families[0])
     logf_(log, "note", "no model families are built in yet: only the general quantities run");
-  if (cm_simStart(s, err, nerr) < 0) { cm_simFree(s); return NULL; }
+  if (cm_simStart(s, err, nerr) < 0 || (o->start && applyStart(s, o->start, log, err, nerr) < 0)) {
+    cm_simFree(s);
+    return NULL;
+  }
   return s;
 }
 
@@ -287,9 +339,9 @@ static int runOne(const RunOpts* o, const char* arg) {
 
   char err[800];
   int status = EXIT_OK;
-  cmSim* s = build(&L, &log, err, sizeof err);
+  cmSim* s = build(o, &L, &log, err, sizeof err);
   if (!s) {
-    fprintf(stderr, "%s: %s\n", L.path, err);
+    fprintf(stderr, "%s\n", err);
     status = EXIT_INPUT;
   } else {
     cmRunConfig rc;
@@ -305,6 +357,8 @@ static int runOne(const RunOpts* o, const char* arg) {
     rc.wopt.dt = L.dt;
     rc.wopt.date = pinnedDate();
     rc.wopt.ergFloat = o->ergfloat;
+    rc.want_snapshot = o->want_snapshot;
+    rc.snapshot_t = o->snapshot_t;
     rc.log = logLine;
     rc.logud = &log;
     if (!o->quiet && isatty(2)) { rc.progress = progress; rc.progressud = (void*)name; }
@@ -397,7 +451,7 @@ int cli_quantities(int argc, char** argv) {
     else {
       Log log = {0};
       char err[600];
-      cmSim* s = build(&L, &log, err, sizeof err);
+      cmSim* s = build(&o, &L, &log, err, sizeof err);
       if (!s) { cli_error("%s", err); status = EXIT_INPUT; }
       else {
         cmDict* d = cm_simDict(s);

@@ -10,6 +10,7 @@ static const char usage[] =
     "usage: cmsim [run] [OPTIONS] TESTRUN...   run test runs\n"
     "         -p DIR  -o DIR  --name NAME  -f erg|csv|csv.gz  -D [CLASS:]KEY=VALUE\n"
     "         -q PATTERN|@FILE  --dt S  --dtout S  --tend S  -j N  --quiet  --float\n"
+    "         --snapshot T  --start SNAPSHOT\n"
     "       cmsim quantities [OPTIONS] [TESTRUN]\n"
     "       cmsim params [FAMILY [KIND]]\n"
     "       cmsim check [-p DIR] [-D [CLASS:]KEY=VALUE] TESTRUN|FILE...\n"

@@ -1,6 +1,8 @@
 /* run.c - one run from start to result files */
 #include "run.h"
 
+#include "output/snapshot.h"
+
 #include <fnmatch.h>
 #include <math.h>
 #include <stdio.h>
@@ -124,7 +126,14 @@ int cm_run(cmSim* s, const cmRunConfig* rc, cmRunResult* res, char* err, size_t 
   }
 
   int status = 0, werr = 0;
+  /* the snapshot is taken at the end of the cycle that reaches snapshot_t */
+  long snapcycle = rc->want_snapshot ? (long)llround(rc->snapshot_t / s->cfg.dt) : -1;
   double t0 = wallNow(), tlast = t0;
+  if (snapcycle == 0) {
+    char sp[4200], e[300];
+    snprintf(sp, sizeof sp, "%s.snapshot.info", rc->base);
+    if (cmo_snapshotWrite(s, sp, rc->wopt.testrun, e, sizeof e) == 0) res->snapshot = 1;
+  }
   werr = writeRow(&ws);                       /* the state at t = 0 */
   res->rows = 1;
   while (!werr) {
@@ -133,6 +142,12 @@ int cm_run(cmSim* s, const cmRunConfig* rc, cmRunResult* res, char* err, size_t 
       status = 1;
       snprintf(res->msg, sizeof res->msg, "%s", cm_simError(s));
       break;
+    }
+    if (s->cycle == snapcycle) {
+      char sp[4200], e[300];
+      snprintf(sp, sizeof sp, "%s.snapshot.info", rc->base);
+      if (cmo_snapshotWrite(s, sp, rc->wopt.testrun, e, sizeof e) == 0) res->snapshot = 1;
+      else note(rc->log, rc->logud, s->time, "warning", e);
     }
     if (s->cycle % every == 0 || st == CM_SIM_ENDED) {
       werr = writeRow(&ws);

@@ -23,6 +23,8 @@ typedef struct cmRunConfig {
   int npattern;
   double dtout;                     /* output step [s]; <= 0: every step */
   cmoOptions wopt;                  /* writer options (testrun name, date, float) */
+  int want_snapshot;                /* write <base>.snapshot.info at snapshot_t */
+  double snapshot_t;                /* [s] */
   /* called for warnings and notes (may be NULL): t < 0 for the build phase */
   void (*log)(void* ud, double t, const char* level, const char* msg);
   void* logud;
@@ -39,6 +41,7 @@ typedef struct cmRunResult {
   int ncol;                         /* quantities written */
   double wall;                      /* wall-clock time of the step loop [s] */
   char msg[600];                    /* why it ended, if not completed */
+  int snapshot;                     /* 1 if the snapshot was written */
 } cmRunResult;
 
 /* the selected quantities: patterns in order, each quantity once; Time first.

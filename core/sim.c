@@ -66,6 +66,23 @@ int cm_simAddModel(cmSim* s, const cmFamily* fam, const cmKind* kind, const doub
   return 0;
 }
 
+int cm_simAddState(cmSim* s, const char* name, double* ptr, int n) {
+  if (s->nstate >= CM_MAXSTATE || n < 1 || strlen(name) >= sizeof s->state[0].name ||
+      cm_simFindState(s, name))
+    return -1;
+  cmStateVar* v = &s->state[s->nstate++];
+  snprintf(v->name, sizeof v->name, "%s", name);
+  v->ptr = ptr;
+  v->n = n;
+  return 0;
+}
+
+cmStateVar* cm_simFindState(cmSim* s, const char* name) {
+  for (int i = 0; i < s->nstate; i++)
+    if (strcmp(s->state[i].name, name) == 0) return &s->state[i];
+  return NULL;
+}
+
 /* stable order by cycle slot: insertion sort, the model count is small */
 static void orderModels(cmSim* s) {
   for (int i = 1; i < s->nmodel; i++) {

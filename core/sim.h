@@ -14,6 +14,14 @@
 #include "model.h"
 
 #define CM_MAXMODEL 64
+#define CM_MAXSTATE 256
+
+/* a piece of model state that a snapshot saves and a start file restores (Appendix D) */
+typedef struct cmStateVar {
+  char name[64];              /* key in the snapshot file, e.g. "VhclStartCond.SuspFL.q" */
+  double* ptr;                /* n values */
+  int n;
+} cmStateVar;
 
 typedef struct cmSimConfig {
   double dt;                  /* fixed step [s] (default 1 ms) */
@@ -53,6 +61,8 @@ typedef struct cmSim {
   char warn[512];             /* the last warning text */
   int* checkidx;              /* double quantities checked for NaN/Inf each cycle (ncheck) */
   int ncheck;
+  cmStateVar state[CM_MAXSTATE];     /* snapshot state (nstate) */
+  int nstate;
 } cmSim;
 
 /* a new run context with the general quantities (Time, DeltaT, CycleNo, Time.Global)
@@ -64,6 +74,11 @@ void cm_simFree(cmSim* s);
  * and register its quantities with the name prefix; 0 or -1 with a message */
 int cm_simAddModel(cmSim* s, const cmFamily* fam, const cmKind* kind, const double* prm,
                    const char* prefix, char* err, size_t nerr);
+
+/* build: declare n doubles at ptr as snapshot state under key name; 0 or -1 (full, dup) */
+int cm_simAddState(cmSim* s, const char* name, double* ptr, int n);
+/* the state variable of that key, NULL if none */
+cmStateVar* cm_simFindState(cmSim* s, const char* name);
 
 /* start: order the models by cycle slot, start each, prepare the health check */
 int cm_simStart(cmSim* s, char* err, size_t nerr);

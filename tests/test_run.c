@@ -7,6 +7,8 @@
 #include "run.h"
 #include "test.h"
 
+static unsigned char* slurp(const char* path, size_t* n);
+
 /* x(t) = t^2 / 2 exactly on the grid: v integrates 1, x integrates v (trapezoid) */
 typedef struct Ramp {
   double x, v, fail_at, q;
@@ -49,12 +51,57 @@ static cmSim* mk(double dt, double tend, double fail_at) {
   char err[256];
   cmSim* s = cm_simNew(&cfg, err, sizeof err);
   if (!s) return NULL;
-  if (cm_simAddModel(s, &rampFamily, &rampKind, &fail_at, "", err, sizeof err) < 0 ||
-      cm_simStart(s, err, sizeof err) < 0) {
+  if (cm_simAddModel(s, &rampFamily, &rampKind, &fail_at, "", err, sizeof err) < 0) {
+    cm_simFree(s);
+    return NULL;
+  }
+  /* the model's state, for snapshots: x and v of the ramp */
+  Ramp* r = s->model[0].self;
+  if (cm_simAddState(s, "VhclStartCond.Ramp.xv", &r->x, 2) < 0 || cm_simStart(s, err, sizeof err) < 0) {
     cm_simFree(s);
     return NULL;
   }
   return s;
+}
+
+/* run to a snapshot at t1; a second run started from it ends where one long run ends */
+static void snapshot_continue(void) {
+  char base[600], err[300], p[700];
+  snprintf(base, sizeof base, "%s/snap", cmt_tmpdir());
+  cmSim* s = mk(0.001, 1.0, 0);
+  ENSURE(s != NULL);
+  cmRunConfig rc;
+  memset(&rc, 0, sizeof rc);
+  rc.base = base;
+  rc.want_snapshot = 1;
+  rc.snapshot_t = 0.4;
+  cmRunResult res;
+  ENSURE(cm_run(s, &rc, &res, err, sizeof err) == 0 && res.snapshot);
+  double xlong = ((Ramp*)s->model[0].self)->x;
+  cm_simFree(s);
+  /* read the snapshot by hand: the line "VhclStartCond.Ramp.xv = x<TAB>v" */
+  snprintf(p, sizeof p, "%s.snapshot.info", base);
+  size_t n;
+  unsigned char* b = slurp(p, &n);
+  ENSURE(b != NULL);
+  b[n] = 0;
+  const char* l = strstr((char*)b, "VhclStartCond.Ramp.xv = ");
+  ENSURE(l != NULL);
+  char* e;
+  double x = strtod(l + 24, &e), v = strtod(e, NULL);
+  ENSURE(strstr((char*)b, "Snapshot.Time = 0.40000000000000002\n") != NULL);
+  free(b);
+  ENSURE_NEAR(v, 0.4, 1e-12);
+  ENSURE_NEAR(x, 0.5 * 0.4 * 0.4, 1e-12);
+  /* start from it: 0.6 s more gives the state of the 1 s run */
+  s = mk(0.001, 0.6, 0);
+  ENSURE(s != NULL);
+  Ramp* r = s->model[0].self;
+  r->x = x;
+  r->v = v;
+  while (cm_simStep(s) == CM_SIM_RUNNING) {}
+  ENSURE(r->x == xlong);                      /* 17 digits: the state round-trips exactly */
+  cm_simFree(s);
 }
 
 static int nwarn;
@@ -228,5 +275,6 @@ const cmtTest test_run[] = {
     {"run.aborted_run", aborted_run},
     {"run.determinism", determinism},
     {"run.unwritable", unwritable},
+    {"run.snapshot_continue", snapshot_continue},
     {NULL, NULL},
 };

@@ -46,6 +46,17 @@ printf 'FileIdent = CarMaker-TestRun 10\nDrivMan.nDMan = 1\n' > "$TMP/noend"
 run no-end 2 "$CMSIM" run -o "$TMP/f" "$TMP/noend" && has_text no-end "the run has no end: give --tend" "$TMP/err"
 run bad-file 2 "$CMSIM" run -o "$TMP/f" tests/bad/dupkey.info && has_text bad-file "duplicate key" "$TMP/err"
 
+# snapshot and start (the vehicle state comes with the vehicle issue; here the mechanism)
+run snapshot 0 "$CMSIM" run -o "$TMP/g" --snapshot 1 --tend 2 DemoRun &&
+  has_text snapshot "Snapshot.Time = 1" "$TMP/g/DemoRun.snapshot.info"
+run start 0 "$CMSIM" run -o "$TMP/g" --start "$TMP/g/DemoRun.snapshot.info" --tend 1 DemoRun
+printf 'FileIdent = CarMaker-Snapshot 1\nVhclStartCond.Nothing.q = 1 2\n' > "$TMP/snap"
+run start-unknown 0 "$CMSIM" run -o "$TMP/g" --start "$TMP/snap" --tend 0.1 DemoRun &&
+  has_text start-unknown "VhclStartCond.Nothing.q: no state of this run has that name" "$TMP/err"
+run start-bad 2 "$CMSIM" run -o "$TMP/g" --start tests/bad/dupkey.info --tend 0.1 DemoRun &&
+  has_text start-bad "tests/bad/dupkey.info:4: Body.mass: duplicate key" "$TMP/err"
+run snapshot-bad 2 "$CMSIM" run --snapshot -1 DemoRun
+
 # quantities and params
 run quantities 0 "$CMSIM" quantities DemoRun && has_text quantities "CycleNo" "$TMP/out"
 run quantities-none 0 "$CMSIM" quantities && has_text quantities-none "Time " "$TMP/out"
