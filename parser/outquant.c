@@ -112,8 +112,10 @@ int cmi_readOutQuant(const char* path, cmiOutSel* out, cmiDiag* dg) {
   fclose(fp);
   if (!text) return -1;
   int rc;
+  /* a list with trailing comments is not a "plain list" to the sniffer, but a
+   * file without any '=' cannot be the infofile format */
   cmitFileKind k = cmi_sniff(text, n);
-  if (k == CMI_FILE_PLAINLIST) {
+  if (k == CMI_FILE_PLAINLIST || (k == CMI_FILE_INFOFILE && !memchr(text, '=', n))) {
     rc = readPlain(path, text, n, out, dg);
   } else {
     cmiFile* f;
