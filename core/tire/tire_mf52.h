@@ -1,0 +1,143 @@
+/* tire_mf52.h - Pacejka Magic Formula 5.2 tire model, spec 10.4 (ADAMS-conform variant).
+ *
+ * The coefficients are the ADAMS .tir keys (spec 10.4.2 - 10.4.15); the reader
+ * lives in parser/tir.c. Evaluation is pure numeric code: no allocation, no
+ * strings, no I/O. Units SI, angles in radians.
+ *
+ * Left/right: the coefficients describe a tire of side TYRESIDE. A tire mounted
+ * on the other side is evaluated mirrored (lateral velocity and camber negated
+ * on input; Fy, Mx, Mz and the slip angle negated on output) - here and only here. */
+#ifndef CMSIM_TIRE_MF52_H
+#define CMSIM_TIRE_MF52_H
+
+#include <stddef.h>
+
+#include "tire/tire.h"
+
+/* sections of the .tir file; the infofile form prefixes the keys ("Long.PCX1") */
+typedef enum cmtMF52Sect {
+  CM_MF52_MODEL = 0,
+  CM_MF52_DIMENSION,
+  CM_MF52_VERTICAL,
+  CM_MF52_RANGE,
+  CM_MF52_SCALING,
+  CM_MF52_LONG,
+  CM_MF52_OVERTURN,
+  CM_MF52_LAT,
+  CM_MF52_ROLL,
+  CM_MF52_ALIGN,
+  CM_MF52_NSECT
+} cmtMF52Sect;
+
+/* X(section, KEY, default): every coefficient, named as in the .tir file.
+ * Defaults for absent keys: scale factors 1 (spec 10.4.3), LONGVL 10 m/s
+ * (spec 10.4.13), VXLOW 1 m/s (ADAMS), everything else 0 (no effect). */
+#define CM_MF52_COEFS(X)                                                                 \
+  X(MODEL, FITTYP, 0) X(MODEL, USE_MODE, 0) X(MODEL, VXLOW, 1) X(MODEL, LONGVL, 10)      \
+  X(DIMENSION, UNLOADED_RADIUS, 0) X(DIMENSION, WIDTH, 0) X(DIMENSION, ASPECT_RATIO, 0)  \
+  X(DIMENSION, RIM_RADIUS, 0) X(DIMENSION, RIM_WIDTH, 0)                                 \
+  X(VERTICAL, VERTICAL_STIFFNESS, 0) X(VERTICAL, VERTICAL_DAMPING, 0)                    \
+  X(VERTICAL, BREFF, 0) X(VERTICAL, DREFF, 0) X(VERTICAL, FREFF, 0)                      \
+  X(VERTICAL, FNOMIN, 0)                                                                 \
+  X(RANGE, KPUMIN, -1.5) X(RANGE, KPUMAX, 1.5) X(RANGE, ALPMIN, -1.5)                    \
+  X(RANGE, ALPMAX, 1.5) X(RANGE, CAMMIN, -1) X(RANGE, CAMMAX, 1)                         \
+  X(RANGE, FZMIN, 0) X(RANGE, FZMAX, 0)                                                  \
+  X(SCALING, LFZO, 1) X(SCALING, LCX, 1) X(SCALING, LMUX, 1) X(SCALING, LEX, 1)          \
+  X(SCALING, LKX, 1) X(SCALING, LHX, 1) X(SCALING, LVX, 1) X(SCALING, LGAX, 1)           \
+  X(SCALING, LCY, 1) X(SCALING, LMUY, 1) X(SCALING, LEY, 1) X(SCALING, LKY, 1)           \
+  X(SCALING, LHY, 1) X(SCALING, LVY, 1) X(SCALING, LGAY, 1) X(SCALING, LTR, 1)           \
+  X(SCALING, LRES, 1) X(SCALING, LGAZ, 1) X(SCALING, LXAL, 1) X(SCALING, LYKA, 1)        \
+  X(SCALING, LVYKA, 1) X(SCALING, LS, 1) X(SCALING, LSGKP, 1) X(SCALING, LSGAL, 1)       \
+  X(SCALING, LGYR, 1) X(SCALING, LMX, 1) X(SCALING, LVMX, 1) X(SCALING, LMY, 1)          \
+  X(LONG, PCX1, 0) X(LONG, PDX1, 0) X(LONG, PDX2, 0) X(LONG, PDX3, 0)                    \
+  X(LONG, PEX1, 0) X(LONG, PEX2, 0) X(LONG, PEX3, 0) X(LONG, PEX4, 0)                    \
+  X(LONG, PKX1, 0) X(LONG, PKX2, 0) X(LONG, PKX3, 0) X(LONG, PHX1, 0) X(LONG, PHX2, 0)   \
+  X(LONG, PVX1, 0) X(LONG, PVX2, 0) X(LONG, RBX1, 0) X(LONG, RBX2, 0) X(LONG, RCX1, 0)   \
+  X(LONG, REX1, 0) X(LONG, REX2, 0) X(LONG, RHX1, 0)                                     \
+  X(LONG, PTX1, 0) X(LONG, PTX2, 0) X(LONG, PTX3, 0)                                     \
+  X(OVERTURN, QSX1, 0) X(OVERTURN, QSX2, 0) X(OVERTURN, QSX3, 0)                         \
+  X(LAT, PCY1, 0) X(LAT, PDY1, 0) X(LAT, PDY2, 0) X(LAT, PDY3, 0)                        \
+  X(LAT, PEY1, 0) X(LAT, PEY2, 0) X(LAT, PEY3, 0) X(LAT, PEY4, 0)                        \
+  X(LAT, PKY1, 0) X(LAT, PKY2, 0) X(LAT, PKY3, 0)                                        \
+  X(LAT, PHY1, 0) X(LAT, PHY2, 0) X(LAT, PHY3, 0)                                        \
+  X(LAT, PVY1, 0) X(LAT, PVY2, 0) X(LAT, PVY3, 0) X(LAT, PVY4, 0)                        \
+  X(LAT, RBY1, 0) X(LAT, RBY2, 0) X(LAT, RBY3, 0) X(LAT, RCY1, 0)                        \
+  X(LAT, REY1, 0) X(LAT, REY2, 0) X(LAT, RHY1, 0) X(LAT, RHY2, 0)                        \
+  X(LAT, RVY1, 0) X(LAT, RVY2, 0) X(LAT, RVY3, 0) X(LAT, RVY4, 0) X(LAT, RVY5, 0)        \
+  X(LAT, RVY6, 0) X(LAT, PTY1, 0) X(LAT, PTY2, 0)                                        \
+  X(ROLL, QSY1, 0) X(ROLL, QSY2, 0) X(ROLL, QSY3, 0) X(ROLL, QSY4, 0)                    \
+  X(ALIGN, QBZ1, 0) X(ALIGN, QBZ2, 0) X(ALIGN, QBZ3, 0) X(ALIGN, QBZ4, 0)                \
+  X(ALIGN, QBZ5, 0) X(ALIGN, QBZ9, 0) X(ALIGN, QBZ10, 0) X(ALIGN, QCZ1, 0)               \
+  X(ALIGN, QDZ1, 0) X(ALIGN, QDZ2, 0) X(ALIGN, QDZ3, 0) X(ALIGN, QDZ4, 0)                \
+  X(ALIGN, QDZ6, 0) X(ALIGN, QDZ7, 0) X(ALIGN, QDZ8, 0) X(ALIGN, QDZ9, 0)                \
+  X(ALIGN, QEZ1, 0) X(ALIGN, QEZ2, 0) X(ALIGN, QEZ3, 0) X(ALIGN, QEZ4, 0)                \
+  X(ALIGN, QEZ5, 0) X(ALIGN, QHZ1, 0) X(ALIGN, QHZ2, 0) X(ALIGN, QHZ3, 0)                \
+  X(ALIGN, QHZ4, 0) X(ALIGN, SSZ1, 0) X(ALIGN, SSZ2, 0) X(ALIGN, SSZ3, 0)                \
+  X(ALIGN, SSZ4, 0) X(ALIGN, QTZ1, 0) X(ALIGN, MBELT, 0)
+
+typedef struct cmTireMF52Coef {
+#define CM_MF52_FIELD(sect, name, def) double name;
+  CM_MF52_COEFS(CM_MF52_FIELD)
+#undef CM_MF52_FIELD
+  int TYRESIDE;               /* cmtTireSide the coefficients were fitted for */
+} cmTireMF52Coef;
+
+/* one row of the coefficient table (for readers) */
+typedef struct cmTireMF52Key {
+  const char* name;           /* .tir key, e.g. "PCX1" */
+  cmtMF52Sect sect;
+  size_t off;                 /* offsetof(cmTireMF52Coef, name) */
+  double def;
+} cmTireMF52Key;
+
+/* the table of all coefficients; *n receives the count */
+const cmTireMF52Key* cm_tireMF52Keys(int* n);
+
+/* all coefficients to their defaults, TYRESIDE left */
+void cm_tireMF52Defaults(cmTireMF52Coef* c);
+
+/* NULL if the set can be evaluated, else why not (a constant string) */
+const char* cm_tireMF52Check(const cmTireMF52Coef* c);
+
+/* model options (from the CarMaker tire infofile; defaults by cm_tireMF52CfgDefaults) */
+typedef struct cmTireMF52Cfg {
+  int side;                   /* cmtTireSide of the mounting position */
+  int transient;              /* 1: relaxation EQ 190-197 and gyroscopic couple EQ 198-201 */
+  double vMinSlip;            /* |Vcx| floor in the kappa denominator [m/s] */
+  double vMinAlpha;           /* |Vcx| floor in the alpha denominator [m/s] */
+} cmTireMF52Cfg;
+
+void cm_tireMF52CfgDefaults(cmTireMF52Cfg* cfg);
+
+/* steady-state operating point, already in the coefficients' side convention */
+typedef struct cmTireMF52Point {
+  double kappa;               /* longitudinal slip [-] */
+  double alpha;               /* slip angle [rad] */
+  double gamma;               /* camber [rad] */
+  double fz;                  /* load [N] */
+  double mu;                  /* road friction [-] */
+  double vcx;                 /* longitudinal velocity of the contact point, Vcx [m/s] */
+  double vr;                  /* rolling speed Re * omega, EQ 106 [m/s] */
+} cmTireMF52Point;
+
+/* steady-state forces and torques (EQ 94-189, 202) at a point: fills F, T,
+ * fx0, fy0, mz0, slip, alpha; Fz <= 0 gives all zero. No mirroring. */
+void cm_tireMF52Steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut* out);
+
+/* effective rolling radius, EQ 97-100 */
+double cm_tireMF52Re(const cmTireMF52Coef* c, double fz);
+
+/* a tire instance: coefficients (not owned), options and the relaxation states */
+typedef struct cmTireMF52 {
+  const cmTireMF52Coef* c;
+  cmTireMF52Cfg cfg;
+  double u, v;                /* deformations of EQ 190/191 [m] */
+} cmTireMF52;
+
+void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg* cfg);
+
+/* one evaluation from the interface inputs; advances the relaxation states by
+ * in->dt when cfg.transient is set. Never produces NaN from finite inputs. */
+void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
+
+#endif
