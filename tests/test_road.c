@@ -1,0 +1,568 @@
+/* test_road.c - road centerline geometry, projection, surface and the IPGRoad 4.5
+ * reader. Expected numbers come from hand formulas (straights, arcs) or from a
+ * Simpson integration of the clothoid heading written here, independent of the
+ * series the road code uses. The corpus is ../shared/corpus/carmaker
+ * (CMSIM_CORPUS overrides). */
+#include <dirent.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+
+#include "road/road.h"
+#include "road45.h"
+#include "test.h"
+
+#define PI 3.14159265358979323846
+#define DEG (PI / 180.0)
+
+static double rnd(unsigned* s) {
+  *s = *s * 1103515245u + 12345u;
+  return (double)((*s >> 8) & 0xFFFFu) / 65536.0;
+}
+
+static cmRoadSeg straight(double len) { return cm_roadSegDefault(len); }
+
+static cmRoadSeg arc(double radius, double angle) {
+  cmRoadSeg d = cm_roadSegDefault(0.0);
+  d.kind = CMR_ARC;
+  d.radius = radius;
+  d.angle = angle;
+  return d;
+}
+
+static cmRoadSeg clothoid(double len, double k0, double k1) {
+  cmRoadSeg d = cm_roadSegDefault(len);
+  d.kind = CMR_CLOTHOID;
+  d.k0 = k0;
+  d.k1 = k1;
+  return d;
+}
+
+static cmRoad* build(const cmRoadSeg* seg, int n, double x, double y, double z, double h) {
+  cmRoadOrigin o = {x, y, z, h};
+  cmRoad* r = NULL;
+  char msg[128];
+  if (cm_roadBuild(seg, n, &o, -1.0, &r, msg, sizeof msg) < 0) {
+    fprintf(stderr, "  build: %s\n", msg);
+    return NULL;
+  }
+  return r;
+}
+
+/* a winding road that never comes back near itself: straights, arcs, clothoids */
+static cmRoad* mixedRoad(void) {
+  const cmRoadSeg seg[] = {
+      straight(50.0),  clothoid(30.0, 0.0, 1.0 / 30), arc(30.0, 60 * DEG),
+      clothoid(40.0, 1.0 / 30, -1.0 / 25),             arc(25.0, -45 * DEG),
+      clothoid(30.0, -1.0 / 25, 0.0),                   straight(20.0)};
+  return build(seg, (int)(sizeof seg / sizeof seg[0]), 3.0, -2.0, 0.5, 0.4);
+}
+
+static void straight_hand(void) {
+  const double h = 30 * DEG, L = 100.0;
+  cmRoadSeg seg = straight(L);
+  cmRoad* r = build(&seg, 1, 10.0, 5.0, 2.0, h);
+  ENSURE(r);
+  ENSURE_NEAR(cm_roadLength(r), L, 0.0);
+  double x, y, z, hd, k, s, t;
+  cm_roadPoint(r, 40.0, 3.0, &x, &y, &z, &hd, &k);
+  /* 40 m along (cos 30, sin 30), 3 m along the left normal (-sin 30, cos 30) */
+  ENSURE_NEAR(x, 10.0 + 40.0 * sqrt(3.0) / 2 - 3.0 * 0.5, 1e-12);
+  ENSURE_NEAR(y, 5.0 + 40.0 * 0.5 + 3.0 * sqrt(3.0) / 2, 1e-12);
+  ENSURE_NEAR(z, 2.0, 0.0);
+  ENSURE_NEAR(hd, h, 0.0);
+  ENSURE_NEAR(k, 0.0, 0.0);
+  ENSURE(cm_roadToST(r, x, y, &s, &t, NULL) == 0);
+  ENSURE_NEAR(s, 40.0, 1e-12);
+  ENSURE_NEAR(t, 3.0, 1e-12);
+  cm_roadFree(r);
+}
+
+static void arc_quarter(void) {
+  const double R = 20.0;
+  double x, y, hd, k, s, t;
+  cmRoadSeg seg = arc(R, 90 * DEG);
+  cmRoad* r = build(&seg, 1, 0, 0, 0, 0);
+  ENSURE(r);
+  ENSURE_NEAR(cm_roadLength(r), R * PI / 2, 1e-12);
+  cm_roadPoint(r, R * PI / 2, 0.0, &x, &y, NULL, &hd, &k);
+  ENSURE_NEAR(x, R, 1e-12);
+  ENSURE_NEAR(y, R, 1e-12);
+  ENSURE_NEAR(hd, PI / 2, 1e-15);
+  ENSURE_NEAR(k, 1.0 / R, 1e-15);
+  /* half way: R (sin 45, 1 - cos 45); 2 m to the left is towards the center (0, R) */
+  cm_roadPoint(r, R * PI / 4, 2.0, &x, &y, NULL, NULL, NULL);
+  ENSURE_NEAR(x, (R - 2.0) * sqrt(0.5), 1e-12);
+  ENSURE_NEAR(y, R - (R - 2.0) * sqrt(0.5), 1e-12);
+  cm_roadToST(r, x, y, &s, &t, NULL);
+  ENSURE_NEAR(s, R * PI / 4, 1e-12);
+  ENSURE_NEAR(t, 2.0, 1e-12);
+  cm_roadFree(r);
+
+  seg = arc(R, -90 * DEG);
+  r = build(&seg, 1, 0, 0, 0, 0);
+  ENSURE(r);
+  cm_roadPoint(r, R * PI / 2, 0.0, &x, &y, NULL, &hd, &k);
+  ENSURE_NEAR(x, R, 1e-12);
+  ENSURE_NEAR(y, -R, 1e-12);
+  ENSURE_NEAR(hd, -PI / 2, 1e-15);
+  ENSURE_NEAR(k, -1.0 / R, 1e-15);
+  cm_roadFree(r);
+}
+
+/* endpoint of a clothoid by composite Simpson on cos / sin of the heading */
+static void simpson(double x0, double y0, double h0, double k0, double k1, double len, double u,
+                    double* x, double* y) {
+  const int n = 200000;
+  double dk = (k1 - k0) / len, hstep = u / n, sx = 0, sy = 0;
+  for (int i = 0; i <= n; i++) {
+    double v = i * hstep, w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    double h = h0 + k0 * v + 0.5 * dk * v * v;
+    sx += w * cos(h);
+    sy += w * sin(h);
+  }
+  *x = x0 + sx * hstep / 3.0;
+  *y = y0 + sy * hstep / 3.0;
+}
+
+static void clothoid_simpson(void) {
+  static const double cases[][3] = {
+      {60.0, 0.01, 0.1}, {80.0, -0.05, 0.08}, {200.0, 0.0, 0.02}, {25.0, 0.4, 0.0}};
+  for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+    double len = cases[c][0], k0 = cases[c][1], k1 = cases[c][2];
+    cmRoadSeg seg = clothoid(len, k0, k1);
+    cmRoad* r = build(&seg, 1, 1.0, 2.0, 0.0, 0.3);
+    ENSURE(r);
+    for (int q = 1; q <= 3; q++) {
+      double u = len * q / 3.0, x, y, hx, hy, hd, k;
+      simpson(1.0, 2.0, 0.3, k0, k1, len, u, &hx, &hy);
+      cm_roadPoint(r, u, 0.0, &x, &y, NULL, &hd, &k);
+      ENSURE_NEAR(x, hx, 1e-9);
+      ENSURE_NEAR(y, hy, 1e-9);
+      ENSURE_NEAR(hd, 0.3 + k0 * u + 0.5 * (k1 - k0) / len * u * u, 1e-12);
+      ENSURE_NEAR(k, k0 + (k1 - k0) * u / len, 1e-15);
+    }
+    cm_roadFree(r);
+  }
+}
+
+static void joints(void) {
+  /* 20 segments of every kind, incl. a full circle and a tight arc */
+  cmRoadSeg seg[20];
+  for (int i = 0; i < 20; i++) {
+    switch (i % 5) {
+    case 0: seg[i] = straight(10.0 + i); break;
+    case 1: seg[i] = clothoid(20.0, 0.0, 0.05); break;
+    case 2: seg[i] = arc(20.0, (i % 2 ? -1 : 1) * 120 * DEG); break;
+    case 3: seg[i] = clothoid(15.0, 0.05, -0.2); break;
+    default: seg[i] = arc(5.0, i == 9 ? 2 * PI : -PI / 3); break;
+    }
+  }
+  cmRoad* r = build(seg, 20, -4.0, 7.0, 0.0, -1.0);
+  ENSURE(r);
+  ENSURE(cm_roadNSeg(r) == 20);
+  for (int i = 0; i + 1 < 20; i++) {
+    double len = cm_roadSegS0(r, i + 1) - cm_roadSegS0(r, i);
+    double xe, ye, he, ke, xs, ys, hs, ks;
+    cm_roadSegEval(r, i, len, &xe, &ye, &he, &ke);
+    cm_roadSegEval(r, i + 1, 0.0, &xs, &ys, &hs, &ks);
+    ENSURE_NEAR(xe, xs, 1e-9);
+    ENSURE_NEAR(ye, ys, 1e-9);
+    ENSURE_NEAR(he, hs, 1e-12);
+    /* cm_roadPoint a hair either side of the joint */
+    double s = cm_roadSegS0(r, i + 1), xa, ya, xb, yb;
+    cm_roadPoint(r, s - 1e-9, 1.0, &xa, &ya, NULL, NULL, NULL);
+    cm_roadPoint(r, s + 1e-9, 1.0, &xb, &yb, NULL, NULL, NULL);
+    ENSURE(hypot(xa - xb, ya - yb) < 1e-8);
+  }
+  cm_roadFree(r);
+}
+
+/* s, t -> point -> s, t -> point on random points of a road */
+static int roundTrip(const cmRoad* r, unsigned seed, double tmax, int npts) {
+  double L = cm_roadLength(r);
+  for (int i = 0; i < npts; i++) {
+    double s = rnd(&seed) * L, t = (2 * rnd(&seed) - 1) * tmax, x, y, s2, t2, x2, y2;
+    cm_roadPoint(r, s, t, &x, &y, NULL, NULL, NULL);
+    cm_roadToST(r, x, y, &s2, &t2, NULL);
+    cm_roadPoint(r, s2, t2, &x2, &y2, NULL, NULL, NULL);
+    if (fabs(s - s2) > 1e-9 || fabs(t - t2) > 1e-9 || hypot(x - x2, y - y2) > 1e-9) {
+      fprintf(stderr, "  s %.15g t %.15g -> s %.15g t %.15g\n", s, t, s2, t2);
+      return 0;
+    }
+  }
+  return 1;
+}
+
+static void roundtrip_random(void) {
+  cmRoad* r = mixedRoad();
+  ENSURE(r);
+  ENSURE(roundTrip(r, 7u, 3.0, 20000));
+  cm_roadFree(r);
+  /* a sharp clothoid through zero curvature, and a long spiral with many nodes */
+  cmRoadSeg c1 = clothoid(40.0, -0.1, 0.15), c2 = clothoid(1000.0, 0.0, 0.01);
+  r = build(&c1, 1, 0, 0, 0, 2.0);
+  ENSURE(r);
+  ENSURE(roundTrip(r, 5u, 3.0, 5000));
+  cm_roadFree(r);
+  r = build(&c2, 1, 0, 0, 0, 0);
+  ENSURE(r);
+  ENSURE(roundTrip(r, 9u, 3.0, 5000));
+  cm_roadFree(r);
+}
+
+static void tight_arc(void) {
+  double x, y, s, t;
+  const cmRoadSeg seg[] = {arc(5.0, 270 * DEG), straight(10.0), arc(5.0, -200 * DEG)};
+  cmRoad* r = build(seg, 3, 0, 0, 0, 0);
+  ENSURE(r);
+  /* center (0, 5): 90 deg round the circle, 3 m from the center, is (3, 5) */
+  cm_roadToST(r, 3.0, 5.0, &s, &t, NULL);
+  ENSURE_NEAR(s, 5.0 * PI / 2, 1e-12);
+  ENSURE_NEAR(t, 2.0, 1e-12);
+  cm_roadPoint(r, 5.0 * PI, -2.0, &x, &y, NULL, NULL, NULL);   /* half way, 7 m from center */
+  ENSURE_NEAR(x, 0.0, 1e-12);
+  ENSURE_NEAR(y, 12.0, 1e-12);
+  ENSURE(roundTrip(r, 11u, 2.0, 5000));
+  cm_roadFree(r);
+}
+
+static void beyond_ends(void) {
+  const double R = 20.0, L = 10.0 + R * PI / 2;
+  const cmRoadSeg seg[] = {straight(10.0), arc(R, 90 * DEG)};
+  cmRoad* r = build(seg, 2, 0, 0, 0, 0);
+  ENSURE(r);
+  double s, t, x, y, hd, k;
+  /* before the start: the start tangent extended backwards */
+  cm_roadToST(r, -5.0, 2.0, &s, &t, NULL);
+  ENSURE_NEAR(s, -5.0, 1e-12);
+  ENSURE_NEAR(t, 2.0, 1e-12);
+  cm_roadPoint(r, -5.0, 2.0, &x, &y, NULL, &hd, &k);
+  ENSURE_NEAR(x, -5.0, 1e-12);
+  ENSURE_NEAR(y, 2.0, 1e-12);
+  ENSURE_NEAR(k, 0.0, 0.0);
+  /* the end is (30, 20) heading +y: 7 m further and 1 m left (towards -x) */
+  ENSURE(cm_roadToST(r, 29.0, 27.0, &s, &t, NULL) == 1);
+  ENSURE_NEAR(s, L + 7.0, 1e-12);
+  ENSURE_NEAR(t, 1.0, 1e-12);
+  cm_roadPoint(r, L + 7.0, 1.0, &x, &y, NULL, &hd, &k);
+  ENSURE_NEAR(x, 29.0, 1e-12);
+  ENSURE_NEAR(y, 27.0, 1e-12);
+  ENSURE_NEAR(hd, PI / 2, 1e-15);
+  ENSURE_NEAR(k, 0.0, 0.0);
+  double mu, z, n[3];
+  ENSURE(cm_roadSurface(r, 29.0, 27.0, &z, n, &mu, NULL) == CMR_GROUND);
+  ENSURE_NEAR(mu, CMR_GROUND_MU, 0.0);
+  ENSURE(cm_roadSurface(r, -5.0, 0.0, &z, n, &mu, NULL) == CMR_GROUND);
+  ENSURE(cm_roadSurface(r, 5.0, 0.0, &z, n, &mu, NULL) == CMR_LANE);
+  cm_roadFree(r);
+}
+
+static void surface_zones(void) {
+  cmRoadSeg seg[2] = {straight(50.0), arc(30.0, 45 * DEG)};
+  for (int i = 0; i < 2; i++) {
+    seg[i].wl = 1.5;
+    seg[i].wr = 2.0;
+    seg[i].ml = 0.5;
+    seg[i].mr = 1.0;
+    seg[i].mul = 0.8;
+    seg[i].mur = 0.7;
+  }
+  cmRoadOrigin o = {0, 0, 1.25, 0};
+  cmRoad* r = NULL;
+  ENSURE(cm_roadBuild(seg, 2, &o, 0.6, &r, NULL, 0) == 0);
+  static const struct { double s, t; int zone; double mu; } pt[] = {
+      {10, 1.0, CMR_LANE, 0.8},   {10, -1.9, CMR_LANE, 0.7},  {10, 1.8, CMR_MARGIN, 0.8},
+      {10, -2.9, CMR_MARGIN, 0.7}, {10, 2.1, CMR_GROUND, 0.6}, {10, -3.1, CMR_GROUND, 0.6},
+      {60, 1.4, CMR_LANE, 0.8},   {60, -2.5, CMR_MARGIN, 0.7}, {60, 9.0, CMR_GROUND, 0.6}};
+  for (size_t i = 0; i < sizeof pt / sizeof pt[0]; i++) {
+    double x, y, z, mu, n[3];
+    cm_roadPoint(r, pt[i].s, pt[i].t, &x, &y, NULL, NULL, NULL);
+    ENSURE(cm_roadSurface(r, x, y, &z, n, &mu, NULL) == pt[i].zone);
+    ENSURE_NEAR(mu, pt[i].mu, 0.0);
+    ENSURE_NEAR(z, 1.25, 0.0);
+    ENSURE_NEAR(n[2], 1.0, 0.0);
+  }
+  cm_roadFree(r);
+}
+
+static void slope_camber(void) {
+  cmRoadSeg seg[2] = {straight(100.0), straight(50.0)};
+  seg[0].slope0 = 0.0;
+  seg[0].slope1 = 0.1;       /* z = 0.1 u^2 / 200: 1.25 at 50, 5 at the end */
+  seg[0].camber0 = seg[0].camber1 = 0.02;
+  seg[1].slope0 = seg[1].slope1 = 0.1;
+  cmRoad* r = build(seg, 2, 0, 0, 1.0, 0);
+  ENSURE(r);
+  double z, n[3], mu;
+  cm_roadPoint(r, 50.0, 0.0, NULL, NULL, &z, NULL, NULL);
+  ENSURE_NEAR(z, 1.0 + 1.25, 1e-12);
+  cm_roadPoint(r, 110.0, 0.0, NULL, NULL, &z, NULL, NULL);
+  ENSURE_NEAR(z, 1.0 + 5.0 + 1.0, 1e-12);
+  /* at s = 50, t = 1: dz/ds = 0.05, dz/dt = 0.02, heading 0 */
+  ENSURE(cm_roadSurface(r, 50.0, 1.0, &z, n, &mu, NULL) == CMR_LANE);
+  ENSURE_NEAR(z, 1.0 + 1.25 + 0.02, 1e-12);
+  double nn = sqrt(1 + 0.05 * 0.05 + 0.02 * 0.02);
+  ENSURE_NEAR(n[0], -0.05 / nn, 1e-12);
+  ENSURE_NEAR(n[1], -0.02 / nn, 1e-12);
+  ENSURE_NEAR(n[2], 1.0 / nn, 1e-12);
+  /* beyond the left edge (2.25 m) the ground keeps the edge height, flat across */
+  ENSURE(cm_roadSurface(r, 50.0, 5.0, &z, n, &mu, NULL) == CMR_GROUND);
+  ENSURE_NEAR(z, 1.0 + 1.25 + 0.02 * 2.25, 1e-12);
+  ENSURE_NEAR(n[1], 0.0, 0.0);
+  cm_roadFree(r);
+}
+
+static void hint_same(void) {
+  cmRoad* r = mixedRoad();
+  ENSURE(r);
+  double L = cm_roadLength(r);
+  unsigned seed = 3u;
+  int hint = -1;
+  /* a wheel moving along, swerving across lane and margin, then random jumps */
+  for (int i = 0; i < 30000; i++) {
+    double s, t;
+    if (i < 20000) {
+      s = -5.0 + (L + 10.0) * i / 20000.0;
+      t = 2.2 * sin(i * 0.003);
+    } else {
+      s = rnd(&seed) * (L + 20.0) - 10.0;
+      t = (2 * rnd(&seed) - 1) * 8.0;
+    }
+    double x, y, s1, t1, s2, t2;
+    cm_roadPoint(r, s, t, &x, &y, NULL, NULL, NULL);
+    cm_roadToST(r, x, y, &s1, &t1, &hint);
+    cm_roadToST(r, x, y, &s2, &t2, NULL);
+    ENSURE_NEAR(s1, s2, 1e-9);
+    ENSURE_NEAR(t1, t2, 1e-9);
+    double z1, z2, m1, m2, n1[3], n2[3];
+    int h2 = hint;
+    int zone1 = cm_roadSurface(r, x, y, &z1, n1, &m1, &h2);
+    ENSURE(zone1 == cm_roadSurface(r, x, y, &z2, n2, &m2, NULL));
+    ENSURE_NEAR(m1, m2, 0.0);
+    ENSURE_NEAR(z1, z2, 1e-12);
+  }
+  /* a nonsense hint is ignored */
+  double s1, t1;
+  hint = 99;
+  cm_roadToST(r, 3.0, -2.0, &s1, &t1, &hint);
+  ENSURE_NEAR(s1, 0.0, 1e-12);
+  ENSURE(hint == 0);
+  cm_roadFree(r);
+}
+
+static void build_errors(void) {
+  cmRoad* r = (cmRoad*)&r;
+  char msg[128];
+  cmRoadSeg seg[2] = {straight(10.0), arc(0.0, 1.0)};
+  ENSURE(cm_roadBuild(seg, 2, NULL, -1, &r, msg, sizeof msg) == -1 && r == NULL);
+  ENSURE(strstr(msg, "segment 2") && strstr(msg, "radius"));
+  seg[1] = arc(10.0, 0.0);
+  ENSURE(cm_roadBuild(seg, 2, NULL, -1, &r, msg, sizeof msg) == -1);
+  seg[1] = straight(-1.0);
+  ENSURE(cm_roadBuild(seg, 2, NULL, -1, &r, msg, sizeof msg) == -1);
+  ENSURE(strstr(msg, "length"));
+  seg[1] = straight(1.0);
+  seg[1].wl = -1.0;
+  ENSURE(cm_roadBuild(seg, 2, NULL, -1, &r, msg, sizeof msg) == -1);
+  seg[1] = clothoid(1e9, 0.0, 1.0);
+  ENSURE(cm_roadBuild(seg, 2, NULL, -1, &r, msg, sizeof msg) == -1);
+  ENSURE(cm_roadBuild(seg, 0, NULL, -1, &r, msg, sizeof msg) == -1);
+}
+
+/* --- IPGRoad 4.5 ------------------------------------------------------------------- */
+
+/* FS_Competition_SkidPad (bjornwilliam/TV_2016_Matlab, CM 5.0) */
+static const char* const SKIDPAD[] = {
+    "FileIdent IPGRoad 4.5", "Origin    0 0 0 0", "Default 1.5 1.5 1.5 2.0 1 1 - 0 0 - 0 0",
+    "Straight  15 - - - -  0 0 0", "TurnRight  9.125 360 - - - -  0 0 0",
+    "TurnRight  9.125 360 - - - -  0 0 0", "+Marker TriggerPoint 0 0 1 0",
+    "TurnLeft  9.125 360 - - - -  0 0 0", "+Marker TriggerPoint 0 0 3 1",
+    "TurnLeft  9.125 360 - - - -  0 0 0", "+Marker TriggerPoint 0 0 1 2",
+    "Straight  25 - - - -  0 0 0", "+Marker TriggerPoint 0 0 3 3"};
+
+static void r45_skidpad(void) {
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmiRoad45 rd;
+  ENSURE(cmi_road45Read(SKIDPAD, 13, "T", 10, &rd, &dg) == 0);
+  ENSURE(dg.nerr == 0 && dg.nwarn == 4 && rd.nskipped == 4);
+  ENSURE(strstr(cmi_diagText(&dg), "T:16: Road.Definition: warning: '+Marker' "));
+  ENSURE(rd.nseg == 6);
+  ENSURE(rd.seg[1].kind == CMR_ARC && rd.seg[1].angle < 0 && rd.seg[3].angle > 0);
+  ENSURE_NEAR(rd.seg[1].angle, -2 * PI, 1e-15);
+  ENSURE_NEAR(rd.seg[0].wl, 1.5, 0);
+  ENSURE_NEAR(rd.seg[0].mr, 2.0, 0);
+  ENSURE_NEAR(rd.seg[5].mul, 1.0, 0);
+  ENSURE(rd.line[0] == 13 && rd.line[5] == 21);
+  cmRoad* r;
+  ENSURE(cmi_road45Build(&rd, -1, "T", 9, &r, &dg) == 0);
+  ENSURE_NEAR(cm_roadLength(r), 40.0 + 4 * 2 * PI * 9.125, 1e-9);
+  /* two right circles, two left circles: back on the x axis, 40 m on */
+  double x, y, hd;
+  cm_roadPoint(r, cm_roadLength(r), 0.0, &x, &y, NULL, &hd, NULL);
+  ENSURE_NEAR(x, 40.0, 1e-9);
+  ENSURE_NEAR(y, 0.0, 1e-9);
+  ENSURE_NEAR(hd, 0.0, 1e-12);
+  /* the right circle's far point: center (15, -9.125) */
+  cm_roadPoint(r, 15.0 + PI * 9.125, 0.0, &x, &y, NULL, NULL, NULL);
+  ENSURE_NEAR(x, 15.0, 1e-9);
+  ENSURE_NEAR(y, -18.25, 1e-9);
+  /* on the overlapping circles the hint keeps the wheel on its own lap */
+  int hint = 2;
+  double s, t;
+  cm_roadToST(r, x, y - 0.5, &s, &t, &hint);
+  ENSURE(hint == 2);
+  ENSURE_NEAR(s, 15.0 + 3 * PI * 9.125, 1e-9);
+  ENSURE_NEAR(t, 0.5, 1e-9);   /* outside a right turn is left */
+  cm_roadFree(r);
+  cmi_road45Free(&rd);
+  cmi_diagFree(&dg);
+}
+
+static void r45_fields(void) {
+  static const char* const L[] = {
+      "Origin    1.5 -2 0.25 90", "Default 2.5 2.5 2.5 1.0 1 1 0.0 0.0 0.0 0.0 0.0 0.0",
+      "Straight  400 3.0 3.0 - -  0.0 0.0 0.0  - -  - - -  - - - {-}", "",
+      "# a comment", "TurnLeft 50 45 - 1 - - 0 0 0"};
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmiRoad45 rd;
+  ENSURE(cmi_road45Read(L, 6, "T", 1, &rd, &dg) == 0);
+  ENSURE(dg.nerr == 0 && dg.nwarn == 0);
+  ENSURE(rd.nseg == 2);
+  ENSURE_NEAR(rd.origin.x, 1.5, 0);
+  ENSURE_NEAR(rd.origin.y, -2.0, 0);
+  ENSURE_NEAR(rd.origin.z, 0.25, 0);
+  ENSURE_NEAR(rd.origin.heading, PI / 2, 1e-15);
+  ENSURE_NEAR(rd.seg[0].length, 400, 0);
+  ENSURE_NEAR(rd.seg[0].wl, 3.0, 0);
+  ENSURE_NEAR(rd.seg[0].wr, 3.0, 0);
+  ENSURE_NEAR(rd.seg[0].ml, 2.5, 0);
+  ENSURE_NEAR(rd.seg[0].mr, 1.0, 0);
+  ENSURE_NEAR(rd.seg[1].radius, 50, 0);
+  ENSURE_NEAR(rd.seg[1].angle, PI / 4, 1e-15);
+  ENSURE_NEAR(rd.seg[1].wl, 2.5, 0);
+  ENSURE_NEAR(rd.seg[1].wr, 1.0, 0);
+  cmi_road45Free(&rd);
+  /* a non-zero value in a field of unknown meaning is noted, not an error */
+  static const char* const U[] = {"Straight 10 - - - - 0.5 0 0", "DigRoad x.road", "Bump 1 2 3"};
+  cmi_diagClear(&dg);
+  ENSURE(cmi_road45Read(U, 3, "T", 5, &rd, &dg) == 0);
+  ENSURE(dg.nerr == 0 && dg.nwarn == 3);
+  ENSURE_STR(rd.digroad, "x.road");
+  ENSURE(strstr(cmi_diagText(&dg), "T:5: Road.Definition: warning: Straight: field 6 (0.5)"));
+  ENSURE(strstr(cmi_diagText(&dg), "T:7: Road.Definition: warning: 'Bump'"));
+  cmi_road45Free(&rd);
+  cmi_diagFree(&dg);
+}
+
+static void r45_errors(void) {
+  static const struct { const char* line; const char* msg; } bad[] = {
+      {"Straight abc", "T:4: Road.Definition: length: expected a number, got 'abc'"},
+      {"Straight -5", "T:4: Road.Definition: Straight: length must be a number > 0"},
+      {"Straight", "T:4: Road.Definition: Straight: missing length"},
+      {"Straight 10 -1", "T:4: Road.Definition: lane width left must be >= 0"},
+      {"TurnLeft 10", "T:4: Road.Definition: TurnLeft: missing angle"},
+      {"TurnRight 0 90", "T:4: Road.Definition: TurnRight: radius must be"},
+      {"TurnRight 10 -", "T:4: Road.Definition: TurnRight: angle must be"},
+      {"Origin 1 2", "T:4: Road.Definition: Origin: expected x y z heading"},
+      {"Origin 1 2 x 0", "T:4: Road.Definition: origin z: expected a number"},
+      {"Default 1 1 1 1 1 1 - 0 zz", "T:4: Road.Definition: field: expected a number"},
+      {"Default", "T:4: Road.Definition: Default: no values"}};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    const char* lines[] = {"FileIdent IPGRoad 4.5", bad[i].line};
+    cmiDiag dg;
+    cmi_diagInit(&dg);
+    cmiRoad45 rd;
+    ENSURE(cmi_road45Read(lines, 2, "T", 3, &rd, &dg) == -1);
+    if (!strstr(cmi_diagText(&dg), bad[i].msg)) fprintf(stderr, "  got: %s", cmi_diagText(&dg));
+    ENSURE(strstr(cmi_diagText(&dg), bad[i].msg));
+    cmi_road45Free(&rd);
+    cmi_diagFree(&dg);
+  }
+}
+
+/* every Road.Definition block of the corpus reads without error and builds */
+typedef struct Walk {
+  int nfile, nseg, nfail;
+} Walk;
+
+static void checkFile(Walk* w, const char* path) {
+  FILE* fp = fopen(path, "rb");
+  if (!fp) return;
+  char* text = malloc(1 << 20);
+  size_t n = text ? fread(text, 1, (1 << 20) - 1, fp) : 0;
+  fclose(fp);
+  if (!text) return;
+  text[n] = '\0';
+  if (strlen(text) != n || !strstr(text, "\nRoad.Definition:")) {
+    free(text);
+    return;
+  }
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmiFile* f = NULL;
+  cmiRoad45 rd;
+  w->nfile++;
+  if (cmi_readMem(path, text, n, &dg, &f) != 0 || cmi_road45Get(f, &rd, &dg) != 1 || dg.nerr) {
+    fprintf(stderr, "  %s:\n%s", path, cmi_diagText(&dg));
+    w->nfail++;
+  } else {
+    w->nseg += rd.nseg;
+    cmRoad* r = NULL;
+    if (rd.nseg > 0 && cmi_road45Build(&rd, -1, path, 0, &r, &dg) != 0) {
+      fprintf(stderr, "  %s:\n%s", path, cmi_diagText(&dg));
+      w->nfail++;
+    }
+    cm_roadFree(r);
+  }
+  if (f) {
+    cmi_road45Free(&rd);
+    cmi_free(f);
+  }
+  cmi_diagFree(&dg);
+  free(text);
+}
+
+static void walk(Walk* w, const char* dir) {
+  DIR* d = opendir(dir);
+  if (!d) return;
+  struct dirent* e;
+  while ((e = readdir(d))) {
+    if (e->d_name[0] == '.') continue;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+    struct stat st;
+    if (stat(path, &st) != 0) continue;
+    if (S_ISDIR(st.st_mode)) walk(w, path);
+    else if (S_ISREG(st.st_mode) && st.st_size < (1 << 20)) checkFile(w, path);
+  }
+  closedir(d);
+}
+
+static void r45_corpus(void) {
+  const char* dir = getenv("CMSIM_CORPUS");
+  Walk w = {0, 0, 0};
+  walk(&w, dir ? dir : "../shared/corpus/carmaker");
+  ENSURE(w.nfail == 0);
+  ENSURE(w.nfile >= 6);
+  ENSURE(w.nseg >= 11);   /* 1 + 1 + 6 + 1 + 2 + 0 (DigRoad only) */
+}
+
+const cmtTest test_road[] = {
+    {"road.straight", straight_hand},
+    {"road.arc_quarter", arc_quarter},
+    {"road.clothoid_simpson", clothoid_simpson},
+    {"road.joints", joints},
+    {"road.roundtrip", roundtrip_random},
+    {"road.tight_arc", tight_arc},
+    {"road.beyond_ends", beyond_ends},
+    {"road.surface_zones", surface_zones},
+    {"road.slope_camber", slope_camber},
+    {"road.hint", hint_same},
+    {"road.build_errors", build_errors},
+    {"road.r45_skidpad", r45_skidpad},
+    {"road.r45_fields", r45_fields},
+    {"road.r45_errors", r45_errors},
+    {"road.r45_corpus", r45_corpus},
+    {NULL, NULL}};
