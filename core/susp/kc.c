@@ -1,0 +1,223 @@
+/* kc.c - the K&C chain: superposition of the models in order (EQ 16), the
+ * left/right projection of parameter sets and the Z-X-Y joint rotation. */
+#include "kc.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "kc_impl.h"
+
+const char* const cm_kcQuantityName[CM_KC_NQ] = {
+    "tx", "ty", "tz", "rx", "ry", "rz", "lSpring", "lDamp", "lBuf", "lStabi",
+};
+
+/* mirroring at the vehicle's x-z plane (Fig. 5.2-5.5): ty, rx, rz change sign,
+ * tx (Fig. 5.6), tz (Fig. 5.7), ry (Fig. 5.4) and the lengths do not */
+static const double mirrorQ[CM_KC_NQ] = {1, -1, 1, -1, 1, -1, 1, 1, 1, 1};
+/* loads are mirrored the same way: Fy is a translation, Mx and Mz rotations */
+static const double mirrorIn[CM_KC_NIN] = {1, -1, 1, -1, 1, -1, 1};
+
+int cm_kcQuantity(const char* name) {
+  for (int q = 0; q < CM_KC_NQ; q++)
+    if (strcmp(name, cm_kcQuantityName[q]) == 0) return q;
+  return -1;
+}
+
+cmKcModel* cm_kcNew(cmKcKind kind) {
+  cmKcModel* m = calloc(1, sizeof *m);
+  if (!m) return NULL;
+  m->kind = kind;
+  m->q1s = 1;
+  for (int q = 0; q < CM_KC_NQ; q++) m->s[q] = 1;
+  for (int i = 0; i < CM_KC_NIN; i++) m->si[i] = 1;
+  for (int j = 0; j < CM_KC_MAXCOL; j++) {
+    m->col[j] = -1;
+    m->fac[j] = 1;
+  }
+  if (kind == CM_KC_LINEAR || kind == CM_KC_LINEAR2D) {
+    m->c[CM_KC_TZ][1] = 1;                               /* tz default 0 1 0 */
+    for (int q = CM_KC_QSPRING; q <= CM_KC_QSTABI; q++) m->c[q][1] = -1;  /* 0 -1 0 */
+  }
+  return m;
+}
+
+void cm_kcModelFree(cmKcModel* m) {
+  if (!m) return;
+  free(m->arg0);
+  free(m->arg1);
+  free(m->data);
+  free(m);
+}
+
+void cm_kcMirror(cmKcModel* m) {
+  for (int q = 0; q < CM_KC_NQ; q++) m->s[q] *= mirrorQ[q];
+  for (int i = 0; i < CM_KC_NIN; i++) m->si[i] *= mirrorIn[i];
+  if (m->q1steer) m->q1s = -m->q1s;                    /* rack travel is along y */
+}
+
+void cm_kcFree(cmKcChain* c) {
+  for (int i = 0; i < c->nkin; i++) cm_kcModelFree(c->kin[i]);
+  for (int i = 0; i < c->ncom; i++) cm_kcModelFree(c->com[i]);
+  memset(c, 0, sizeof *c);
+}
+
+void cm_kcRotZXY(const double r[3], double A[3][3], double dA[3][3][3]) {
+  double cx = cos(r[0]), sx = sin(r[0]), cy = cos(r[1]), sy = sin(r[1]);
+  double cz = cos(r[2]), sz = sin(r[2]);
+  double Rx[3][3] = {{1, 0, 0}, {0, cx, -sx}, {0, sx, cx}};
+  double Ry[3][3] = {{cy, 0, sy}, {0, 1, 0}, {-sy, 0, cy}};
+  double Rz[3][3] = {{cz, -sz, 0}, {sz, cz, 0}, {0, 0, 1}};
+  double dRx[3][3] = {{0, 0, 0}, {0, -sx, -cx}, {0, cx, -sx}};
+  double dRy[3][3] = {{-sy, 0, cy}, {0, 0, 0}, {-cy, 0, -sy}};
+  double dRz[3][3] = {{-sz, -cz, 0}, {cz, -sz, 0}, {0, 0, 0}};
+  /* three products Z * X * Y, with one factor replaced by its derivative */
+  const double (*f[4][3])[3] = {
+      {Rz, Rx, Ry}, {Rz, dRx, Ry}, {Rz, Rx, dRy}, {dRz, Rx, Ry},
+  };
+  for (int k = 0; k < (dA ? 4 : 1); k++) {
+    double T[3][3], (*out)[3] = k == 0 ? A : dA[k - 1];
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        T[i][j] = 0;
+        for (int n = 0; n < 3; n++) T[i][j] += f[k][0][i][n] * f[k][1][n][j];
+      }
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        out[i][j] = 0;
+        for (int n = 0; n < 3; n++) out[i][j] += T[i][n] * f[k][2][n][j];
+      }
+  }
+}
+
+typedef struct acc {
+  double v[CM_KC_NQ], dv[2][CM_KC_NQ];
+} acc;
+
+/* one model's contribution, projected with the model's signs */
+static void addSigned(const cmKcModel* m, acc* a, const double v[CM_KC_NQ],
+                      const double dv[2][CM_KC_NQ], double dq1s) {
+  for (int q = 0; q < CM_KC_NQ; q++) {
+    a->v[q] += m->s[q] * v[q];
+    a->dv[0][q] += m->s[q] * dv[0][q];
+    a->dv[1][q] += m->s[q] * dq1s * dv[1][q];
+  }
+}
+
+static void setZero(const cmKcModel* m, acc* a) {
+  int mask[CM_KC_NQ];
+  cm_kcSetZeroMask(m, mask);
+  for (int q = 0; q < CM_KC_NQ; q++)
+    if (mask[q]) a->v[q] = a->dv[0][q] = a->dv[1][q] = 0;
+}
+
+/* the self load as the compliance model sees it: Fr1 or Fr2 components (at the
+ * current carrier rotation), then the model's signs */
+static void modelLoad(const cmKcModel* m, const cmKcLoad* ld, const acc* kin, const acc* com,
+                      double in[CM_KC_NIN], double din[2][CM_KC_NIN], double inOpp[CM_KC_NIN]) {
+  double raw[CM_KC_NIN] = {ld->f[0], ld->f[1], ld->f[2], ld->m[0], ld->m[1], ld->m[2], ld->fDamp};
+  double opp[CM_KC_NIN] = {ld->fo[0], ld->fo[1], ld->fo[2], ld->mo[0], ld->mo[1], ld->mo[2],
+                           ld->fDampOpp};
+  memset(din, 0, 2 * sizeof din[0]);
+  if (m->fr2) {
+    double r[3], dr[2][3], A[3][3], dA[3][3][3], x[CM_KC_NIN];
+    for (int i = 0; i < 3; i++) {
+      r[i] = kin->v[CM_KC_RX + i] + com->v[CM_KC_RX + i];
+      for (int k = 0; k < 2; k++) dr[k][i] = kin->dv[k][CM_KC_RX + i] + com->dv[k][CM_KC_RX + i];
+    }
+    cm_kcRotZXY(r, A, dA);
+    memcpy(x, raw, sizeof x);
+    for (int v3 = 0; v3 < 2; v3++)           /* force, then torque: x2 = A^T x1 */
+      for (int i = 0; i < 3; i++) {
+        double s = 0;
+        for (int n = 0; n < 3; n++) s += A[n][i] * x[3 * v3 + n];
+        raw[3 * v3 + i] = s;
+        for (int k = 0; k < 2; k++) {
+          double d = 0;
+          for (int j = 0; j < 3; j++)
+            for (int n = 0; n < 3; n++) d += dA[j][n][i] * dr[k][j] * x[3 * v3 + n];
+          din[k][3 * v3 + i] = m->si[3 * v3 + i] * d;
+        }
+      }
+  }
+  for (int i = 0; i < CM_KC_NIN; i++) {
+    in[i] = m->si[i] * raw[i];
+    inOpp[i] = m->si[i] * opp[i];
+  }
+}
+
+int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
+  acc kin, com;
+  double v[CM_KC_NQ], dv[2][CM_KC_NQ];
+  memset(&kin, 0, sizeof kin);
+  memset(&com, 0, sizeof com);
+  memset(out, 0, sizeof *out);
+  for (int i = 0; i < c->nkin; i++) {
+    const cmKcModel* m = c->kin[i];
+    if (m->kind == CM_KC_SETZERO) {
+      setZero(m, &kin);
+      continue;
+    }
+    int rc = 0;
+    if (m->kind == CM_KC_MAPNL)
+      rc = cm_kcMapNLEval(m, q0, m->q1s * q1, v, dv);
+    else if (m->kind == CM_KC_LINEAR || m->kind == CM_KC_LINEAR2D)
+      cm_kcLinearEval(m, q0, m->q1s * q1, v, dv);
+    else
+      rc = -1;                                      /* a compliance kind in the Kin chain */
+    if (rc != 0) return -1;
+    addSigned(m, &kin, v, (const double (*)[CM_KC_NQ])dv, m->q1s);
+  }
+  for (int i = 0; i < c->ncom; i++) {
+    const cmKcModel* m = c->com[i];
+    if (m->kind == CM_KC_SETZERO) {
+      setZero(m, &com);
+      continue;
+    }
+    if (!load) continue;
+    double in[CM_KC_NIN], din[2][CM_KC_NIN], inOpp[CM_KC_NIN];
+    modelLoad(m, load, &kin, &com, in, din, inOpp);
+    if (cm_kcComplEval(m, q0, in, (const double (*)[CM_KC_NIN])din, inOpp, v, dv) != 0) {
+      memset(out, 0, sizeof *out);
+      return -1;
+    }
+    addSigned(m, &com, v, (const double (*)[CM_KC_NQ])dv, 1);
+  }
+  for (int q = 0; q < CM_KC_NQ; q++) {
+    double x = kin.v[q] + com.v[q], d0 = kin.dv[0][q] + com.dv[0][q];
+    double d1 = kin.dv[1][q] + com.dv[1][q];
+    if (q < 3) {
+      out->t[q] = x, out->dt[0][q] = d0, out->dt[1][q] = d1;
+    } else if (q < 6) {
+      out->r[q - 3] = x, out->dr[0][q - 3] = d0, out->dr[1][q - 3] = d1;
+    } else {
+      out->l[q - 6] = x, out->dl[0][q - 6] = d0, out->dl[1][q - 6] = d1;
+    }
+  }
+  return 0;
+}
+
+int cm_kcInterval(const double* x, int n, double at) {
+  if (n < 2) return 0;
+  int lo = 0, hi = n - 2;
+  while (lo < hi) {                                 /* last i with x[i] <= at, at least 0 */
+    int mid = (lo + hi + 1) / 2;
+    if (x[mid] <= at)
+      lo = mid;
+    else
+      hi = mid - 1;
+  }
+  return lo;
+}
+
+double cm_kcInterp(const double* x, int n, const double* y, int stride, double at,
+                   double* slope) {
+  if (n < 2) {
+    *slope = 0;
+    return n == 1 ? y[0] : 0;
+  }
+  int i = cm_kcInterval(x, n, at);
+  double y0 = y[i * stride], y1 = y[(i + 1) * stride];
+  *slope = (y1 - y0) / (x[i + 1] - x[i]);
+  return y0 + *slope * (at - x[i]);
+}

@@ -1,0 +1,407 @@
+/* vhcl_eom.c - the car's equations of motion: Kane's method over body and carriers */
+#include "vhcl_eom.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* ---------------------------------------------------------------- 3-vectors */
+
+static void cross(double r[3], const double a[3], const double b[3]) {
+  double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2], z = a[0] * b[1] - a[1] * b[0];
+  r[0] = x;
+  r[1] = y;
+  r[2] = z;
+}
+static double dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static void axpy(double r[3], double s, const double a[3]) {
+  r[0] += s * a[0];
+  r[1] += s * a[1];
+  r[2] += s * a[2];
+}
+static void matVec(double r[3], const double M[3][3], const double a[3]) {
+  double t[3];
+  for (int i = 0; i < 3; i++) t[i] = M[i][0] * a[0] + M[i][1] * a[1] + M[i][2] * a[2];
+  memcpy(r, t, sizeof t);
+}
+static void matTVec(double r[3], const double M[3][3], const double a[3]) {
+  double t[3];
+  for (int i = 0; i < 3; i++) t[i] = M[0][i] * a[0] + M[1][i] * a[1] + M[2][i] * a[2];
+  memcpy(r, t, sizeof t);
+}
+static double norm(const double a[3]) { return sqrt(dot(a, a)); }
+
+void cm_quatToMat(const double q[4], double R[3][3]) {
+  double w = q[0], x = q[1], y = q[2], z = q[3];
+  R[0][0] = 1 - 2 * (y * y + z * z);
+  R[0][1] = 2 * (x * y - w * z);
+  R[0][2] = 2 * (x * z + w * y);
+  R[1][0] = 2 * (x * y + w * z);
+  R[1][1] = 1 - 2 * (x * x + z * z);
+  R[1][2] = 2 * (y * z - w * x);
+  R[2][0] = 2 * (x * z - w * y);
+  R[2][1] = 2 * (y * z + w * x);
+  R[2][2] = 1 - 2 * (x * x + y * y);
+}
+
+/* carrier rotation relative to Fr1 from cardan angles, sequence Z-X-Y (spec 5.2) */
+static void cardanZXY(double Rc[3][3], const double r[3]) {
+  double cx = cos(r[0]), sx = sin(r[0]), cy = cos(r[1]), sy = sin(r[1]), cz = cos(r[2]),
+         sz = sin(r[2]);
+  /* Rz * Rx * Ry */
+  Rc[0][0] = cz * cy - sz * sx * sy;
+  Rc[0][1] = -sz * cx;
+  Rc[0][2] = cz * sy + sz * sx * cy;
+  Rc[1][0] = sz * cy + cz * sx * sy;
+  Rc[1][1] = cz * cx;
+  Rc[1][2] = sz * sy - cz * sx * cy;
+  Rc[2][0] = -cx * sy;
+  Rc[2][1] = sx;
+  Rc[2][2] = cx * cy;
+}
+
+/* angular velocity (Fr1) of Z-X-Y cardan angle rates d: dz e_z + dx Rz e_x + dy Rz Rx e_y */
+static void cardanRate(double om[3], const double r[3], const double d[3]) {
+  double cx = cos(r[0]), sx = sin(r[0]), cz = cos(r[2]), sz = sin(r[2]);
+  om[0] = cz * d[0] - sz * cx * d[1];
+  om[1] = sz * d[0] + cz * cx * d[1];
+  om[2] = sx * d[1] + d[2];
+}
+
+/* ------------------------------------------------------------- linear algebra */
+
+/* solve M x = f for symmetric positive definite M (n x n, row-major) in place; -1 if not SPD */
+static int cholSolve(double* M, double* f, int n) {
+  for (int j = 0; j < n; j++) {
+    double s = M[j * n + j];
+    for (int k = 0; k < j; k++) s -= M[j * n + k] * M[j * n + k];
+    if (!(s > 0)) return -1;
+    double d = sqrt(s);
+    M[j * n + j] = d;
+    for (int i = j + 1; i < n; i++) {
+      double t = M[i * n + j];
+      for (int k = 0; k < j; k++) t -= M[i * n + k] * M[j * n + k];
+      M[i * n + j] = t / d;
+    }
+  }
+  for (int i = 0; i < n; i++) {                /* L y = f */
+    double t = f[i];
+    for (int k = 0; k < i; k++) t -= M[i * n + k] * f[k];
+    f[i] = t / M[i * n + i];
+  }
+  for (int i = n - 1; i >= 0; i--) {           /* L' x = y */
+    double t = f[i];
+    for (int k = i + 1; k < n; k++) t -= M[k * n + i] * f[k];
+    f[i] = t / M[i * n + i];
+  }
+  return 0;
+}
+
+/* --------------------------------------------------- one body's Kane terms */
+
+/* a body whose velocity is v + w x c + a*qd (a = 0 for the vehicle body) and whose
+ * angular velocity is w + b*qd: add m V'V + W'IW to M and V'(F) + W'(T) to f.
+ * slot: index of its compression speed (-1 for the body). */
+static void addBody(double M[CM_VHCL_NU][CM_VHCL_NU], double f[CM_VHCL_NU], double m,
+                    const double I[3][3], const double c[3], const double a[3], const double b[3],
+                    int slot, const double F[3], const double T[3]) {
+  /* generalized force: V'F = [F ; c x F ; a.F], W'T = [0 ; T ; b.T] */
+  double cF[3];
+  cross(cF, c, F);
+  for (int i = 0; i < 3; i++) {
+    f[i] += F[i];
+    f[3 + i] += cF[i] + T[i];
+  }
+  /* mass matrix: m [I, -[c]x ; [c]x, -[c]x[c]x] + [0 0; 0 I] */
+  double C[3][3] = {{0, -c[2], c[1]}, {c[2], 0, -c[0]}, {-c[1], c[0], 0}};
+  for (int i = 0; i < 3; i++) {
+    M[i][i] += m;
+    for (int j = 0; j < 3; j++) {
+      M[i][3 + j] -= m * C[i][j];
+      M[3 + i][j] += m * C[i][j];
+      double cc = 0;
+      for (int k = 0; k < 3; k++) cc += C[k][i] * C[k][j];   /* [c]x' [c]x */
+      M[3 + i][3 + j] += m * cc + I[i][j];
+    }
+  }
+  if (slot < 0) return;
+  int q = 6 + slot;
+  double ca[3], Ib[3];
+  cross(ca, c, a);
+  matVec(Ib, I, b);
+  f[q] += dot(a, F) + dot(b, T);
+  for (int i = 0; i < 3; i++) {
+    M[i][q] += m * a[i];
+    M[q][i] += m * a[i];
+    M[3 + i][q] += m * ca[i] + Ib[i];
+    M[q][3 + i] += m * ca[i] + Ib[i];
+  }
+  M[q][q] += m * dot(a, a) + dot(b, Ib);
+}
+
+/* ------------------------------------------------------------------- public */
+
+int cm_vhclCheck(const cmVhclPrm* p, char* err, size_t nerr) {
+  if (!(p->mass > 0)) { snprintf(err, nerr, "body mass %g kg is not positive", p->mass); return -1; }
+  for (int k = 0; k < 4; k++) {
+    const cmVhclWheelPrm* w = &p->wheel[k];
+    if (!(w->mass > 0) || !(w->Ispin > 0) || !(w->R0 > 0) || !(w->cz > 0)) {
+      snprintf(err, nerr, "wheel %d: mass, spin inertia, radius and tire stiffness must be positive", k);
+      return -1;
+    }
+  }
+  return 0;
+}
+
+void cm_vhclPlace(cmVhcl* c, double q0) {
+  memset(&c->s, 0, sizeof c->s);
+  c->s.quat[0] = 1;
+  for (int k = 0; k < 4; k++) c->s.q0[k] = q0;
+  /* the wheel centres at their unloaded radius plus the tire's static deflection guess */
+  double z = 0;
+  for (int k = 0; k < 4; k++) z += c->p.wheel[k].R0 - c->p.wheel[k].pos0[2];
+  c->s.r[2] = z / 4;
+}
+
+int cm_vhclEval(cmVhcl* c) {
+  const cmVhclPrm* p = &c->p;
+  cmVhclState* s = &c->s;
+  cmVhclOut* o = &c->o;
+  const cmVhclInput* in = &c->in;
+  double (*R)[3] = o->R;
+  cm_quatToMat(s->quat, R);
+  const double* v = s->u;
+  const double* w = s->u + 3;
+  const double* qd0 = s->u + 6;
+  double M[CM_VHCL_NU][CM_VHCL_NU];
+  double f[CM_VHCL_NU];
+  memset(M, 0, sizeof M);
+  memset(f, 0, sizeof f);
+
+  /* gravity in Fr1 */
+  double g0[3] = {0, 0, -p->g}, g1[3];
+  matTVec(g1, R, g0);
+
+  /* kinematics of the four wheels */
+  for (int k = 0; k < 4; k++)
+    if (c->h.kin(c->h.ud, k, s->q0[k], in->q1[k], NULL, &o->kc[k]) < 0) return -1;
+  c->h.susp(c->h.ud, o->kc, s->q0, qd0, o->Qsusp);
+  for (int k = 0; k < 4; k++) f[6 + k] += o->Qsusp[k];
+
+  /* vehicle body: gravity, aerodynamics, velocity terms */
+  double vb[3], ab[3], Fb[3], Tb[3], Iw[3];
+  cross(vb, w, p->com);
+  axpy(vb, 1, v);
+  cross(ab, w, vb);                       /* a_rem = w x v_com (Fr1 rotates) */
+  for (int i = 0; i < 3; i++) Fb[i] = p->mass * (g1[i] - ab[i]);
+  matVec(Iw, p->I, w);
+  cross(Tb, w, Iw);
+  for (int i = 0; i < 3; i++) Tb[i] = -Tb[i];
+  static const double zero[3] = {0, 0, 0};
+  addBody(M, f, p->mass, p->I, p->com, zero, zero, -1, Fb, Tb);
+  memset(o->Faero, 0, sizeof o->Faero);
+  memset(o->Maero, 0, sizeof o->Maero);
+  if (c->h.aero) {
+    double w1[3], vair[3];
+    matTVec(w1, R, in->wind);
+    for (int i = 0; i < 3; i++) vair[i] = v[i] - w1[i];
+    c->h.aero(c->h.ud, vair, o->Faero, o->Maero);
+    for (int i = 0; i < 3; i++) {
+      f[i] += o->Faero[i];
+      f[3 + i] += o->Maero[i];
+    }
+  }
+
+  o->ekin = 0;
+  o->epot = p->mass * p->g * (s->r[2] + dot(R[2], p->com));
+  o->etire = 0;
+  /* the carriers */
+  for (int k = 0; k < 4; k++) {
+    const cmVhclWheelPrm* wp = &p->wheel[k];
+    const cmKcOut* kc = &o->kc[k];
+    double cpos[3], Rc[3][3], a[3], b[3], b1[3], cdot[3], omr[3];
+    for (int i = 0; i < 3; i++) cpos[i] = wp->pos0[i] + kc->t[i];
+    cardanZXY(Rc, kc->r);
+    memcpy(a, kc->dt[0], sizeof a);
+    cardanRate(b, kc->r, kc->dr[0]);
+    cardanRate(b1, kc->r, kc->dr[1]);
+    for (int i = 0; i < 3; i++) {
+      cdot[i] = a[i] * qd0[k] + kc->dt[1][i] * in->qd1[k];
+      omr[i] = b[i] * qd0[k] + b1[i] * in->qd1[k];
+    }
+    double vk[3], omk[3];
+    cross(vk, w, cpos);
+    for (int i = 0; i < 3; i++) {
+      vk[i] += v[i] + cdot[i];
+      omk[i] = w[i] + omr[i];
+    }
+    /* inertia in Fr1: Rc diag(I) Rc' */
+    double Ik[3][3];
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++)
+        Ik[i][j] = Rc[i][0] * wp->I[0] * Rc[j][0] + Rc[i][1] * wp->I[1] * Rc[j][1] +
+                   Rc[i][2] * wp->I[2] * Rc[j][2];
+
+    /* tire contact on flat ground z = 0: the lowest point of the wheel plane */
+    double wc0[3], yw0[3], ey[3] = {Rc[0][1], Rc[1][1], Rc[2][1]};
+    matVec(wc0, R, cpos);
+    axpy(wc0, 1, s->r);
+    matVec(yw0, R, ey);
+    double n[3] = {0, 0, 1}, d[3];
+    double ny = dot(n, yw0);
+    for (int i = 0; i < 3; i++) d[i] = -(n[i] - ny * yw0[i]);
+    double dn = norm(d);
+    for (int i = 0; i < 3; i++) d[i] /= dn;
+    double dist = d[2] < -1e-9 ? -wc0[2] / d[2] : 1e9;   /* centre to ground in the wheel plane */
+    double defl = wp->R0 - dist;
+    double P0[3];
+    for (int i = 0; i < 3; i++) P0[i] = wc0[i] + (defl > 0 ? dist : wp->R0) * d[i];
+    memcpy(o->wc0[k], wc0, sizeof wc0);
+    memcpy(o->P0[k], P0, sizeof P0);
+    double xH[3], yH[3];
+    cross(xH, yw0, n);
+    double nx = norm(xH);
+    for (int i = 0; i < 3; i++) xH[i] /= nx;
+    cross(yH, n, xH);
+    /* velocity of the contact point */
+    double P1[3], rel0[3], rel1[3], vP1[3], vP0[3], wxr[3];
+    for (int i = 0; i < 3; i++) rel0[i] = P0[i] - s->r[i];
+    matTVec(P1, R, rel0);
+    for (int i = 0; i < 3; i++) rel1[i] = P1[i] - cpos[i];
+    cross(wxr, omk, rel1);
+    for (int i = 0; i < 3; i++) vP1[i] = vk[i] + wxr[i];
+    matVec(vP0, R, vP1);
+    double fz = 0;
+    if (defl > 0) {
+      fz = wp->cz * defl - wp->dz * dot(vP0, n);
+      if (fz < 0) fz = 0;
+      o->etire += 0.5 * wp->cz * defl * defl;
+    }
+    o->fz[k] = fz;
+    cmTireIn* ti = &o->tin[k];
+    ti->vP[0] = dot(vP0, xH);
+    ti->vP[1] = dot(vP0, yH);
+    ti->vP[2] = 0;
+    ti->omega = s->om[k];
+    ti->fz = fz;
+    ti->camber = -asin(ny);
+    ti->mu = in->mu;
+    ti->dt = c->dt;
+    cmTireOut* to = &o->tout[k];
+    memset(to, 0, sizeof *to);
+    if (fz > 0) c->h.tire(c->h.ud, k, ti, to);
+    double F0[3], T0[3];
+    for (int i = 0; i < 3; i++) {
+      F0[i] = to->F[0] * xH[i] + to->F[1] * yH[i] + fz * n[i];
+      T0[i] = to->T[0] * xH[i] + to->T[1] * yH[i] + to->T[2] * n[i];
+    }
+    /* torque about the wheel centre; its part about the axis spins the wheel */
+    double r0w[3], Tw0[3];
+    for (int i = 0; i < 3; i++) r0w[i] = P0[i] - wc0[i];
+    cross(Tw0, r0w, F0);
+    axpy(Tw0, 1, T0);
+    double tau = dot(Tw0, yw0);
+    o->tauSpin[k] = tau;
+    /* what the carrier feels: the rest of the tire torque, and the reaction of drive and
+     * brake about the axis (the applied brake torque is found in cm_vhclStep) */
+    axpy(Tw0, -tau, yw0);
+    double Fk1[3], Tk1[3];
+    matTVec(Fk1, R, F0);
+    matTVec(Tk1, R, Tw0);
+    memcpy(o->Ftire1[k], Fk1, sizeof Fk1);
+    /* Kane terms of the carrier: F - m a_rem, T - I al_rem - om x I om */
+    double arem[3], alrem[3], Iom[3], gyr[3], Fc[3], Tc[3], tmp[3];
+    cross(arem, w, cdot);
+    cross(tmp, w, vk);
+    for (int i = 0; i < 3; i++) arem[i] += tmp[i] + kc->dt[1][i] * in->qdd1[k];
+    cross(alrem, w, omr);
+    axpy(alrem, in->qdd1[k], b1);
+    matVec(Iom, Ik, omk);
+    cross(gyr, omk, Iom);
+    double Ial[3];
+    matVec(Ial, Ik, alrem);
+    for (int i = 0; i < 3; i++) {
+      Fc[i] = wp->mass * (g1[i] - arem[i]) + Fk1[i];
+      Tc[i] = Tk1[i] - Ial[i] - gyr[i];
+    }
+    addBody(M, f, wp->mass, Ik, cpos, a, b, k, Fc, Tc);
+    o->ekin += 0.5 * (wp->mass * dot(vk, vk) + dot(omk, Iom)) + 0.5 * wp->Ispin * s->om[k] * s->om[k];
+    o->epot += wp->mass * p->g * wc0[2];
+  }
+  /* body kinetic energy */
+  o->ekin += 0.5 * (p->mass * dot(vb, vb) + dot(w, Iw));
+
+  memcpy(o->M, M, sizeof M);
+  memcpy(o->f, f, sizeof f);
+  if (cholSolve(&M[0][0], f, CM_VHCL_NU) < 0) return -1;
+  memcpy(o->udot, f, sizeof f);
+  double wv[3];
+  cross(wv, w, v);
+  for (int i = 0; i < 3; i++) o->a1[i] = f[i] + wv[i];
+  return 0;
+}
+
+/* the brake as Coulomb friction on the spin: it stops the wheel but never reverses it */
+static double spinUpdate(double om, double dt, double I, double tau, double Tbrake) {
+  double om1 = om + dt * tau / I;
+  double dmax = dt * Tbrake / I;
+  if (om1 > dmax) return om1 - dmax;
+  if (om1 < -dmax) return om1 + dmax;
+  return 0.0;
+}
+
+int cm_vhclStep(cmVhcl* c) {
+  if (cm_vhclEval(c) < 0) return -1;
+  cmVhclState* s = &c->s;
+  const double dt = c->dt;
+  /* speeds first (semi-implicit Euler) */
+  for (int i = 0; i < CM_VHCL_NU; i++) {
+    double ud = c->o.udot[i] - c->damp_settle * s->u[i];
+    s->u[i] += dt * ud;
+  }
+  for (int k = 0; k < 4; k++) {
+    double tau = c->o.tauSpin[k] + c->in.Tdrive[k];
+    double om = spinUpdate(s->om[k], dt, c->p.wheel[k].Ispin, tau, c->in.Tbrake[k]);
+    if (c->damp_settle > 0) om = 0;
+    s->om[k] = om;
+    s->rot[k] = fmod(s->rot[k] + dt * om, 2 * M_PI);
+  }
+  /* then positions with the new speeds */
+  double v0[3];
+  matVec(v0, c->o.R, s->u);
+  for (int i = 0; i < 3; i++) s->r[i] += dt * v0[i];
+  /* orientation: exact rotation by w dt about the body axis, q <- q * exp(w dt / 2) */
+  const double* w = s->u + 3;
+  double ang = norm(w) * dt;
+  if (ang > 0) {
+    double h = 0.5 * ang, sh = sin(h) / norm(w), e[4] = {cos(h), w[0] * sh, w[1] * sh, w[2] * sh};
+    const double* q = s->quat;
+    double r[4] = {q[0] * e[0] - q[1] * e[1] - q[2] * e[2] - q[3] * e[3],
+                   q[0] * e[1] + q[1] * e[0] + q[2] * e[3] - q[3] * e[2],
+                   q[0] * e[2] - q[1] * e[3] + q[2] * e[0] + q[3] * e[1],
+                   q[0] * e[3] + q[1] * e[2] - q[2] * e[1] + q[3] * e[0]};
+    double nq = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
+    for (int i = 0; i < 4; i++) s->quat[i] = r[i] / nq;
+  }
+  for (int k = 0; k < 4; k++) s->q0[k] += dt * s->u[6 + k];
+  return 0;
+}
+
+int cm_vhclSettle(cmVhcl* c, int maxsteps, double tol) {
+  double keep = c->damp_settle;
+  c->damp_settle = 20.0;                       /* about critical for the body modes */
+  int n;
+  for (n = 1; n <= maxsteps; n++) {
+    if (cm_vhclStep(c) < 0) { c->damp_settle = keep; return -1; }
+    double m = 0;
+    for (int i = 0; i < CM_VHCL_NU; i++) {
+      double a = fabs(c->s.u[i]) + fabs(c->o.udot[i]) * c->dt;
+      if (a > m) m = a;
+    }
+    if (n > 50 && m < tol) break;
+  }
+  c->damp_settle = keep;
+  memset(c->s.u, 0, sizeof c->s.u);
+  memset(c->s.om, 0, sizeof c->s.om);
+  return n > maxsteps ? -1 : n;
+}

@@ -1,0 +1,125 @@
+/* vhcl_eom.h - the car's equations of motion (spec 5.1, Fig. 5.8: M qdd = Q + Q*).
+ *
+ * Bodies: the vehicle body (with trim and test-run loads merged in) and four wheel
+ * carriers, each carrying its wheel's mass. Generalized speeds u (10): the
+ * velocity v and angular velocity w of Fr1 (components in Fr1) and the four wheel
+ * compression rates qd0. The steering coordinate q1 is prescribed (steer by angle);
+ * wheel spin is one more coordinate per wheel, integrated here until the
+ * powertrain takes it over (tire, drive and brake torques in, spin rate out).
+ *
+ * Formulation: Kane's method with the partial velocities of each body from the
+ * kinematics (vel = V u + v_t, angvel = W u + w_t); M = sum m V'V + W'IW, the
+ * generalized forces collect gravity, tires, aerodynamics and the force elements
+ * (through their lengths: Q_q0 += F dl/dq0). M udot = f is solved by Cholesky
+ * (10 x 10); the step is semi-implicit (symplectic) Euler. See docs/MODELS.md.
+ *
+ * The model's parts come in through hooks so that this file knows nothing of
+ * files or of a particular kinematics, spring or tire model. */
+#ifndef CMSIM_VHCL_EOM_H
+#define CMSIM_VHCL_EOM_H
+
+#include <stddef.h>
+
+#include "susp/kc.h"
+#include "tire/tire.h"
+
+#define CM_VHCL_NU 10         /* generalized speeds: v(3) w(3) qd0(4) */
+
+enum { CM_FL = 0, CM_FR, CM_RL, CM_RR };
+
+typedef struct cmVhclWheelPrm {
+  double pos0[3];             /* wheel centre at q0 = 0 in Fr1 [m] */
+  double mass;                /* carrier + wheel [kg] */
+  double I[3];                /* inertia of carrier + wheel about the centre, carrier axes [kg m^2] */
+  double Ispin;               /* wheel spin inertia [kg m^2] */
+  double R0;                  /* unloaded tire radius [m] */
+  double cz, dz;              /* tire radial stiffness [N/m] and damping [Ns/m] */
+  int side;                   /* CM_TIRE_LEFT / CM_TIRE_RIGHT */
+} cmVhclWheelPrm;
+
+typedef struct cmVhclPrm {
+  double mass;                /* body with loads [kg] */
+  double com[3];              /* its centre of mass in Fr1 [m] */
+  double I[3][3];             /* its inertia about the centre of mass, Fr1 axes [kg m^2] */
+  cmVhclWheelPrm wheel[4];    /* FL FR RL RR */
+  double g;                   /* gravity [m/s^2] */
+} cmVhclPrm;
+
+typedef struct cmVhclHooks {
+  void* ud;
+  /* kinematics & compliance of wheel k at (q0, q1) */
+  int (*kin)(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out);
+  /* generalized forces of the force elements on q0[0..3] (springs, dampers, buffers, stabis) */
+  void (*susp)(void* ud, const cmKcOut kc[4], const double q0[4], const double qd0[4], double Q[4]);
+  /* tire k: inputs in FrH -> forces/torques in FrH */
+  void (*tire)(void* ud, int k, const cmTireIn* in, cmTireOut* out);
+  /* aerodynamics: air velocity relative to the body in Fr1 -> force and torque about the
+   * Fr1 origin, in Fr1 (may be NULL) */
+  void (*aero)(void* ud, const double vair[3], double F[3], double M[3]);
+} cmVhclHooks;
+
+/* what the rest of the car sets each cycle */
+typedef struct cmVhclInput {
+  double q1[4];               /* steering coordinate of each wheel (rack travel) [m] */
+  double qd1[4], qdd1[4];     /* its rates */
+  double Tdrive[4];           /* drive torque on the wheel about its axis [Nm] */
+  double Tbrake[4];           /* brake torque magnitude [Nm] (acts against the spin) */
+  double mu;                  /* road friction [-] */
+  double wind[3];             /* wind velocity in Fr0 [m/s] */
+} cmVhclInput;
+
+typedef struct cmVhclState {
+  double r[3];                /* Fr1 origin in Fr0 [m] */
+  double quat[4];             /* orientation Fr1 -> Fr0 (w x y z) */
+  double u[CM_VHCL_NU];       /* v(3) w(3) in Fr1, qd0(4) */
+  double q0[4];               /* wheel compressions [m] */
+  double om[4], rot[4];       /* wheel spin rate [rad/s] and angle [rad] */
+} cmVhclState;
+
+/* everything computed in one evaluation, kept for the quantities */
+typedef struct cmVhclOut {
+  double R[3][3];             /* Fr1 -> Fr0 */
+  double udot[CM_VHCL_NU];
+  double M[CM_VHCL_NU][CM_VHCL_NU];  /* mass matrix (before factorization) */
+  double f[CM_VHCL_NU];       /* generalized forces incl. velocity terms */
+  double a1[3];               /* acceleration of the Fr1 origin, Fr1 components [m/s^2] */
+  cmKcOut kc[4];
+  double Qsusp[4];
+  double wc0[4][3];           /* wheel centres in Fr0 */
+  double P0[4][3];            /* contact points in Fr0 */
+  double fz[4];               /* tire normal loads [N] */
+  cmTireIn tin[4];
+  cmTireOut tout[4];
+  double Ftire1[4][3];        /* tire force on the wheel in Fr1 [N] */
+  double tauSpin[4];          /* tire torque about the wheel axis [Nm] */
+  double Faero[3], Maero[3];  /* Fr1 */
+  double ekin, epot;          /* kinetic and gravity potential energy [J] (tires' spring extra) */
+  double etire;               /* tire radial spring energy [J] */
+} cmVhclOut;
+
+typedef struct cmVhcl {
+  cmVhclPrm p;
+  cmVhclHooks h;
+  cmVhclState s;
+  cmVhclInput in;
+  cmVhclOut o;
+  double dt;
+  double damp_settle;         /* extra damping of all speeds while settling [1/s] */
+} cmVhcl;
+
+/* parameters check: 0 or -1 with a message */
+int cm_vhclCheck(const cmVhclPrm* p, char* err, size_t nerr);
+/* place the car with its wheels at the given compression on flat ground, at rest */
+void cm_vhclPlace(cmVhcl* c, double q0);
+/* evaluate everything at the current state (no integration) */
+int cm_vhclEval(cmVhcl* c);
+/* one step of dt: evaluate, then semi-implicit Euler; 0 or -1 (a hook failed) */
+int cm_vhclStep(cmVhcl* c);
+/* settle to static equilibrium: heavily damped steps, then all speeds zero;
+ * returns the number of steps, or -1 if it did not settle in maxsteps */
+int cm_vhclSettle(cmVhcl* c, int maxsteps, double tol);
+
+/* small helpers shared with the tests */
+void cm_quatToMat(const double q[4], double R[3][3]);
+
+#endif
