@@ -10,8 +10,11 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "build_car.h"
 #include "cli_util.h"
+#include "drivman/dm_inputs.h"
 #include "model.h"
+#include "params.h"
 #include "outquant.h"
 #include "run.h"
 #include "sim.h"
@@ -302,14 +305,66 @@ static int applyStart(cmSim* s, const char* path, Log* log, char* err, size_t ne
   return bad ? -1 : 0;
 }
 
+/* the pointer of a double quantity, for a model that reads another's output */
+static const double* quantPtr(cmSim* s, const char* name) {
+  cmColumn col;
+  int i = cm_dictFind(cm_simDict(s), name);
+  if (i < 0 || cm_dictColumn(cm_simDict(s), i, &col) != 0 || col.type != CM_QDOUBLE) return NULL;
+  return col.ptr;
+}
+
+/* DrivMan's quantities and the car of the TestRun's Vehicle (if it names one) */
+static int buildModels(const RunOpts* o, const Loaded* L, cmSim* s, Log* log, char* err,
+                       size_t nerr) {
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  int bad = 0;
+  double dmprm[8];
+  if (cmi_readParams(L->tr, "", cm_kindDmInputs.param, cm_kindDmInputs.nparam, dmprm, &dg) < 0 ||
+      cm_simAddModel(s, &cm_familyDrivMan, &cm_kindDmInputs, dmprm, "", err, nerr) < 0)
+    bad = 1;
+  const char* vname = "";
+  cmi_getStr(L->tr, "Vehicle", "", &vname, &dg);
+  if (!bad && vname[0]) {
+    char path[CMI_PATHMAX], tried[8192];
+    cmiFile* veh = NULL;
+    cmCar* car = NULL;
+    if (cmi_resolve(&L->proj, "Vehicle", vname, path, sizeof path, tried, sizeof tried) < 0) {
+      cmi_entryError(L->tr, cmi_find(L->tr, "Vehicle"), &dg, "cannot find Vehicle '%s' (tried: %s)",
+                     vname, tried);
+      bad = 1;
+    } else if (cmi_readFile(path, &dg, &veh) < 0 || cmi_ovrApply(&o->c.ovr, "Vehicle", veh, &dg) < 0 ||
+               cmi_buildCar(veh, L->tr, &L->proj, &o->c.ovr, L->dt, &car, &dg) < 0) {
+      bad = 1;
+    } else {
+      logf_(log, "info", "vehicle %s", path);
+      if (cm_simAddInstance(s, &cm_familyVehicle, &cm_kindCar, car, "", err, nerr) < 0) bad = 1;
+      else {
+        car->dmSteerAng = quantPtr(s, "DM.Steer.Ang");
+        car->dmBrake = quantPtr(s, "DM.Brake");
+        car->dmBrakePark = quantPtr(s, "DM.BrakePark");
+      }
+    }
+    cmi_free(veh);
+  } else if (!bad) {
+    logf_(log, "note", "the TestRun names no Vehicle: only DrivMan and the general quantities run");
+  }
+  if (bad && dg.nerr) {
+    const char* t = cmi_diagText(&dg);
+    size_t n = strlen(t);
+    snprintf(err, nerr, "%.*s", (int)(n > 0 && t[n - 1] == '\n' ? n - 1 : n), t);
+  }
+  cmi_diagFree(&dg);
+  return bad ? -1 : 0;
+}
+
 /* build the run context of a loaded TestRun */
 static cmSim* build(const RunOpts* o, const Loaded* L, Log* log, char* err, size_t nerr) {
   cmSimConfig cfg = {L->dt, L->tend, 0};
   cmSim* s = cm_simNew(&cfg, err, nerr);
   if (!s) return NULL;
-  if (!cm_families[0])
-    logf_(log, "note", "no model families are built in yet: only the general quantities run");
-  if (cm_simStart(s, err, nerr) < 0 || (o->start && applyStart(s, o->start, log, err, nerr) < 0)) {
+  if ((L->tr && buildModels(o, L, s, log, err, nerr) < 0) || cm_simStart(s, err, nerr) < 0 ||
+      (o->start && applyStart(s, o->start, log, err, nerr) < 0)) {
     cm_simFree(s);
     return NULL;
   }
@@ -486,6 +541,10 @@ int cli_params(int argc, char** argv) {
     if (argc > 0) { cli_error("params: unknown family '%s' (none are built in yet)", argv[0]); return EXIT_INPUT; }
     printf("no model families are built in yet\n");
     return EXIT_OK;
+  }
+  if (argc > 0 && !cm_findFamily(cm_families, argv[0])) {
+    cli_error("params: unknown family '%s'", argv[0]);
+    return EXIT_INPUT;
   }
   for (const cmFamily* const* f = cm_families; *f; f++) {
     if (argc > 0 && strcmp((*f)->name, argv[0]) != 0) continue;

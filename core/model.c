@@ -4,8 +4,13 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "drivman/dm_inputs.h"
+#include "vehicle/vhcl_car.h"
+
 /* one row per model family; the model issues add theirs here */
 const cmFamily* const cm_families[] = {
+    &cm_familyDrivMan,
+    &cm_familyVehicle,
     NULL,
 };
 

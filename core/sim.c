@@ -53,6 +53,17 @@ int cm_simAddModel(cmSim* s, const cmFamily* fam, const cmKind* kind, const doub
     snprintf(err, nerr, "%s %s: %s", fam->name, kind->name, msg[0] ? msg : "cannot create");
     return -1;
   }
+  return cm_simAddInstance(s, fam, kind, self, prefix, err, nerr);
+}
+
+int cm_simAddInstance(cmSim* s, const cmFamily* fam, const cmKind* kind, void* self,
+                      const char* prefix, char* err, size_t nerr) {
+  char msg[400] = "";
+  if (s->started || s->nmodel >= CM_MAXMODEL) {
+    if (kind->destroy) kind->destroy(self);
+    snprintf(err, nerr, "%s %s: cannot add a model now", fam->name, kind->name);
+    return -1;
+  }
   cmModelInst* m = &s->model[s->nmodel];
   m->kind = kind;
   m->family = fam;

@@ -75,6 +75,11 @@ void cm_simFree(cmSim* s);
 int cm_simAddModel(cmSim* s, const cmFamily* fam, const cmKind* kind, const double* prm,
                    const char* prefix, char* err, size_t nerr);
 
+/* build: add a model instance that was built elsewhere (e.g. from its files by the
+ * parser); the run takes ownership (kind->destroy). 0 or -1 with a message. */
+int cm_simAddInstance(cmSim* s, const cmFamily* fam, const cmKind* kind, void* self,
+                      const char* prefix, char* err, size_t nerr);
+
 /* build: declare n doubles at ptr as snapshot state under key name; 0 or -1 (full, dup) */
 int cm_simAddState(cmSim* s, const char* name, double* ptr, int n);
 /* the state variable of that key, NULL if none */

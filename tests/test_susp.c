@@ -258,8 +258,8 @@ static void read_demo(void) {
   if (dg.nmsg) fprintf(stderr, "%s", cmi_diagText(&dg));
   ENSURE(a == 0 && b == 0 && dg.nmsg == 0);
   ENSURE(fr.spring && fr.damper && fr.buffer && fr.stabi);
-  /* SuspF.Spring = 28000, l0 = 0.30: at tz = 0, x* = 0.3, F = 8400 */
-  ENSURE_NEAR(cm_springForce(fr.spring, 0.0, NULL), 8400.0, 1e-9);
+  /* SuspF.Spring = 28000, l0 = 0.11: at tz = 0, x* = 0.11, F = 3080 */
+  ENSURE_NEAR(cm_springForce(fr.spring, 0.0, NULL), 28000.0 * 0.11, 1e-9);   /* rate * l0 */
   /* Damp_Push 0.5 -> 1250: ldot = -0.25 gives 625; Damp_Pull 0.5 -> 2500 */
   ENSURE_NEAR(cm_damperForce(fr.damper, -0.25, NULL), 625.0, 1e-9);
   ENSURE_NEAR(cm_damperForce(fr.damper, 0.25, NULL), -1250.0, 1e-9);

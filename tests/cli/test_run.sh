@@ -4,7 +4,7 @@
 export SOURCE_DATE_EPOCH=1700000000
 
 # a run writes <outdir>/<name>.erg, .erg.info and .log, prints one summary line
-run run 0 "$CMSIM" run -o "$TMP/a" DemoRun &&
+run run 0 "$CMSIM" run -o "$TMP/a" -q Time -q DeltaT -q CycleNo -q Time.Global DemoRun &&
   has_text run-summary "DemoRun: completed at t = 30 s, 30000 steps" "$TMP/out"
 for f in DemoRun.erg DemoRun.erg.info DemoRun.log; do
   [ -f "$TMP/a/$f" ] && ok || bad "run: $f missing"
@@ -17,7 +17,7 @@ has_text run-log "completed at t = 30 s" "$TMP/a/DemoRun.log"
 ls "$TMP/a" | grep -q tmp && bad "run left temporary files" || ok
 
 # determinism: the same inputs give byte-identical results
-run run2 0 "$CMSIM" run -o "$TMP/b" DemoRun
+run run2 0 "$CMSIM" run -o "$TMP/b" -q Time -q DeltaT -q CycleNo -q Time.Global DemoRun
 cmp -s "$TMP/a/DemoRun.erg" "$TMP/b/DemoRun.erg" && ok || bad "erg differs between two runs"
 cmp -s "$TMP/a/DemoRun.erg.info" "$TMP/b/DemoRun.erg.info" && ok || bad "erg.info differs"
 

@@ -1,0 +1,21 @@
+/* dm_inputs.h - the driver's outputs that the car reads (spec 12.1.1 DM.*).
+ *
+ * Until the maneuver engine lands (issue 7), DrivMan holds its quantities at the
+ * TestRun's initial values; DVA writes at the DM access point (DVAwr, -D-free
+ * tests, external inputs) drive them. Family "DrivMan", slot DRIVMAN. */
+#ifndef CMSIM_DM_INPUTS_H
+#define CMSIM_DM_INPUTS_H
+
+#include "model.h"
+
+typedef struct cmDmInputs {
+  double gas, brake, brakePark, clutch;   /* DM.Gas, DM.Brake, DM.BrakePark, DM.Clutch [0..1] */
+  double steerAng, steerTrq;              /* DM.Steer.Ang [rad], DM.Steer.Trq [Nm] */
+  double vTrgt;                           /* DM.v.Trgt [m/s] */
+  int gearNo;                             /* DM.GearNo */
+} cmDmInputs;
+
+extern const cmKind cm_kindDmInputs;
+extern const cmFamily cm_familyDrivMan;
+
+#endif

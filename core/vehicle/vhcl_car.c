@@ -1,0 +1,249 @@
+/* vhcl_car.c - the car's parts wired into the equations of motion, and its quantities */
+#include "vehicle/vhcl_car.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
+
+/* ------------------------------------------------------------------ hooks */
+
+static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
+  cmCar* c = ud;
+  return cm_kcEval(&c->kc[k], q0, q1, load, out);
+}
+
+/* force elements through their lengths: Q = F dl/dq0 (EQ 12; F > 0 pushes apart) */
+static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const double qd0[4],
+                     double Q[4]) {
+  cmCar* c = ud;
+  (void)q0;
+  for (int k = 0; k < 4; k++) {
+    int ax = k / 2;
+    const cmKcOut* o = &kc[k];
+    double qd1 = c->v.in.qd1[k];
+    double fs = cm_springForce(c->spring[ax], o->l[CM_KC_LSPRING], NULL);
+    double ld = o->dl[0][CM_KC_LDAMP] * qd0[k] + o->dl[1][CM_KC_LDAMP] * qd1;
+    double fd = cm_damperForce(c->damper[ax], ld, NULL);
+    double fb = cm_bufferForce(c->buffer[ax], o->l[CM_KC_LBUF], NULL);
+    Q[k] = fs * o->dl[0][CM_KC_LSPRING] + fd * o->dl[0][CM_KC_LDAMP] + fb * o->dl[0][CM_KC_LBUF];
+    c->springF[k] = fs;
+    c->springL[k] = o->l[CM_KC_LSPRING];
+    c->dampF[k] = fd;
+    c->dampV[k] = ld;
+    c->bufF[k] = fb;
+  }
+  for (int ax = 0; ax < 2; ax++) {
+    int l = 2 * ax, r = l + 1;
+    double fl = 0, fr = 0;
+    if (c->stabi[ax])
+      cm_stabiForce(c->stabi[ax], kc[l].l[CM_KC_LSTABI], kc[r].l[CM_KC_LSTABI], &fl, &fr, NULL);
+    Q[l] += fl * kc[l].dl[0][CM_KC_LSTABI];
+    Q[r] += fr * kc[r].dl[0][CM_KC_LSTABI];
+    c->stabiF[l] = fl;
+    c->stabiF[r] = fr;
+  }
+}
+
+static void hookTire(void* ud, int k, const cmTireIn* in, cmTireOut* out) {
+  cmCar* c = ud;
+  cm_tireMF52Eval(&c->tire[k], in, out);
+}
+
+/* the aero model wants the air's velocity relative to the car (wind - car) and
+ * gives the moment about Aero.pos; the equations want it about the Fr1 origin */
+static void hookAero(void* ud, const double vair[3], double F[3], double M[3]) {
+  cmCar* c = ud;
+  double vres[3] = {-vair[0], -vair[1], -vair[2]};
+  cm_aeroEval(&c->aero, vres, c->rho, &c->aout);
+  const double* p = c->aero.pos;
+  const double* f = c->aout.frc;
+  for (int i = 0; i < 3; i++) F[i] = f[i];
+  M[0] = c->aout.trq[0] + p[1] * f[2] - p[2] * f[1];
+  M[1] = c->aout.trq[1] + p[2] * f[0] - p[0] * f[2];
+  M[2] = c->aout.trq[2] + p[0] * f[1] - p[1] * f[0];
+}
+
+void cm_carBindHooks(cmCar* c) {
+  c->v.h.ud = c;
+  c->v.h.kin = hookKin;
+  c->v.h.susp = hookSusp;
+  c->v.h.tire = hookTire;
+  c->v.h.aero = c->hasAero ? hookAero : NULL;
+}
+
+void cm_carFree(cmCar* c) {
+  if (!c) return;
+  for (int k = 0; k < 4; k++) cm_kcFree(&c->kc[k]);
+  for (int a = 0; a < 2; a++) {
+    cm_springFree(c->spring[a]);
+    cm_damperFree(c->damper[a]);
+    cm_bufferFree(c->buffer[a]);
+    cm_stabiFree(c->stabi[a]);
+  }
+  if (c->hasAero) cm_aeroFree(&c->aero);
+  if (c->hasSteer) cm_steerFree(&c->steer);
+  free(c);
+}
+
+/* ------------------------------------------------------------- quantities */
+
+static int add(cmDict* d, const char* name, const char* unit, double* p, char* err, size_t nerr) {
+  if (cm_dictAdd(d, name, unit, CM_QDOUBLE, p) >= 0) return 0;
+  snprintf(err, nerr, "cannot register %s", name);
+  return -1;
+}
+
+static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t nerr) {
+  (void)prefix;
+  cmCar* c = self;
+  struct { const char* n; const char* u; double* p; } q[] = {
+      {"Car.tx", "m", &c->tx},        {"Car.ty", "m", &c->ty},          {"Car.tz", "m", &c->tz},
+      {"Car.vx", "m/s", &c->vx},      {"Car.vy", "m/s", &c->vy},        {"Car.vz", "m/s", &c->vz},
+      {"Car.v", "m/s", &c->vabs},        {"Car.ax", "m/s^2", &c->ax},      {"Car.ay", "m/s^2", &c->ay},
+      {"Car.az", "m/s^2", &c->az},    {"Car.Roll", "rad", &c->roll},    {"Car.Pitch", "rad", &c->pitch},
+      {"Car.Yaw", "rad", &c->yaw},    {"Car.RollVel", "rad/s", &c->rollvel},
+      {"Car.PitchVel", "rad/s", &c->pitchvel}, {"Car.YawRate", "rad/s", &c->yawrate},
+      {"Car.Distance", "m", &c->distance}, {"Car.SideSlipAngle", "rad", &c->sideslip},
+      {"Vhcl.Steer.Ang", "rad", &c->steerAng}, {"Steer.L.q", "m", &c->rack},
+      {"Car.Aero.Frc_1.x", "N", &c->aeroF[0]}, {"Car.Aero.Frc_1.y", "N", &c->aeroF[1]},
+      {"Car.Aero.Frc_1.z", "N", &c->aeroF[2]}, {"Brake.pMC", "bar", &c->pMC},
+  };
+  for (size_t i = 0; i < sizeof q / sizeof q[0]; i++)
+    if (add(d, q[i].n, q[i].u, q[i].p, err, nerr) < 0) return -1;
+  for (int k = 0; k < 4; k++) {
+    char n[64];
+    /* name = pre + position + post, e.g. Car.Fx + FL, Car.Spring + FL + .Frc */
+    struct { const char* pre; const char* post; const char* u; double* p; } w[] = {
+        {"Car.Fx", "", "N", &c->Fx[k]},            {"Car.Fy", "", "N", &c->Fy[k]},
+        {"Car.Fz", "", "N", &c->Fz[k]},            {"Car.LongSlip", "", "", &c->slip[k]},
+        {"Car.SlipAngle", "", "rad", &c->alpha[k]}, {"Car.WheelSpd_", "", "rad/s", &c->wspd[k]},
+        {"Car.W", ".rot", "rad", &c->wrot[k]},     {"Car.Camber", "", "rad", &c->camber[k]},
+        {"Car.Toe", "", "rad", &c->toe[k]},        {"Car.Spring", ".Frc", "N", &c->springF[k]},
+        {"Car.Spring", ".l", "m", &c->springL[k]}, {"Car.Damp", ".Frc", "N", &c->dampF[k]},
+        {"Car.Damp", ".v", "m/s", &c->dampV[k]},   {"Car.Buffer", ".Frc", "N", &c->bufF[k]},
+        {"Car.Stabi", ".Frc", "N", &c->stabiF[k]}, {"Brake.pWB_", "", "bar", &c->pWB[k]},
+        {"Brake.Trq_WB_", "", "Nm", &c->trqB[k]},
+    };
+    for (size_t i = 0; i < sizeof w / sizeof w[0]; i++) {
+      snprintf(n, sizeof n, "%s%s%s", w[i].pre, POS[k], w[i].post);
+      if (add(d, n, w[i].u, w[i].p, err, nerr) < 0) return -1;
+    }
+  }
+  return 0;
+}
+
+/* --------------------------------------------------------------- the cycle */
+
+/* cardan angles Z-Y-X (yaw, pitch, roll) of Fr1 in Fr0 for the quantities */
+static void outputs(cmCar* c) {
+  const cmVhclState* s = &c->v.s;
+  const cmVhclOut* o = &c->v.o;
+  double R[3][3];
+  cm_quatToMat(s->quat, R);
+  c->tx = s->r[0];
+  c->ty = s->r[1];
+  c->tz = s->r[2];
+  c->vx = s->u[0];
+  c->vy = s->u[1];
+  c->vz = s->u[2];
+  c->vabs = sqrt(c->vx * c->vx + c->vy * c->vy);
+  c->ax = o->a1[0];
+  c->ay = o->a1[1];
+  c->az = o->a1[2];
+  c->rollvel = s->u[3];
+  c->pitchvel = s->u[4];
+  c->yawrate = s->u[5];
+  c->yaw = atan2(R[1][0], R[0][0]);
+  c->pitch = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
+  c->roll = atan2(R[2][1], R[2][2]);
+  c->sideslip = (c->vx == 0 && c->vy == 0) ? 0 : atan2(c->vy, fabs(c->vx));
+  for (int k = 0; k < 4; k++) {
+    c->Fx[k] = o->tout[k].F[0];
+    c->Fy[k] = o->tout[k].F[1];
+    c->Fz[k] = o->fz[k];
+    c->slip[k] = o->tout[k].slip;
+    c->alpha[k] = o->tout[k].alpha;
+    c->wspd[k] = s->om[k];
+    c->wrot[k] = s->rot[k];
+    c->camber[k] = o->tin[k].camber;
+    c->toe[k] = o->kc[k].r[2];
+  }
+  for (int i = 0; i < 3; i++) c->aeroF[i] = o->Faero[i];
+}
+
+/* steering by angle: rack travel from the steering wheel angle (chapter 7) */
+static void steering(cmCar* c, double dt) {
+  double ang = c->dmSteerAng ? *c->dmSteerAng : 0.0;
+  double q = 0, i = 0;
+  if (c->hasSteer) q = cm_steerRack(&c->steer, ang, &i);
+  double qd = (q - c->q1prev[0]) / dt;
+  double qdd = (qd - c->q1prev[1]) / dt;
+  c->q1prev[0] = q;
+  c->q1prev[1] = qd;
+  for (int k = 0; k < 2; k++) {
+    c->v.in.q1[k] = q;
+    c->v.in.qd1[k] = qd;
+    c->v.in.qdd1[k] = qdd;
+  }
+  c->steerAng = ang;
+  c->rack = q;
+}
+
+/* interim PresDistrib: pMC = pedal * PedalAct2pMC, pWB = pMC, Trq = pWB2Trq * pWB */
+static void brakes(cmCar* c) {
+  double pedal = c->dmBrake ? fmax(0.0, fmin(1.0, *c->dmBrake)) : 0.0;
+  double park = c->dmBrakePark ? fmax(0.0, fmin(1.0, *c->dmBrakePark)) : 0.0;
+  c->pMC = pedal * c->pedal2p;
+  for (int k = 0; k < 4; k++) {
+    c->pWB[k] = c->pMC;
+    c->trqB[k] = c->pWB2Trq[k] * c->pWB[k] + park * c->parkTrq[k];
+    c->v.in.Tbrake[k] = c->trqB[k];
+  }
+}
+
+static int carStart(void* self, char* err, size_t nerr) {
+  cmCar* c = self;
+  steering(c, c->v.dt);
+  c->q1prev[1] = 0;
+  int n = cm_vhclSettle(&c->v, 20000, 1e-8);
+  if (n < 0) { snprintf(err, nerr, "the car does not settle to a static equilibrium in 20 s"); return -1; }
+  c->v.s.u[0] = c->v0;
+  for (int k = 0; k < 4; k++) {
+    double re = cm_tireMF52Re(&c->tcoef[k], c->v.o.fz[k]);
+    c->v.s.om[k] = re > 0 ? c->v0 / re : 0;
+    c->tire[k].u = c->tire[k].v = 0;
+  }
+  if (cm_vhclEval(&c->v) < 0) { snprintf(err, nerr, "the mass matrix is not positive definite"); return -1; }
+  outputs(c);
+  return 0;
+}
+
+static int carCalc(void* self, const cmStepCtx* ctx) {
+  cmCar* c = self;
+  c->v.dt = ctx->dt;
+  steering(c, ctx->dt);
+  brakes(c);
+  if (cm_vhclStep(&c->v) < 0) {
+    snprintf(ctx->err, ctx->nerr, "the equations of motion failed (mass matrix not positive definite)");
+    return -1;
+  }
+  c->distance += ctx->dt * c->vabs;
+  outputs(c);
+  return 0;
+}
+
+static void* carCreate(const double* prm, char* err, size_t nerr) {
+  (void)prm;
+  snprintf(err, nerr, "a car is built from its files (parser/build_car.c)");
+  return NULL;
+}
+
+static void carDestroy(void* self) { cm_carFree(self); }
+
+const cmKind cm_kindCar = {"Car", NULL, 0, "multibody car (chapters 4-7, 10)", carCreate, carReg,
+                           carStart, carCalc, carDestroy};
+static const cmKind* const carKinds[] = {&cm_kindCar, NULL};
+const cmFamily cm_familyVehicle = {"Vehicle", CM_SLOT_VEHICLE, carKinds};

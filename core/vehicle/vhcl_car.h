@@ -1,0 +1,62 @@
+/* vhcl_car.h - the car as a model of the run: the equations of motion (vhcl_eom.h)
+ * with its parts - kinematics & compliance, force elements, MF 5.2 tires,
+ * aerodynamics, steering - and the interim brake, wired through the hooks, and
+ * the Car.* / Vhcl.* quantities of spec 12.2.
+ *
+ * The parser builds a cmCar from the vehicle and TestRun files (parser/build_car.c);
+ * the run context owns it as a model instance of family "Vehicle". */
+#ifndef CMSIM_VHCL_CAR_H
+#define CMSIM_VHCL_CAR_H
+
+#include "aero/aero.h"
+#include "model.h"
+#include "steer/steer.h"
+#include "susp/forces.h"
+#include "tire/tire_mf52.h"
+#include "vehicle/vhcl_eom.h"
+
+typedef struct cmCar {
+  cmVhcl v;                          /* equations of motion, parameters, state */
+  cmKcChain kc[4];                   /* FL FR RL RR */
+  cmSpring* spring[2];               /* front, rear (NULL: none) */
+  cmDamper* damper[2];
+  cmBuffer* buffer[2];
+  cmStabi* stabi[2];
+  cmTireMF52Coef tcoef[4];
+  cmTireMF52 tire[4];
+  int hasAero;
+  cmAero aero;
+  cmAeroOut aout;
+  double rho;                        /* air density [kg/m^3] */
+  int hasSteer;
+  cmSteer steer;
+  cmSteerIF sif;
+  double q1prev[2];                  /* rack travel history for its rates */
+  /* interim brake (PresDistrib pedal -> pressure -> torque, spec 9.5 EQ 52-54) */
+  double pedal2p;                    /* pMC per pedal [bar] */
+  double pWB2Trq[4];                 /* [Nm/bar] */
+  double parkTrq[4];                 /* [Nm] */
+  double v0;                         /* initial speed [m/s] */
+  /* inputs from DrivMan (bound at build; see dm_inputs.h) */
+  const double* dmSteerAng;
+  const double* dmBrake;
+  const double* dmBrakePark;
+  /* quantities */
+  double tx, ty, tz, vx, vy, vz, vabs, ax, ay, az, yawrate, rollvel, pitchvel;
+  double roll, pitch, yaw, distance, sideslip;
+  double Fx[4], Fy[4], Fz[4], slip[4], alpha[4], wspd[4], wrot[4], camber[4], toe[4];
+  double springF[4], springL[4], dampF[4], dampV[4], bufF[4], stabiF[4];
+  double pMC, pWB[4], trqB[4];
+  double steerAng, rack;
+  double aeroF[3];
+} cmCar;
+
+/* hooks for cm_vhcl*: fill c->v.h (the car is its own user data) */
+void cm_carBindHooks(cmCar* c);
+void cm_carFree(cmCar* c);
+
+/* the model kind of family "Vehicle": instances come prebuilt (cm_simAddInstance) */
+extern const cmKind cm_kindCar;
+extern const cmFamily cm_familyVehicle;
+
+#endif
