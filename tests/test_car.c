@@ -1,0 +1,142 @@
+/* test_car.c - the demo car built from its files (data/), checked against statics and
+ * a coast-down derived by hand from the vehicle and tire parameters */
+#include <stdlib.h>
+
+#include "build_car.h"
+#include "sim.h"
+#include "test.h"
+
+typedef struct Rig {
+  cmiFile *tr, *veh;
+  cmiProject proj;
+  cmSim* sim;
+  cmCar* car;
+} Rig;
+
+static void rigFree(Rig* r) {
+  cm_simFree(r->sim);
+  cmi_free(r->tr);
+  cmi_free(r->veh);
+}
+
+/* read DemoRun and DemoCar, apply key = value overrides to the vehicle (vset) and
+ * the TestRun (tset), build and start the run */
+static int rig(Rig* r, const char* const* vset, const char* const* tset) {
+  memset(r, 0, sizeof *r);
+  char p[1024], err[600];
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  snprintf(p, sizeof p, "%s/..", cmt_datadir());
+  if (cmi_projInit(&r->proj, p, NULL, NULL, err, sizeof err) < 0) return -1;
+  snprintf(p, sizeof p, "%s/TestRun/DemoRun", cmt_datadir());
+  if (cmi_readFile(p, &dg, &r->tr) < 0) return -1;
+  snprintf(p, sizeof p, "%s/Vehicle/DemoCar", cmt_datadir());
+  if (cmi_readFile(p, &dg, &r->veh) < 0) return -1;
+  for (; vset && *vset; vset += 2) cmi_set(r->veh, vset[0], vset[1]);
+  for (; tset && *tset; tset += 2) cmi_set(r->tr, tset[0], tset[1]);
+  if (cmi_buildCar(r->veh, r->tr, &r->proj, NULL, 0.001, &r->car, &dg) < 0) {
+    fprintf(stderr, "%s", cmi_diagText(&dg));
+    cmi_diagFree(&dg);
+    return -1;
+  }
+  cmi_diagFree(&dg);
+  cmSimConfig cfg = {0.001, 0, 0};
+  r->sim = cm_simNew(&cfg, err, sizeof err);
+  if (!r->sim) return -1;
+  if (cm_simAddInstance(r->sim, &cm_familyVehicle, &cm_kindCar, r->car, "", err, sizeof err) < 0 ||
+      cm_simStart(r->sim, err, sizeof err) < 0) {
+    fprintf(stderr, "  %s\n", err);
+    return -1;
+  }
+  return 0;
+}
+
+static double num(cmiFile* f, const char* key, int i) {
+  double v[6] = {0};
+  int n;
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmi_getNums(f, key, 6, v, &n, &dg);
+  cmi_diagFree(&dg);
+  return v[i];
+}
+
+/* sum of wheel loads = weight; front share from the moment balance about the rear axle */
+static void static_loads(void) {
+  /* a symmetric variant: the driver's trim load on the centre line */
+  const char* vset[] = {"TrimLoad.0.pos", "1.30 0 0.55", NULL};
+  Rig r;
+  ENSURE(rig(&r, vset, NULL) == 0);
+  cmCar* c = r.car;
+  /* masses and x positions straight from the file */
+  static const char* const w[4] = {"fl", "fr", "rl", "rr"};
+  double m = num(r.veh, "Body.mass", 0), mx = m * num(r.veh, "Body.pos", 0);
+  double mt = num(r.veh, "TrimLoad.0.mass", 0);
+  m += mt;
+  mx += mt * 1.30;
+  for (int k = 0; k < 4; k++) {
+    char km[64], kw[64], kp[64];
+    snprintf(km, sizeof km, "WheelCarrier.%s.mass", w[k]);
+    snprintf(kw, sizeof kw, "Wheel.%s.mass", w[k]);
+    snprintf(kp, sizeof kp, "WheelCarrier.%s.pos", w[k]);
+    double mk = num(r.veh, km, 0) + num(r.veh, kw, 0);
+    m += mk;
+    mx += mk * num(r.veh, kp, 0);
+  }
+  double g = 9.81, xf = num(r.veh, "WheelCarrier.fl.pos", 0), xr = num(r.veh, "WheelCarrier.rl.pos", 0);
+  double ffront = m * g * (mx / m - xr) / (xf - xr);
+  double sum = c->Fz[0] + c->Fz[1] + c->Fz[2] + c->Fz[3];
+  ENSURE_NEAR(sum, m * g, 1e-3 * m * g);
+  ENSURE_NEAR(c->Fz[0] + c->Fz[1], ffront, 5e-3 * ffront);
+  ENSURE_NEAR(c->Fz[0], c->Fz[1], 1e-4 * ffront);
+  ENSURE_NEAR(c->Fz[2], c->Fz[3], 1e-4 * ffront);
+  /* it stays put: one second later nothing has moved */
+  double z0 = c->tz;
+  for (int i = 0; i < 1000; i++) ENSURE(cm_simStep(r.sim) == CM_SIM_RUNNING);
+  ENSURE_NEAR(c->tz, z0, 1e-4);               /* 0.1 mm: the tires settle their own states */
+  ENSURE(fabs(c->vx) < 1e-3);
+  rigFree(&r);
+}
+
+/* coast-down: m_eff a = -(D + sum QSY1 R0 Fz / r_l) with the drag
+ * D = rho/2 v^2 A cx (Aero.Coeff at tau = 0), the MF rolling resistance
+ * My = -QSY1 Fz R0 (QSY3 = 0 in the demo tire) carried to the ground through the loaded
+ * radius r_l = R0 - Fz/cz, and the spinning wheels adding I/(r_l Re) each */
+static void coast_down(void) {
+  const double speeds[3] = {30, 20, 10};
+  for (int s = 0; s < 3; s++) {
+    char v0[32];
+    snprintf(v0, sizeof v0, "%g", speeds[s] * 3.6);
+    const char* tset[] = {"DrivMan.Init.Velocity", v0, NULL};
+    Rig r;
+    ENSURE(rig(&r, NULL, tset) == 0);
+    cmCar* c = r.car;
+    for (int i = 0; i < 1000; i++) ENSURE(cm_simStep(r.sim) == CM_SIM_RUNNING);   /* settle 1 s */
+    double va = c->vx;
+    double fsum = 0, msum = 0;
+    int n = 200;
+    for (int i = 0; i < n; i++) {
+      ENSURE(cm_simStep(r.sim) == CM_SIM_RUNNING);
+      for (int k = 0; k < 4; k++) {
+        double R0 = c->tcoef[k].UNLOADED_RADIUS, rl = R0 - c->Fz[k] / c->tcoef[k].VERTICAL_STIFFNESS;
+        double re = c->vx / c->wspd[k];
+        fsum += c->tcoef[k].QSY1 * R0 * c->Fz[k] / rl / n;
+        msum += c->v.p.wheel[k].Ispin / (rl * re) / n;
+      }
+    }
+    double vb = c->vx, v = 0.5 * (va + vb);
+    double a = (vb - va) / (n * 0.001);
+    double m = c->v.p.mass;
+    for (int k = 0; k < 4; k++) m += c->v.p.wheel[k].mass;
+    double D = 0.5 * c->rho * v * v * 2.1 * 0.30;
+    double aexp = -(D + fsum) / (m + msum);
+    ENSURE_NEAR(a, aexp, 0.01 * fabs(aexp));
+    rigFree(&r);
+  }
+}
+
+const cmtTest test_car[] = {
+    {"car.static_loads", static_loads},
+    {"car.coast_down", coast_down},
+    {NULL, NULL},
+};
