@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "build_car.h"
 #include "cli_util.h"
 
 /* ------------------------------------------------------------------ ifile */
@@ -262,6 +263,26 @@ static void checkFile(Checker* k, const char* path, const char* cls, int depth) 
   cmi_free(f);
 }
 
+/* semantic check of a TestRun: build its car (every parameter read, checked and
+ * converted as a run would), then throw it away */
+static void checkModels(Checker* k, const char* path) {
+  cmiFile *tr = NULL, *veh = NULL;
+  if (cmi_readFile(path, &k->dg, &tr) < 0) return;
+  const cmiEntry* fi = cmi_find(tr, "FileIdent");
+  const char* vname = "";
+  cmi_ovrApply(&k->c->ovr, "", tr, &k->dg);
+  cmi_getStr(tr, "Vehicle", "", &vname, &k->dg);
+  char vp[CMI_PATHMAX], tried[8192];
+  if (fi && strncmp(fi->val, "CarMaker-TestRun", 16) == 0 && vname[0] &&
+      cmi_resolve(&k->proj, "Vehicle", vname, vp, sizeof vp, tried, sizeof tried) == 0 &&
+      cmi_readFile(vp, &k->dg, &veh) == 0 && cmi_ovrApply(&k->c->ovr, "Vehicle", veh, &k->dg) == 0) {
+    cmCar* car = NULL;
+    if (cmi_buildCar(veh, tr, &k->proj, &k->c->ovr, 0.001, &car, &k->dg) == 0) cm_carFree(car);
+  }
+  cmi_free(veh);
+  cmi_free(tr);
+}
+
 static int parseCommon(int* argc, char*** argv, cliCommon* c, const char* cmd) {
   char err[512];
   int i = 0, o = 0;
@@ -305,6 +326,7 @@ int cli_check(int argc, char** argv) {
       continue;
     }
     checkFile(k, path, "", 0);
+    if (k->dg.nerr == 0) checkModels(k, path);
     cli_printDiag(&k->dg);
     if (k->dg.nerr) status = EXIT_INPUT;
     else printf("%s: ok (%d file%s)\n", arg, k->nfiles, k->nfiles == 1 ? "" : "s");

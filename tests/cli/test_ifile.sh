@@ -53,4 +53,9 @@ run check-path 0 "$CMSIM" check data/TestRun/DemoRun
 run check-override 0 "$CMSIM" check -D 'Vehicle:Tire.0=DemoTire_MF52' -D '$Speed=30' DemoRun
 run check-override-bad 2 "$CMSIM" check -D 'Vehicle:Tire.0=NoTire' DemoRun &&
   has_text check-override-bad "data/Vehicle/DemoCar: Tire.0: (set with -D) cannot find Tire 'NoTire'" "$TMP/err.n"
+# semantic check: the car is built from the files, an unsupported kind is named
+run check-kind 2 "$CMSIM" check -D Vehicle:SuspF.Spring.Kind=Magic DemoRun &&
+  has_text check-kind "SuspF.Spring.Kind: (set with -D) kind 'Magic' is not supported (supported: Hookean)" "$TMP/err"
+run check-mass 2 "$CMSIM" check -D Vehicle:Body.mass=abc DemoRun &&
+  has_text check-mass "Body.mass: (set with -D) 'abc' is not a number" "$TMP/err"
 finish
