@@ -51,6 +51,11 @@ typedef struct cmStepCtx {
   long cycle;                 /* cycle number */
   char* err;                  /* message buffer for a fatal or recoverable problem */
   size_t nerr;
+  int* end;                   /* a model sets *end = 1 to end the run normally after this
+                               * cycle (e.g. DrivMan after its last maneuver), with the
+                               * reason in endmsg */
+  char* endmsg;
+  size_t nendmsg;
 } cmStepCtx;
 
 typedef struct cmKind {

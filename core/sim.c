@@ -164,7 +164,8 @@ static int healthy(cmSim* s) {
 
 int cm_simStep(cmSim* s) {
   char msg[400];
-  cmStepCtx ctx = {s->time, s->cfg.dt, s->cycle, msg, sizeof msg};
+  cmStepCtx ctx = {s->time, s->cfg.dt, s->cycle, msg, sizeof msg, &s->endreq, s->endmsg,
+                   sizeof s->endmsg};
   int k = 0;
   /* DESIGN.md: IO_In -> DVA(IO_In) -> DrivMan -> DVA(DM) -> steering, brake,
    * powertrain, aerodynamics, tires, vehicle body, trailer -> DVA(IO_Out) -> IO_Out */
@@ -182,6 +183,10 @@ int cm_simStep(cmSim* s) {
   s->time = (double)s->cycle * s->cfg.dt;
   s->timeglobal = s->time;
   if (!healthy(s)) return CM_SIM_ERROR;
-  if (s->nend > 0 && s->cycle >= s->nend) return CM_SIM_ENDED;
+  if (s->endreq) return CM_SIM_ENDED;
+  if (s->nend > 0 && s->cycle >= s->nend) {
+    snprintf(s->endmsg, sizeof s->endmsg, "time limit %g s", s->cfg.tend);
+    return CM_SIM_ENDED;
+  }
   return CM_SIM_RUNNING;
 }

@@ -58,6 +58,8 @@ typedef struct cmSim {
   double timeglobal;          /* Time.Global [s] (= Time: one TestRun per process run) */
   int nwarn;                  /* recoverable problems reported by models */
   char err[512];              /* why the run ended with an error */
+  int endreq;                 /* a model asked to end the run (cmStepCtx.end) */
+  char endmsg[256];           /* and why */
   char warn[512];             /* the last warning text */
   int* checkidx;              /* double quantities checked for NaN/Inf each cycle (ncheck) */
   int ncheck;
