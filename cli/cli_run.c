@@ -13,6 +13,8 @@
 #include "build_car.h"
 #include "cli_util.h"
 #include "drivman/dm_inputs.h"
+#include "drivman/drivman.h"
+#include "read_drivman.h"
 #include "model.h"
 #include "params.h"
 #include "outquant.h"
@@ -305,6 +307,26 @@ static int applyStart(cmSim* s, const char* path, Log* log, char* err, size_t ne
   return bad ? -1 : 0;
 }
 
+/* DrivMan's Log/LogWrnS/LogErrS commands go to the session log with their time */
+static void dmLog(void* user, double t, int level, const char* msg) {
+  static const char* const lv[3] = {"log", "warning", "error"};
+  logLine(user, t, lv[level >= 0 && level <= 2 ? level : 0], msg);
+}
+
+/* every line of a diagnostics text as a warning of the log */
+static void logText(Log* log, const char* text) {
+  while (*text) {
+    const char* nl = strchr(text, '\n');
+    size_t n = nl ? (size_t)(nl - text) : strlen(text);
+    char line[1100];
+    snprintf(line, sizeof line, "%.*s", (int)(n < 1000 ? n : 1000), text);
+    char* w = strstr(line, "warning: ");    /* the level is said once, by logLine */
+    if (w) memmove(w, w + 9, strlen(w + 9) + 1);
+    logLine(log, -1, "warning", line);
+    text += n + (nl ? 1 : 0);
+  }
+}
+
 /* the pointer of a double quantity, for a model that reads another's output */
 static const double* quantPtr(cmSim* s, const char* name) {
   cmColumn col;
@@ -319,10 +341,16 @@ static int buildModels(const RunOpts* o, const Loaded* L, cmSim* s, Log* log, ch
   cmiDiag dg;
   cmi_diagInit(&dg);
   int bad = 0;
-  double dmprm[8];
-  if (cmi_readParams(L->tr, "", cm_kindDmInputs.param, cm_kindDmInputs.nparam, dmprm, &dg) < 0 ||
-      cm_simAddModel(s, &cm_familyDrivMan, &cm_kindDmInputs, dmprm, "", err, nerr) < 0)
+  cmDrivMan* dm = NULL;
+  if (cmi_buildDrivMan(L->tr, &dm, &dg) < 0) bad = 1;
+  else if (cm_simAddInstance(s, &cm_familyDrivMan, &cm_kindDrivMan, dm, "", err, nerr) < 0) {
+    dm = NULL;                  /* cm_simAddInstance destroyed it */
     bad = 1;
+  } else {
+    cm_dmSetLog(dm, dmLog, log);
+  }
+  /* maneuver forms that are read but not simulated yet: warnings in the log */
+  if (dg.nwarn > 0) logText(log, cmi_diagText(&dg));
   const char* vname = "";
   cmi_getStr(L->tr, "Vehicle", "", &vname, &dg);
   if (!bad && vname[0]) {
@@ -348,6 +376,11 @@ static int buildModels(const RunOpts* o, const Loaded* L, cmSim* s, Log* log, ch
     cmi_free(veh);
   } else if (!bad) {
     logf_(log, "note", "the TestRun names no Vehicle: only DrivMan and the general quantities run");
+  }
+  if (!bad && dm) {
+    int rc = cm_dmResolve(dm, cm_simDict(s), cm_simDva(s), err, nerr);
+    if (rc < 0) bad = 1;
+    else if (rc > 0) logf_(log, "warning", "%s", err);
   }
   if (bad && dg.nerr) {
     const char* t = cmi_diagText(&dg);
@@ -378,7 +411,8 @@ static int runOne(const RunOpts* o, const char* arg) {
   const char* name = o->name ? o->name : baseName(arg);
   char base[CMI_PATHMAX];
   const char* outdir = o->outdir ? o->outdir : ".";
-  if (!cmi_isDir(outdir) && mkdir(outdir, 0777) != 0) {
+  /* parallel runs (-j) may create the folder at the same time: EEXIST is fine */
+  if (!cmi_isDir(outdir) && mkdir(outdir, 0777) != 0 && errno != EEXIST) {
     cli_error("%s: cannot create the output folder: %s", outdir, strerror(errno));
     unload(&L);
     return EXIT_INPUT;

@@ -260,7 +260,11 @@ int cmi_readSuspForces(cmiFile* f, const char* prefix, cmiSuspForces* out, cmiDi
   readStabi(&c, out);
   readUnmodelled(&c);
   unknownKeys(&c);
-  return dg->nerr > nerr ? -1 : 0;
+  if (dg->nerr > nerr) {                /* on error the caller gets nothing to free */
+    cmi_suspForcesFree(out);
+    return -1;
+  }
+  return 0;
 }
 
 void cmi_suspForcesFree(cmiSuspForces* s) {

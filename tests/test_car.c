@@ -65,8 +65,9 @@ static double num(cmiFile* f, const char* key, int i) {
 static void static_loads(void) {
   /* a symmetric variant: the driver's trim load on the centre line */
   const char* vset[] = {"TrimLoad.0.pos", "1.30 0 0.55", NULL};
+  const char* tset[] = {"DrivMan.Init.Velocity", "0", NULL};
   Rig r;
-  ENSURE(rig(&r, vset, NULL) == 0);
+  ENSURE(rig(&r, vset, tset) == 0);
   cmCar* c = r.car;
   /* masses and x positions straight from the file */
   static const char* const w[4] = {"fl", "fr", "rl", "rr"};

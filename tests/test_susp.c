@@ -340,8 +340,8 @@ static void read_errors(void) {
              "(parasitic stiffness is not modelled)\n"
              "T:9: SuspF.SecSpring: key is not supported (cmsim models Spring, Damp_Push, "
              "Damp_Pull, Buf_Push, Buf_Pull, Stabi and their Amplify, l0, tz0, Unit, Kind)\n");
-  ENSURE(s.spring != NULL && s.damper == NULL && s.stabi != NULL);
-  cmi_suspForcesFree(&s);
+  /* on error nothing is left to free */
+  ENSURE(s.spring == NULL && s.damper == NULL && s.buffer == NULL && s.stabi == NULL);
   /* a version-less kind is the same model; the other axle is independent */
   cmi_diagClear(&dg);
   ENSURE(cmi_readSuspForces(f, "SuspR", &s, &dg) == 0 && dg.nmsg == 0);
@@ -362,9 +362,7 @@ static void read_errors(void) {
              "rate c_Stabi as 'SuspF.Stabi = value')\n"
              "T:6: SuspR.Spring.Amplify: 'x' is not a number\n"
              "T:9: SuspR.Spring: row 2: x = 0 is not greater than the previous 0\n");
-  ENSURE(s.stabiUnit == CM_STABI_NMPRAD);
-  ENSURE_NEAR(cm_stabiRate(s.stabi), 2000.0, 1e-12);
-  cmi_suspForcesFree(&s);
+  ENSURE(s.stabi == NULL);                    /* on error nothing is left to free */
   cmi_free(f);
   cmi_diagFree(&dg);
 }

@@ -1,8 +1,10 @@
-/* dm_inputs.c - DM.* quantities held for DVA until the maneuver engine exists */
+/* dm_inputs.c - DM.* quantities held for DVA only (kind Inputs), and the DrivMan family */
 #include "drivman/dm_inputs.h"
 
 #include <stdio.h>
 #include <stdlib.h>
+
+#include "drivman/drivman.h"
 
 /* DrivMan.Init.* of the TestRun, in SI */
 static const cmParam dmParams[] = {
@@ -43,5 +45,6 @@ static int dmCalc(void* self, const cmStepCtx* ctx) {
 
 const cmKind cm_kindDmInputs = {"Inputs", dmParams, 2, "DM.* held for DVA (no maneuvers yet)",
                                 dmCreate, dmReg, NULL, dmCalc, free};
-static const cmKind* const dmKinds[] = {&cm_kindDmInputs, NULL};
+/* Maneuver: the real engine (drivman.c); Inputs stays for callers that only need DM.* */
+static const cmKind* const dmKinds[] = {&cm_kindDrivMan, &cm_kindDmInputs, NULL};
 const cmFamily cm_familyDrivMan = {"DrivMan", CM_SLOT_DRIVMAN, dmKinds};

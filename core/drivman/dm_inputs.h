@@ -1,8 +1,8 @@
 /* dm_inputs.h - the driver's outputs that the car reads (spec 12.1.1 DM.*).
  *
- * Until the maneuver engine lands (issue 7), DrivMan holds its quantities at the
- * TestRun's initial values; DVA writes at the DM access point (DVAwr, -D-free
- * tests, external inputs) drive them. Family "DrivMan", slot DRIVMAN. */
+ * cmDmInputs is the output block of the maneuver engine (drivman.h, kind Maneuver).
+ * The kind Inputs only holds them at the TestRun's initial values for DVA writes at the
+ * DM access point. Family "DrivMan" (kinds Maneuver, Inputs), slot DRIVMAN. */
 #ifndef CMSIM_DM_INPUTS_H
 #define CMSIM_DM_INPUTS_H
 

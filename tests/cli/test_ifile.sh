@@ -13,12 +13,12 @@ same_text keys "$TMP/want" "$TMP/out"
 # get: value, named value default and override, block, absent key
 run get 0 "$CMSIM" ifile get data/Vehicle/DemoCar Body.pos && printf '1.10 0 0.52\n' > "$TMP/want" &&
   same_text get "$TMP/want" "$TMP/out"
-run get-named 0 "$CMSIM" ifile get data/TestRun/DemoRun DrivMan.0.LongDyn &&
-  printf 'VelControl 80 0.0 1.0 0 1 0\n' > "$TMP/want" && same_text get-named "$TMP/want" "$TMP/out"
-run get-override 0 "$CMSIM" ifile get -D '$Speed=120' data/TestRun/DemoRun DrivMan.0.LongDyn &&
-  printf 'VelControl 120 0.0 1.0 0 1 0\n' > "$TMP/want" && same_text get-override "$TMP/want" "$TMP/out"
-run get-raw 0 "$CMSIM" ifile get --raw data/TestRun/DemoRun DrivMan.0.LongDyn &&
-  printf 'VelControl $Speed=80 0.0 1.0 0 1 0\n' > "$TMP/want" && same_text get-raw "$TMP/want" "$TMP/out"
+run get-named 0 "$CMSIM" ifile get data/TestRun/DemoRun DrivMan.1.LatDyn &&
+  printf 'Step 30 1 0.5 abs 1\n' > "$TMP/want" && same_text get-named "$TMP/want" "$TMP/out"
+run get-override 0 "$CMSIM" ifile get -D '$SteerAngle=45' data/TestRun/DemoRun DrivMan.1.LatDyn &&
+  printf 'Step 45 1 0.5 abs 1\n' > "$TMP/want" && same_text get-override "$TMP/want" "$TMP/out"
+run get-raw 0 "$CMSIM" ifile get --raw data/TestRun/DemoRun DrivMan.1.LatDyn &&
+  printf 'Step $SteerAngle=30 1 0.5 abs 1\n' > "$TMP/want" && same_text get-raw "$TMP/want" "$TMP/out"
 run get-block 0 "$CMSIM" ifile get data/Vehicle/DemoCar SuspF.Damp_Push &&
   printf '0.0 0.0\n0.5 1250\n1.5 2500\n' > "$TMP/want" && same_text get-block "$TMP/want" "$TMP/out"
 run get-absent 2 "$CMSIM" ifile get data/Vehicle/DemoCar No.Such.Key &&
@@ -26,7 +26,7 @@ run get-absent 2 "$CMSIM" ifile get data/Vehicle/DemoCar No.Such.Key &&
 
 # named values are listable
 run named 0 "$CMSIM" ifile named data/TestRun/DemoRun
-printf 'Speed\t80\tdata/TestRun/DemoRun:24\nDecel\t6\tdata/TestRun/DemoRun:28\n' > "$TMP/want"
+printf 'Speed\t80\tdata/TestRun/DemoRun:18\nSteerAngle\t30\tdata/TestRun/DemoRun:28\nBrake\t0.4\tdata/TestRun/DemoRun:31\n' > "$TMP/want"
 same_text named "$TMP/want" "$TMP/out"
 
 # set edits in place and keeps every other byte (CRLF file, comment, TAB separator)

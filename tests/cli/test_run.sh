@@ -5,15 +5,15 @@ export SOURCE_DATE_EPOCH=1700000000
 
 # a run writes <outdir>/<name>.erg, .erg.info and .log, prints one summary line
 run run 0 "$CMSIM" run -o "$TMP/a" -q Time -q DeltaT -q CycleNo -q Time.Global DemoRun &&
-  has_text run-summary "DemoRun: completed at t = 30 s, 30000 steps" "$TMP/out"
+  has_text run-summary "DemoRun: completed at t = 20 s, 20000 steps" "$TMP/out"
 for f in DemoRun.erg DemoRun.erg.info DemoRun.log; do
   [ -f "$TMP/a/$f" ] && ok || bad "run: $f missing"
 done
-# 16-byte header + 3001 rows (0..30 s at 10 ms) of Time, DeltaT, CycleNo, Time.Global (8+8+4+8)
+# 16-byte header + 2001 rows (0..20 s at 10 ms) of Time, DeltaT, CycleNo, Time.Global (8+8+4+8)
 size=$(wc -c < "$TMP/a/DemoRun.erg")
-[ "$size" -eq $((16 + 3001 * 28)) ] && ok || bad "run: erg size $size"
+[ "$size" -eq $((16 + 2001 * 28)) ] && ok || bad "run: erg size $size"
 has_text run-info "SimEnd.Status = completed" "$TMP/a/DemoRun.erg.info"
-has_text run-log "completed at t = 30 s" "$TMP/a/DemoRun.log"
+has_text run-log "completed at t = 20 s" "$TMP/a/DemoRun.log"
 ls "$TMP/a" | grep -q tmp && bad "run left temporary files" || ok
 
 # determinism: the same inputs give byte-identical results

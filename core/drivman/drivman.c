@@ -1,0 +1,271 @@
+/* drivman.c - the maneuver sequence engine and the mini-maneuver commands (Appendix A) */
+#include "drivman/drivman.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* time comparisons: t is cycle * dt, limits are decimal; keep 0.5 s from being 0.49999 */
+#define DM_TEPS 1e-9
+
+cmDrivMan* cm_dmNew(double initSteer, int initGear) {
+  cmDrivMan* dm = calloc(1, sizeof *dm);
+  if (!dm) return NULL;
+  dm->initSteer = initSteer;
+  dm->initGear = initGear;
+  dm->out.steerAng = initSteer;
+  dm->out.gearNo = initGear;
+  dm->distIdx = -1;
+  return dm;
+}
+
+void cm_dmFree(void* p) {
+  cmDrivMan* dm = p;
+  if (!dm) return;
+  for (int i = 0; i < dm->ncmd; i++) free(dm->cmd[i].name);
+  free(dm->cmd);
+  free(dm->man);
+  free(dm->done);
+  free(dm);
+}
+
+double cm_dmRampAt(const cmDmRamp* r, double v0, double tm) {
+  double target = r->offset ? v0 + r->value : r->value;
+  if (tm < r->t0 - DM_TEPS) return v0;
+  if (r->ramp <= 0.0 || tm >= r->t0 + r->ramp) return target;
+  return v0 + (target - v0) * (tm - r->t0) / r->ramp;
+}
+
+static int usesDist(const cmDrivMan* dm) {
+  for (int i = 0; i < dm->nman; i++)
+    if (dm->man[i].dlimit > 0.0) return 1;
+  for (int i = 0; i < dm->ncmd; i++)
+    if (dm->cmd[i].hasd) return 1;
+  return 0;
+}
+
+int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_t nerr) {
+  if (!dm || !dict) {
+    snprintf(err, nerr, "DrivMan: no dictionary to resolve against");
+    return -1;
+  }
+  dm->dict = dict;
+  dm->dva = dva;
+  for (int i = 0; i < dm->ncmd; i++) {
+    cmDmCmd* c = &dm->cmd[i];
+    if (c->op != CM_DM_DVAWR && c->op != CM_DM_DVAREL) continue;
+    if (!dva) {
+      snprintf(err, nerr, "%s: %s: no DVA table in this run", c->where,
+               c->op == CM_DM_DVAWR ? "DVAwr" : "DVArel");
+      return -1;
+    }
+    c->qidx = cm_dictFind(dict, c->name);
+    if (c->qidx < 0) {
+      snprintf(err, nerr, "%s: %s: unknown quantity '%s'", c->where,
+               c->op == CM_DM_DVAWR ? "DVAwr" : "DVArel", c->name);
+      return -1;
+    }
+  }
+  dm->distIdx = cm_dictFind(dict, "Car.Distance");
+  if (dm->distIdx < 0) {
+    dm->distIdx = -1;
+    if (usesDist(dm)) {
+      snprintf(err, nerr, "DrivMan: the run has no Car.Distance: distance limits and Dist= "
+                          "conditions never trigger");
+      return 1;
+    }
+  }
+  return 0;
+}
+
+void cm_dmSetLog(cmDrivMan* dm, cmDmLogFn fn, void* user) {
+  dm->logfn = fn;
+  dm->loguser = user;
+}
+
+/* --- the kind ----------------------------------------------------------------------- */
+
+/* DrivMan.Init.* of the TestRun, in SI (the reader reads the same keys) */
+static const cmParam dmParams[] = {
+    {"DrivMan.Init.SteerAng", 1, 0.0, -1e4, 1e4, "deg", 0.017453292519943295,
+     "initial steering wheel angle"},
+    {"DrivMan.Init.GearNo", 1, 0.0, -10, 20, "-", 1.0, "initial gear"},
+};
+
+static void* dmCreate(const double* prm, char* err, size_t nerr) {
+  cmDrivMan* dm = cm_dmNew(prm[0], (int)prm[1]);
+  if (!dm) snprintf(err, nerr, "out of memory");
+  return dm;
+}
+
+static int dmReg(void* self, cmDict* dict, const char* prefix, char* err, size_t nerr) {
+  (void)prefix;
+  cmDrivMan* dm = self;
+  cmDmInputs* d = &dm->out;
+  /* names and units of 12.1.1 */
+  struct { const char* n; const char* u; cmtQType t; void* p; } q[] = {
+      {"DM.Gas", "", CM_QDOUBLE, &d->gas},
+      {"DM.Brake", "", CM_QDOUBLE, &d->brake},
+      {"DM.BrakePark", "", CM_QDOUBLE, &d->brakePark},
+      {"DM.Clutch", "", CM_QDOUBLE, &d->clutch},
+      {"DM.Steer.Ang", "rad", CM_QDOUBLE, &d->steerAng},
+      {"DM.Steer.Trq", "Nm", CM_QDOUBLE, &d->steerTrq},
+      {"DM.v.Trgt", "m/s", CM_QDOUBLE, &d->vTrgt},
+      {"DM.GearNo", "", CM_QINT, &d->gearNo},
+      {"DM.ManNo", "", CM_QINT, &dm->manNo},
+      {"DM.ManTime", "s", CM_QDOUBLE, &dm->manTime},
+      {"DM.ManDist", "m", CM_QDOUBLE, &dm->manDist},
+  };
+  for (size_t i = 0; i < sizeof q / sizeof q[0]; i++)
+    if (cm_dictAdd(dict, q[i].n, q[i].u, q[i].t, q[i].p) < 0) {
+      snprintf(err, nerr, "cannot register %s", q[i].n);
+      return -1;
+    }
+  return 0;
+}
+
+static int dmStart(void* self, char* err, size_t nerr) {
+  cmDrivMan* dm = self;
+  if (dm->ncmd > 0 && !dm->done) {
+    dm->done = calloc((size_t)dm->ncmd, 1);
+    if (!dm->done) {
+      snprintf(err, nerr, "out of memory");
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static double curDist(const cmDrivMan* dm) {
+  return dm->distIdx >= 0 ? cm_qGet(dm->dict, dm->distIdx) : 0.0;
+}
+
+/* a maneuver begins: the ramps start from the values the previous one left */
+static void startMan(cmDrivMan* dm, int k, double t, double s) {
+  const cmDmInputs* o = &dm->out;
+  dm->cur = k;
+  dm->tman0 = t;
+  dm->dman0 = s;
+  dm->v0[CM_DM_GAS] = o->gas;
+  dm->v0[CM_DM_BRAKE] = o->brake;
+  dm->v0[CM_DM_CLUTCH] = o->clutch;
+  dm->v0[CM_DM_BRAKEPARK] = o->brakePark;
+  dm->v0[CM_DM_GEAR] = o->gearNo;
+  dm->steer0 = o->steerAng;
+  const cmDmMan* m = &dm->man[k];
+  if (dm->done) memset(dm->done + m->cmd0, 0, (size_t)m->ncmd);
+}
+
+static int manOver(const cmDrivMan* dm, double tm, double sm) {
+  const cmDmMan* m = &dm->man[dm->cur];
+  if (m->tlimit > 0.0 && tm >= m->tlimit - DM_TEPS) return 1;
+  if (m->dlimit > 0.0 && dm->distIdx >= 0 && sm >= m->dlimit) return 1;
+  return 0;
+}
+
+/* run the due commands of cmd[c0..c0+n); returns a jump target or -1 */
+static int runCmds(cmDrivMan* dm, int c0, int n, double tm, double sm, const cmStepCtx* ctx,
+                   int* warn) {
+  if (!dm->done) return -1;   /* not started: nothing has been allocated to track them */
+  for (int i = c0; i < c0 + n; i++) {
+    if (dm->done[i]) continue;
+    const cmDmCmd* c = &dm->cmd[i];
+    /* A.1: either condition triggers; none means at the maneuver start */
+    if ((c->hast || c->hasd) && !(c->hast && tm >= c->tcond - DM_TEPS) &&
+        !(c->hasd && dm->distIdx >= 0 && sm >= c->dcond))
+      continue;
+    dm->done[i] = 1;
+    int rc = 0;
+    switch (c->op) {
+    case CM_DM_DVAWR:
+      rc = cm_dvaWriteArgs(dm->dva, c->qidx, (cmDvaMode)c->mode, CM_DVA_DM, c->ncycles, c->val,
+                           c->extra, c->nextra);
+      break;
+    case CM_DM_DVAREL:
+      (void)cm_dvaRelease(dm->dva, c->qidx);   /* nothing active is no problem */
+      break;
+    case CM_DM_DVARELALL:
+      cm_dvaReleaseAll(dm->dva);
+      break;
+    case CM_DM_LOG:
+      if (dm->logfn) dm->logfn(dm->loguser, ctx->t, c->level, c->name);
+      break;
+    case CM_DM_JUMP:
+      return c->target;
+    case CM_DM_NOP:
+      break;
+    }
+    if (rc < 0) {
+      snprintf(ctx->err, ctx->nerr, "%s: DVAwr %s: %s", c->where, c->name, cm_dvaStrError(rc));
+      *warn = 1;
+    }
+  }
+  return -1;
+}
+
+static double clamp01(double v) { return v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v; }
+
+/* the outputs of the running maneuver at maneuver time tm */
+static void outputs(cmDrivMan* dm, double tm) {
+  const cmDmMan* m = &dm->man[dm->cur];
+  cmDmInputs* o = &dm->out;
+  if (m->lon == CM_DM_LONG_MANUAL) {
+    double* dst[4] = {&o->gas, &o->brake, &o->clutch, &o->brakePark};
+    for (int k = 0; k < 4; k++)
+      if (m->ped[k].set) *dst[k] = clamp01(cm_dmRampAt(&m->ped[k], dm->v0[k], tm));
+    const cmDmRamp* g = &m->ped[CM_DM_GEAR];
+    if (g->set && tm >= g->t0 - DM_TEPS) {
+      double v = g->offset ? dm->v0[CM_DM_GEAR] + g->value : g->value;
+      o->gearNo = (int)lround(v);
+    }
+  }
+  if (m->lat == CM_DM_LAT_STEP) o->steerAng = cm_dmRampAt(&m->steer, dm->steer0, tm);
+}
+
+static int dmCalc(void* self, const cmStepCtx* ctx) {
+  cmDrivMan* dm = self;
+  double t = ctx->t, s = curDist(dm);
+  int warn = 0;
+  if (!dm->started) {
+    dm->started = 1;
+    dm->tglob0 = t;
+    dm->dglob0 = s;
+    if (dm->nman > 0) startMan(dm, 0, t, s);
+  }
+  if (dm->ended || dm->nman == 0) {
+    if (dm->ngcmd > 0)
+      (void)runCmds(dm, dm->gcmd0, dm->ngcmd, t - dm->tglob0, s - dm->dglob0, ctx, &warn);
+    return warn;
+  }
+  if (manOver(dm, t - dm->tman0, s - dm->dman0)) {
+    if (dm->cur + 1 >= dm->nman) {
+      dm->ended = 1;
+      if (ctx->end) {
+        *ctx->end = 1;
+        snprintf(ctx->endmsg, ctx->nendmsg, "end of the last maneuver (DrivMan %d)", dm->cur);
+      }
+      dm->manTime = t - dm->tman0;
+      dm->manDist = s - dm->dman0;
+      return 0;
+    }
+    startMan(dm, dm->cur + 1, t, s);
+  }
+  /* a jump starts the target at once; bounded so that a jump loop cannot hang a cycle */
+  int jmp = runCmds(dm, dm->gcmd0, dm->ngcmd, t - dm->tglob0, s - dm->dglob0, ctx, &warn);
+  for (int guard = 0; guard <= dm->nman; guard++) {
+    if (jmp >= 0) startMan(dm, jmp, t, s);
+    const cmDmMan* m = &dm->man[dm->cur];
+    jmp = runCmds(dm, m->cmd0, m->ncmd, t - dm->tman0, s - dm->dman0, ctx, &warn);
+    if (jmp < 0) break;
+  }
+  dm->manNo = dm->cur;
+  dm->manTime = t - dm->tman0;
+  dm->manDist = s - dm->dman0;
+  outputs(dm, dm->manTime);
+  return warn;
+}
+
+const cmKind cm_kindDrivMan = {"Maneuver", dmParams, 2,
+                               "maneuver sequence: Manual pedals, Step steering, commands",
+                               dmCreate, dmReg, dmStart, dmCalc, cm_dmFree};

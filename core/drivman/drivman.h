@@ -1,0 +1,121 @@
+/* drivman.h - the Driving Manager: a sequence of mini maneuvers and their commands
+ * (spec Appendix A, DM.* of 12.1.1; syntax in man/cmsim-testrun.5).
+ *
+ * One engine for both TestRun structures: the reader (parser/read_drivman.h) turns the
+ * old DrivMan.N.* maneuvers and the new DrivMan.Man.N.LongStep/LatStep.M.* steps into one
+ * flat list of cmDmMan. Each has a time limit, a distance limit (on Car.Distance), a
+ * longitudinal part (Manual pedals or hold), a lateral part (Step or hold) and commands.
+ * A maneuver ends when one of its limits is reached; the run ends after the last one.
+ *
+ * Build: reader -> cm_dmResolve (names -> dictionary indices, after every model has
+ * registered) -> the step loop. calc allocates nothing and looks up no strings. */
+#ifndef CMSIM_DRIVMAN_H
+#define CMSIM_DRIVMAN_H
+
+#include <stddef.h>
+
+#include "dict.h"
+#include "drivman/dm_inputs.h"
+#include "dva.h"
+#include "model.h"
+
+/* the actuations of Manual, in this order in cmDmMan.ped */
+enum { CM_DM_GAS = 0, CM_DM_BRAKE, CM_DM_CLUTCH, CM_DM_BRAKEPARK, CM_DM_GEAR, CM_DM_NPED };
+
+/* "<value> <t> <ramp> abs|offset": from the maneuver start value v0 the output ramps
+ * linearly to the target (value, or v0 + value for offset) between t and t + ramp of
+ * maneuver time; before t it holds v0. Gear switches at t (no ramp). */
+typedef struct cmDmRamp {
+  int set;                    /* the key was given */
+  int offset;                 /* 1: target = v0 + value */
+  double value;               /* SI (steering: rad) */
+  double t0, ramp;            /* [s] */
+} cmDmRamp;
+
+typedef enum cmtDmLong { CM_DM_LONG_HOLD = 0, CM_DM_LONG_MANUAL } cmtDmLong;
+typedef enum cmtDmLat { CM_DM_LAT_HOLD = 0, CM_DM_LAT_STEP } cmtDmLat;
+
+typedef enum cmtDmOp {
+  CM_DM_NOP = 0,              /* Label: nothing to do at run time */
+  CM_DM_DVAWR,
+  CM_DM_DVAREL,
+  CM_DM_DVARELALL,            /* DVArel * */
+  CM_DM_LOG,                  /* Log, LogWrnS, LogErrS */
+  CM_DM_JUMP                  /* DMjmp, DMjmpn */
+} cmtDmOp;
+
+/* one command line; conditions Time=/Dist= are relative to the maneuver start (A.1) */
+typedef struct cmDmCmd {
+  cmtDmOp op;
+  int hast, hasd;
+  double tcond, dcond;        /* [s], [m] */
+  char* name;                 /* DVAwr/DVArel quantity, Log text (owned) */
+  int qidx;                   /* name resolved by cm_dmResolve (-1 before) */
+  int mode;                   /* cmDvaMode */
+  long ncycles;
+  double val, extra[2];
+  int nextra;
+  int level;                  /* Log 0, LogWrnS 1, LogErrS 2 */
+  int target;                 /* jump: index into cmDrivMan.man */
+  char where[200];            /* "path:line: key: line N" for messages after the read */
+} cmDmCmd;
+
+typedef struct cmDmMan {
+  double tlimit, dlimit;      /* [s], [m]; <= 0: none */
+  char label[64];
+  cmtDmLong lon;
+  cmDmRamp ped[CM_DM_NPED];
+  cmtDmLat lat;
+  cmDmRamp steer;
+  int cmd0, ncmd;             /* its commands: cmd[cmd0 .. cmd0+ncmd) */
+} cmDmMan;
+
+/* where Log commands go: level 0 info, 1 warning, 2 error; t = simulation time */
+typedef void (*cmDmLogFn)(void* user, double t, int level, const char* msg);
+
+typedef struct cmDrivMan {
+  cmDmInputs out;             /* DM.* (the car reads them through pointers) */
+  int manNo;                  /* DM.ManNo: index of the running maneuver */
+  double manTime, manDist;    /* DM.ManTime [s], DM.ManDist [m] */
+  double initSteer;           /* DrivMan.Init.SteerAng / Man.Start.SteerAng [rad] */
+  int initGear;
+  cmDmMan* man;               /* (nman) */
+  int nman;
+  cmDmCmd* cmd;               /* all commands, maneuvers' and global (ncmd) */
+  int ncmd;
+  int gcmd0, ngcmd;           /* the global DrivMan.Cmds: block */
+  unsigned char* done;        /* per command: fired in this maneuver (ncmd) */
+  /* run state */
+  int started, ended, cur;
+  double tman0, dman0, tglob0, dglob0;
+  double v0[CM_DM_NPED], steer0;
+  /* resolved by cm_dmResolve */
+  const cmDict* dict;
+  cmDva* dva;
+  int distIdx;                /* Car.Distance, -1 if the run has none */
+  cmDmLogFn logfn;
+  void* loguser;
+} cmDrivMan;
+
+/* an empty Driving Manager (no maneuvers: DM.* hold their initial values); NULL if out of
+ * memory. cm_dmFree(NULL) is fine. */
+cmDrivMan* cm_dmNew(double initSteer, int initGear);
+void cm_dmFree(void* dm);
+
+/* after all models registered: quantity names of DVAwr/DVArel -> indices, Car.Distance
+ * for DistLimit and Dist= conditions, the DVA table that commands write into.
+ * 0 OK; 1 usable with a warning in err (no Car.Distance but distances are used: they
+ * never trigger); -1 error in err ("path:line: key: line N: DVAwr: unknown quantity 'X'") */
+int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_t nerr);
+
+/* where Log/LogWrnS/LogErrS go (none: they are dropped) */
+void cm_dmSetLog(cmDrivMan* dm, cmDmLogFn fn, void* user);
+
+/* "<value> <t> <ramp>" evaluated at maneuver time tm from the start value v0 */
+double cm_dmRampAt(const cmDmRamp* r, double v0, double tm);
+
+/* the kind "Maneuver" of family DrivMan; cm_simAddInstance(s, &cm_familyDrivMan,
+ * &cm_kindDrivMan, dm, "", ...) adds a reader-built instance */
+extern const cmKind cm_kindDrivMan;
+
+#endif

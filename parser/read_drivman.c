@@ -1,0 +1,587 @@
+/* read_drivman.c - both DrivMan maneuver structures into one cmDrivMan (Appendix A) */
+#include "read_drivman.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "strutil.h"
+
+#define DEG2RAD 0.017453292519943295
+#define MAXTOK 16
+#define MAXMAN 10000
+
+typedef struct Rd {
+  cmiFile* f;
+  cmiDiag* dg;
+  int strict;
+  cmDrivMan* dm;
+  int capman, capcmd;
+  int* manfirst;              /* file maneuver number -> engine maneuver (nfile) */
+  int nfile;
+  int oom;
+} Rd;
+
+typedef struct Toks {
+  char buf[512];
+  char* t[MAXTOK];
+  int n;
+} Toks;
+
+/* split on blanks; -1 if the text is too long or has too many tokens */
+static int tokenize(const char* s, Toks* tk) {
+  size_t n = strlen(s);
+  tk->n = 0;
+  if (n >= sizeof tk->buf) return -1;
+  memcpy(tk->buf, s, n + 1);
+  char* p = tk->buf;
+  while (*p) {
+    while (cmu_isBlank(*p)) *p++ = '\0';
+    if (!*p) break;
+    if (tk->n == MAXTOK) return -1;
+    tk->t[tk->n++] = p;
+    while (*p && !cmu_isBlank(*p)) p++;
+  }
+  return 0;
+}
+
+/* a "$Name" left in a value: a named value the file gives no default for */
+static int namedLeft(Rd* r, const cmiEntry* e, const char* v) {
+  const char* d = strchr(v, '$');
+  if (!d) return 0;
+  cmi_entryError(r->f, e, r->dg, "named value '%.*s' has no default (give one with -D '%.*s=...')",
+                 (int)strcspn(d, " \t"), d, (int)strcspn(d, " \t"), d);
+  return 1;
+}
+
+/* the whole token is a number */
+static int num(const char* s, double* v) {
+  const char* end;
+  return cmu_parseNum(s, &end, v) == 0 && *end == '\0';
+}
+
+/* a known form that the engine does not simulate yet: a warning, or an error when strict */
+static void unsupported(Rd* r, const cmiEntry* e, const char* fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void unsupported(Rd* r, const cmiEntry* e, const char* fmt, ...) {
+  char msg[400];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  if (r->strict) cmi_error(r->dg, r->f->path, e->line, e->key, "not supported yet: %s", msg);
+  else cmi_warn(r->dg, r->f->path, e->line, e->key, "not supported yet: %s (ignored)", msg);
+}
+
+/* value of a KV key, marked used; NULL if absent, "" if empty */
+static const char* val(Rd* r, const char* key, const cmiEntry** ep) {
+  const cmiEntry* e = cmi_find(r->f, key);
+  *ep = e;
+  if (!e) return NULL;
+  if (e->type != CMI_KV) {
+    cmi_entryError(r->f, e, r->dg, "expected 'Key = value', got a block");
+    ((cmiEntry*)e)->used = 1;
+    return NULL;
+  }
+  const char* v = "";
+  cmi_getStr(r->f, key, "", &v, r->dg);
+  while (cmu_isBlank(*v)) v++;
+  return v;
+}
+
+/* an optional number where an empty value means "none" (Snapshot.TimeLimit = ) */
+static int optNum(Rd* r, const char* key, double* out) {
+  const cmiEntry* e;
+  const char* v = val(r, key, &e);
+  if (!v) return 0;
+  Toks tk;
+  if (tokenize(v, &tk) < 0 || tk.n > 1 || (tk.n == 1 && !num(tk.t[0], out))) {
+    cmi_entryError(r->f, e, r->dg, "expected a number, got '%s'", v);
+    return -1;
+  }
+  return tk.n;
+}
+
+static int absOff(const char* s, int* offset) {
+  if (strcmp(s, "abs") == 0) *offset = 0;
+  else if (strcmp(s, "offset") == 0) *offset = 1;
+  else return -1;
+  return 0;
+}
+
+/* "<value> <t> <ramp> abs|offset" of Gas, Brake, Clutch, BrakePark, Gear */
+static void readRamp(Rd* r, const char* key, double fac, cmDmRamp* out) {
+  const cmiEntry* e;
+  const char* v = val(r, key, &e);
+  memset(out, 0, sizeof *out);
+  if (!v || !v[0] || namedLeft(r, e, v)) return;
+  Toks tk;
+  if (tokenize(v, &tk) < 0 || tk.n != 4 || !num(tk.t[0], &out->value) ||
+      !num(tk.t[1], &out->t0) || !num(tk.t[2], &out->ramp) || absOff(tk.t[3], &out->offset) < 0 ||
+      out->t0 < 0.0 || out->ramp < 0.0) {
+    cmi_entryError(r->f, e, r->dg,
+                   "expected '<value> <t> <ramp> abs|offset' (t, ramp >= 0 s), got '%s'", v);
+    return;
+  }
+  out->value *= fac;
+  out->set = 1;
+}
+
+static const char* const longKnown = "Manual, Driver, VelControl, Stop, Backward, VelExtInput";
+
+static void readLong(Rd* r, const char* key, cmDmMan* m) {
+  const cmiEntry* e;
+  const char* v = val(r, key, &e);
+  Toks tk;
+  if (!v || tokenize(v, &tk) < 0 || tk.n == 0) return;
+  const char* verb = tk.t[0];
+  if (strcmp(verb, "Manual") == 0 && tk.n == 1) {
+    m->lon = CM_DM_LONG_MANUAL;
+  } else if (strcmp(verb, "Manual") == 0) {
+    cmi_entryError(r->f, e, r->dg, "Manual takes no arguments, got '%s'", v);
+  } else if (strcmp(verb, "Driver") == 0 || strcmp(verb, "VelControl") == 0 ||
+             strcmp(verb, "Stop") == 0 || strcmp(verb, "Backward") == 0 ||
+             strcmp(verb, "VelExtInput") == 0 || strcmp(verb, "UserDriver") == 0) {
+    unsupported(r, e, "longitudinal '%s'", verb);
+  } else {
+    cmi_entryError(r->f, e, r->dg, "unknown longitudinal dynamics '%s' (known: %s)", verb,
+                   longKnown);
+  }
+}
+
+/* Step <angle deg> <t> <ramp> abs|offset <0|1> */
+static void readLat(Rd* r, const char* key, cmDmMan* m) {
+  const cmiEntry* e;
+  const char* v = val(r, key, &e);
+  Toks tk;
+  if (!v || tokenize(v, &tk) < 0 || tk.n == 0) return;
+  const char* verb = tk.t[0];
+  if (strcmp(verb, "Step") == 0) {
+    cmDmRamp* s = &m->steer;
+    if (namedLeft(r, e, v)) return;
+    double flag = 0;
+    if (tk.n != 6 || !num(tk.t[1], &s->value) || !num(tk.t[2], &s->t0) ||
+        !num(tk.t[3], &s->ramp) || absOff(tk.t[4], &s->offset) < 0 || !num(tk.t[5], &flag) ||
+        (flag != 0.0 && flag != 1.0) || s->t0 < 0.0 || s->ramp < 0.0) {
+      cmi_entryError(r->f, e, r->dg,
+                     "expected 'Step <angle deg> <t> <ramp> abs|offset 0|1' (t, ramp >= 0 s), "
+                     "got '%s'", v);
+      memset(s, 0, sizeof *s);
+      return;
+    }
+    s->value *= DEG2RAD;
+    s->set = 1;
+    m->lat = CM_DM_LAT_STEP;
+  } else if (strcmp(verb, "Driver") == 0 || strcmp(verb, "Sinus") == 0 ||
+             strcmp(verb, "SinusSweep") == 0 || strcmp(verb, "SteerControl") == 0) {
+    unsupported(r, e, "lateral '%s'", verb);
+  } else {
+    cmi_entryError(r->f, e, r->dg,
+                   "unknown lateral dynamics '%s' (known: Step, Driver, Sinus, SinusSweep, "
+                   "SteerControl)", verb);
+  }
+}
+
+static void readSteerMode(Rd* r, const char* key) {
+  const cmiEntry* e;
+  const char* v = val(r, key, &e);
+  if (!v || !v[0] || strcmp(v, "Angle") == 0) return;
+  if (strcmp(v, "Torque") == 0) unsupported(r, e, "steering by torque");
+  else cmi_entryError(r->f, e, r->dg, "unknown steer mode '%s' (known: Angle, Torque)", v);
+}
+
+static void readCond(Rd* r, const char* key, const char* what) {
+  const cmiEntry* e;
+  const char* v = val(r, key, &e);
+  if (v && v[0]) unsupported(r, e, "%s (needs expressions)", what);
+}
+
+static cmDmCmd* newCmd(Rd* r) {
+  cmDrivMan* dm = r->dm;
+  if (dm->ncmd == r->capcmd) {
+    int nc = r->capcmd ? 2 * r->capcmd : 16;
+    cmDmCmd* p = realloc(dm->cmd, (size_t)nc * sizeof *p);
+    if (!p) { r->oom = 1; return NULL; }
+    dm->cmd = p;
+    r->capcmd = nc;
+  }
+  cmDmCmd* c = &dm->cmd[dm->ncmd++];
+  memset(c, 0, sizeof *c);
+  c->qidx = -1;
+  c->target = -1;
+  return c;
+}
+
+static const char* const cmdKnown =
+    "DVAwr, DVArel, Log, LogWrnS, LogErrS, Label, DMjmp, DMjmpn";
+
+/* one command line (A.1): [Time=t] [Dist=s] Cmd args; returns 0, or -1 after an error */
+static int parseCmd(Rd* r, const cmiEntry* e, int ln, const char* line, cmDmMan* m) {
+  const char* p = line;
+  while (cmu_isBlank(*p)) p++;
+  if (!*p || *p == '#') return 0;
+  if (*p == '[') {
+    unsupported(r, e, "line %d: condition prefix '[...]' (needs expressions)", ln);
+    return 0;
+  }
+  Toks tk;
+  if (tokenize(p, &tk) < 0) {
+    cmi_entryError(r->f, e, r->dg, "line %d: too long or too many words", ln);
+    return -1;
+  }
+  int k = 0, hast = 0, hasd = 0;
+  double tc = 0, dc = 0;
+  for (; k < tk.n; k++) {
+    const char* w = tk.t[k];
+    if (strncmp(w, "Time=", 5) == 0 || strncmp(w, "Dist=", 5) == 0) {
+      double v;
+      if (!num(w + 5, &v) || v < 0.0) {
+        cmi_entryError(r->f, e, r->dg, "line %d: bad condition '%s' (expected a number >= 0)",
+                       ln, w);
+        return -1;
+      }
+      if (w[0] == 'T') { hast = 1; tc = v; }
+      else { hasd = 1; dc = v; }
+    } else {
+      break;
+    }
+  }
+  if (k == tk.n) {
+    cmi_entryError(r->f, e, r->dg, "line %d: a condition without a command", ln);
+    return -1;
+  }
+  const char* cmd = tk.t[k];
+  int na = tk.n - k - 1;
+  char** a = &tk.t[k + 1];
+  cmDmCmd c;
+  memset(&c, 0, sizeof c);
+  c.qidx = -1;
+  c.target = -1;
+  c.hast = hast;
+  c.hasd = hasd;
+  c.tcond = tc;
+  c.dcond = dc;
+  snprintf(c.where, sizeof c.where, "%s:%d: %s: line %d", r->f->path, e->line, e->key, ln);
+  const char* name = NULL;
+  if (strcmp(cmd, "DVAwr") == 0) {
+    /* DVAwr <Quant> <Mode> <nCycles> <Val> [Val2] [nCyclesRamp] (A.3) */
+    if (na < 4 || na > 6) {
+      cmi_entryError(r->f, e, r->dg,
+                     "line %d: DVAwr: expected '<Quant> <Mode> <nCycles> <Val> [Val2] "
+                     "[nCyclesRamp]', got %d arguments", ln, na);
+      return -1;
+    }
+    c.op = CM_DM_DVAWR;
+    name = a[0];
+    c.mode = cm_dvaModeFromName(a[1]);
+    if (c.mode < 0) {
+      cmi_entryError(r->f, e, r->dg,
+                     "line %d: DVAwr: unknown mode '%s' (known: Abs, Off, Fac, FacOff, AbsRamp, "
+                     "OffRamp, FacRamp, FacOffRamp)", ln, a[1]);
+      return -1;
+    }
+    double nc;
+    if (!num(a[2], &nc) || nc != floor(nc) || nc < -1.0 || nc > 2e9) {
+      cmi_entryError(r->f, e, r->dg, "line %d: DVAwr: nCycles must be an integer >= -1, got '%s'",
+                     ln, a[2]);
+      return -1;
+    }
+    c.ncycles = (long)nc;
+    c.nextra = na - 4;
+    if (!num(a[3], &c.val) || (c.nextra > 0 && !num(a[4], &c.extra[0])) ||
+        (c.nextra > 1 && !num(a[5], &c.extra[1]))) {
+      cmi_entryError(r->f, e, r->dg, "line %d: DVAwr: expected numbers after the mode", ln);
+      return -1;
+    }
+    /* the argument rules of the mode, checked now by the DVA itself on a scratch table */
+    cmDva* scratch = cm_dvaNew(1);
+    if (!scratch) { r->oom = 1; return -1; }
+    int rc = cm_dvaWriteArgs(scratch, 0, (cmDvaMode)c.mode, CM_DVA_DM, c.ncycles, c.val, c.extra,
+                             c.nextra);
+    cm_dvaFree(scratch);
+    if (rc < 0) {
+      cmi_entryError(r->f, e, r->dg, "line %d: DVAwr: %s for mode %s", ln, cm_dvaStrError(rc),
+                     a[1]);
+      return -1;
+    }
+  } else if (strcmp(cmd, "DVArel") == 0) {
+    if (na != 1) {
+      cmi_entryError(r->f, e, r->dg, "line %d: DVArel: expected '<Quant>' or '*'", ln);
+      return -1;
+    }
+    if (strcmp(a[0], "*") == 0) c.op = CM_DM_DVARELALL;
+    else { c.op = CM_DM_DVAREL; name = a[0]; }
+  } else if (strcmp(cmd, "Log") == 0 || strcmp(cmd, "LogWrnS") == 0 ||
+             strcmp(cmd, "LogErrS") == 0) {
+    c.op = CM_DM_LOG;
+    c.level = cmd[3] == 'W' ? 1 : cmd[3] == 'E' ? 2 : 0;
+    /* the text after the command word, one pair of quotes removed (A.5) */
+    const char* s = strstr(p, cmd) + strlen(cmd);
+    while (cmu_isBlank(*s)) s++;
+    size_t n = strlen(s);
+    while (n > 0 && cmu_isBlank(s[n - 1])) n--;
+    if (n >= 2 && s[0] == '"' && s[n - 1] == '"') { s++; n -= 2; }
+    else if (n > 0 && s[0] == '"') {
+      cmi_entryError(r->f, e, r->dg, "line %d: %s: unterminated quote", ln, cmd);
+      return -1;
+    }
+    c.name = cmu_strndup(s, n);
+    if (!c.name) { r->oom = 1; return -1; }
+  } else if (strcmp(cmd, "Label") == 0) {
+    if (na != 1) {
+      cmi_entryError(r->f, e, r->dg, "line %d: Label: expected one name", ln);
+      return -1;
+    }
+    c.op = CM_DM_NOP;
+    if (m && !m->label[0]) snprintf(m->label, sizeof m->label, "%s", a[0]);
+  } else if (strcmp(cmd, "DMjmp") == 0 || strcmp(cmd, "DMjmpn") == 0) {
+    double v;
+    if (na != 1 || (cmd[5] == 'n' && (!num(a[0], &v) || v < 0 || v != floor(v) || v > MAXMAN))) {
+      cmi_entryError(r->f, e, r->dg, "line %d: %s: expected one %s", ln, cmd,
+                     cmd[5] == 'n' ? "maneuver number" : "label");
+      return -1;
+    }
+    c.op = CM_DM_JUMP;
+    if (cmd[5] == 'n') c.target = -2 - (int)v;   /* a file number, mapped after the read */
+    else name = a[0];
+  } else if (strncmp(cmd, "Kl15", 4) == 0 || strncmp(cmd, "Kl50", 4) == 0 ||
+             strncmp(cmd, "VhclOp", 6) == 0 || strcmp(cmd, "ExtInp") == 0) {
+    unsupported(r, e, "line %d: %.*s", ln, (int)strcspn(cmd, "="), cmd);
+    return 0;
+  } else if (strcmp(cmd, "Eval") == 0 || strchr(p, '=') || strchr(p, '?') || strstr(p, "Qu::")) {
+    unsupported(r, e, "line %d: expression '%s'", ln, p);
+    return 0;
+  } else {
+    cmi_entryError(r->f, e, r->dg, "line %d: unknown command '%s' (known: %s)", ln, cmd, cmdKnown);
+    return -1;
+  }
+  if (name && !(c.name = strdup(name))) { r->oom = 1; return -1; }
+  cmDmCmd* slot = newCmd(r);
+  if (!slot) { free(c.name); return -1; }
+  *slot = c;
+  return 0;
+}
+
+/* a Cmds: block; skip = the same text was already read (new structure Lat = Long copy) */
+static void readCmds(Rd* r, const char* key, cmDmMan* m) {
+  const cmiEntry* e = cmi_find(r->f, key);
+  const char* const* lines;
+  int n = cmi_getLines(r->f, key, &lines);
+  for (int i = 0; i < n && !r->oom; i++) (void)parseCmd(r, e, i + 1, lines[i], m);
+}
+
+static int sameLines(cmiFile* f, const char* k1, const char* k2) {
+  const char* const* a;
+  const char* const* b;
+  int na = cmi_getLines(f, k1, &a), nb = cmi_getLines(f, k2, &b);
+  if (na != nb) return 0;
+  for (int i = 0; i < na; i++)
+    if (strcmp(a[i], b[i]) != 0) return 0;
+  return 1;
+}
+
+static cmDmMan* newMan(Rd* r) {
+  cmDrivMan* dm = r->dm;
+  if (dm->nman == r->capman) {
+    int nc = r->capman ? 2 * r->capman : 8;
+    cmDmMan* p = realloc(dm->man, (size_t)nc * sizeof *p);
+    if (!p) { r->oom = 1; return NULL; }
+    dm->man = p;
+    r->capman = nc;
+  }
+  cmDmMan* m = &dm->man[dm->nman++];
+  memset(m, 0, sizeof *m);
+  m->cmd0 = dm->ncmd;
+  return m;
+}
+
+static void readLimit(Rd* r, const char* key, double* lim) {
+  double v = 0;
+  if (optNum(r, key, &v) == 1 && v > 0.0 && (*lim <= 0.0 || v < *lim)) *lim = v;
+}
+
+static void markUsed(Rd* r, const char* key) {
+  const char* v;
+  cmiEntry* e = cmi_find(r->f, key);
+  if (e && e->type == CMI_KV) cmi_getStr(r->f, key, "", &v, r->dg);
+  else if (e) e->used = 1;
+}
+
+static void readPedals(Rd* r, const char* pre, cmDmMan* m) {
+  static const char* const pk[CM_DM_NPED] = {"Gas", "Brake", "Clutch", "BrakePark", "Gear"};
+  char key[160];
+  for (int k = 0; k < CM_DM_NPED; k++) {
+    snprintf(key, sizeof key, "%s%s", pre, pk[k]);
+    readRamp(r, key, 1.0, &m->ped[k]);
+  }
+}
+
+/* old structure: DrivMan.N.* */
+static void readOld(Rd* r, int nfile) {
+  char pre[64], key[160];
+  for (int i = 0; i < nfile && !r->oom; i++) {
+    cmDmMan* m = newMan(r);
+    if (!m) return;
+    r->manfirst[i] = r->dm->nman - 1;
+    snprintf(pre, sizeof pre, "DrivMan.%d.", i);
+#define K(s) (snprintf(key, sizeof key, "%s%s", pre, s), key)
+    readLimit(r, K("TimeLimit"), &m->tlimit);
+    readLimit(r, K("DistLimit"), &m->dlimit);
+    const cmiEntry* e;
+    const char* lab = val(r, K("Label"), &e);
+    if (lab) snprintf(m->label, sizeof m->label, "%s", lab);
+    markUsed(r, K("Info"));
+    readCond(r, K("EndCondition"), "EndCondition");
+    readLong(r, K("LongDyn"), m);
+    readLat(r, K("LatDyn"), m);
+    readSteerMode(r, K("SteerMode"));
+    readPedals(r, pre, m);
+    readCmds(r, K("Cmds"), m);
+#undef K
+    m->ncmd = r->dm->ncmd - m->cmd0;
+  }
+}
+
+/* new structure: DrivMan.Man.N.{LongStep,LatStep}.M.*; step M of both lists is one
+ * maneuver of the engine (CombinedSteps = 1, the only form in the corpus) */
+static void readNew(Rd* r, int nfile) {
+  char key[200], lp[96], tp[96];
+  for (int i = 0; i < nfile && !r->oom; i++) {
+    long nlong = 0, nlat = 0, comb = 1;
+    snprintf(key, sizeof key, "DrivMan.Man.%d.nLongSteps", i);
+    cmi_getInt(r->f, key, 0, &nlong, r->dg);
+    snprintf(key, sizeof key, "DrivMan.Man.%d.nLatSteps", i);
+    cmi_getInt(r->f, key, 0, &nlat, r->dg);
+    snprintf(key, sizeof key, "DrivMan.Man.%d.CombinedSteps", i);
+    cmi_getInt(r->f, key, 1, &comb, r->dg);
+    if (comb != 1) unsupported(r, cmi_find(r->f, key), "separate (not combined) step lists");
+    static const char* const other[] = {"MaxExec", "ConsiderDomain", "Transition.Interrupt",
+                                        "Transition.EndCond", "Transition.SimultanStart",
+                                        "Info", "Label"};
+    for (size_t k = 0; k < sizeof other / sizeof other[0]; k++) {
+      snprintf(key, sizeof key, "DrivMan.Man.%d.%s", i, other[k]);
+      markUsed(r, key);
+    }
+    if (nlong < 0 || nlat < 0 || nlong > MAXMAN || nlat > MAXMAN) {
+      cmi_error(r->dg, r->f->path, 0, "DrivMan.Man.N.nLongSteps",
+                "step counts of maneuver %d out of range", i);
+      return;
+    }
+    long nst = nlong > nlat ? nlong : nlat;
+    r->manfirst[i] = r->dm->nman;
+    for (long s = 0; s < nst && !r->oom; s++) {
+      cmDmMan* m = newMan(r);
+      if (!m) return;
+      snprintf(lp, sizeof lp, "DrivMan.Man.%d.LongStep.%ld.", i, s);
+      snprintf(tp, sizeof tp, "DrivMan.Man.%d.LatStep.%ld.", i, s);
+#define K(p, x) (snprintf(key, sizeof key, "%s%s", p, x), key)
+      for (int side = 0; side < 2; side++) {
+        const char* p = side ? tp : lp;
+        if (s >= (side ? nlat : nlong)) continue;
+        readLimit(r, K(p, "TimeLimit"), &m->tlimit);
+        readLimit(r, K(p, "DistLimit"), &m->dlimit);
+        markUsed(r, K(p, "Info"));
+        readCond(r, K(p, "EndCond"), "EndCond");
+        if (side) {
+          readLat(r, K(p, "Dyn"), m);
+          readSteerMode(r, K(p, "SteerMode"));
+        } else {
+          readLong(r, K(p, "Dyn"), m);
+          readPedals(r, p, m);
+        }
+      }
+      char kl[200], kt[200];
+      snprintf(kl, sizeof kl, "%sCmds", lp);
+      snprintf(tp + strlen(tp), sizeof tp - strlen(tp), "Cmds");
+      snprintf(kt, sizeof kt, "%s", tp);
+#undef K
+      /* the GUI stores one step's Cmds in both lists: run the text once */
+      readCmds(r, kl, m);
+      if (!sameLines(r->f, kl, kt)) readCmds(r, kt, m);
+      m->ncmd = r->dm->ncmd - m->cmd0;
+    }
+  }
+}
+
+/* jump targets: DMjmpn numbers and DMjmp labels -> engine maneuvers */
+static void linkJumps(Rd* r) {
+  cmDrivMan* dm = r->dm;
+  for (int i = 0; i < dm->ncmd; i++) {
+    cmDmCmd* c = &dm->cmd[i];
+    if (c->op != CM_DM_JUMP) continue;
+    if (c->target <= -2) {
+      int n = -2 - c->target;
+      c->target = n < r->nfile ? r->manfirst[n] : -1;
+      if (c->target < 0 || c->target >= dm->nman)
+        cmi_error(r->dg, NULL, 0, NULL, "%s: DMjmpn: no maneuver %d (there are %d)", c->where, n,
+                  r->nfile);
+    } else {
+      for (int k = 0; k < dm->nman; k++)
+        if (strcmp(dm->man[k].label, c->name) == 0) { c->target = k; break; }
+      if (c->target < 0)
+        cmi_error(r->dg, NULL, 0, NULL, "%s: DMjmp: no maneuver has the label '%s'", c->where,
+                  c->name);
+    }
+  }
+}
+
+int cmi_buildDrivManEx(cmiFile* tr, int flags, cmDrivMan** out, cmiDiag* dg) {
+  *out = NULL;
+  int nerr0 = dg->nerr;
+  Rd r;
+  memset(&r, 0, sizeof r);
+  r.f = tr;
+  r.dg = dg;
+  r.strict = (flags & CMI_DM_STRICT) != 0;
+  long nold = 0, nnew = 0;
+  int hasold = cmi_getInt(tr, "DrivMan.nDMan", 0, &nold, dg);
+  int hasnew = cmi_getInt(tr, "DrivMan.nMan", 0, &nnew, dg);
+  if (hasold > 0 && hasnew > 0) {
+    cmi_entryError(tr, cmi_find(tr, "DrivMan.nMan"), dg,
+                   "both DrivMan.nDMan (old structure) and DrivMan.nMan (new) are given");
+    return -1;
+  }
+  if (nold < 0 || nold > MAXMAN || nnew < 0 || nnew > MAXMAN) {
+    const char* k = hasold > 0 ? "DrivMan.nDMan" : "DrivMan.nMan";
+    cmi_entryError(tr, cmi_find(tr, k), dg, "maneuver count outside 0..%d", MAXMAN);
+    return -1;
+  }
+  /* initial values: DrivMan.Init.* (old) or DrivMan.Man.Start.* (new) */
+  const char* ipre = hasnew > 0 ? "DrivMan.Man.Start." : "DrivMan.Init.";
+  char key[96];
+  double steer = 0, gear = 0;
+  snprintf(key, sizeof key, "%sSteerAng", ipre);
+  optNum(&r, key, &steer);
+  snprintf(key, sizeof key, "%sGearNo", ipre);
+  if (optNum(&r, key, &gear) == 1 && (gear != floor(gear) || fabs(gear) > 20))
+    cmi_entryError(tr, cmi_find(tr, key), dg, "expected a gear number -20..20, got %g", gear);
+  r.dm = cm_dmNew(steer * DEG2RAD, (int)gear);
+  r.nfile = (int)(hasnew > 0 ? nnew : nold);
+  r.manfirst = calloc((size_t)r.nfile + 1, sizeof *r.manfirst);
+  if (!r.dm || !r.manfirst) r.oom = 1;
+  if (!r.oom) {
+    if (hasnew > 0) readNew(&r, r.nfile);
+    else readOld(&r, r.nfile);
+  }
+  if (!r.oom) {
+    markUsed(&r, "DrivMan.SpeedUnit");
+    r.dm->gcmd0 = r.dm->ncmd;
+    readCmds(&r, "DrivMan.Cmds", NULL);
+    r.dm->ngcmd = r.dm->ncmd - r.dm->gcmd0;
+    linkJumps(&r);
+  }
+  free(r.manfirst);
+  if (r.oom) cmi_error(dg, tr->path, 0, "DrivMan", "out of memory");
+  if (r.oom || dg->nerr > nerr0) {
+    cm_dmFree(r.dm);
+    return -1;
+  }
+  *out = r.dm;
+  return 0;
+}
+
+int cmi_buildDrivMan(cmiFile* tr, cmDrivMan** out, cmiDiag* dg) {
+  return cmi_buildDrivManEx(tr, 0, out, dg);
+}

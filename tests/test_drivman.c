@@ -1,0 +1,349 @@
+/* test_drivman.c - the maneuver sequence, Manual pedals, Step steering, Cmds (issue 7) */
+#include <dirent.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+
+#include "drivman/drivman.h"
+#include "dva.h"
+#include "read_drivman.h"
+#include "test.h"
+
+#define DT 0.01
+#define D2R 0.017453292519943295
+
+/* a small run: DrivMan's quantities, Car.Distance, one test quantity */
+typedef struct Rig {
+  cmiDiag dg;
+  cmiFile* f;
+  cmDrivMan* dm;
+  cmDict* dict;
+  cmDva* dva;
+  double dist, q;
+  int end;
+  char err[400], endmsg[200];
+  char log[400];
+  long cycle;
+} Rig;
+
+static void onLog(void* user, double t, int level, const char* msg) {
+  Rig* r = user;
+  size_t n = strlen(r->log);
+  snprintf(r->log + n, sizeof r->log - n, "%d@%.2f:%s;", level, t, msg);
+}
+
+/* 0 built and resolved; -1 read error (dg); -2 resolve error (err) */
+static int rigNew(Rig* r, const char* text) {
+  memset(r, 0, sizeof *r);
+  cmi_diagInit(&r->dg);
+  if (cmi_readMem("tr", text, strlen(text), &r->dg, &r->f) < 0) return -1;
+  if (cmi_buildDrivMan(r->f, &r->dm, &r->dg) < 0) return -1;
+  r->dict = cm_dictNew();
+  r->dva = cm_dvaNew(0);
+  if (cm_kindDrivMan.reg(r->dm, r->dict, "", r->err, sizeof r->err) < 0) return -2;
+  cm_dictAdd(r->dict, "Car.Distance", "m", CM_QDOUBLE, &r->dist);
+  cm_dictAdd(r->dict, "Test.q", "", CM_QDOUBLE, &r->q);
+  if (cm_dmResolve(r->dm, r->dict, r->dva, r->err, sizeof r->err) != 0) return -2;
+  cm_dmSetLog(r->dm, onLog, r);
+  if (cm_kindDrivMan.start(r->dm, r->err, sizeof r->err) < 0) return -2;
+  return 0;
+}
+
+static void rigFree(Rig* r) {
+  cm_dmFree(r->dm);
+  cm_dvaFree(r->dva);
+  cm_dictFree(r->dict);
+  cmi_free(r->f);
+  cmi_diagFree(&r->dg);
+}
+
+/* one cycle: DrivMan, then DVA(DM) as in the step loop */
+static int rigStep(Rig* r) {
+  cmStepCtx ctx = {(double)r->cycle * DT, DT, r->cycle, r->err, sizeof r->err, &r->end,
+                   r->endmsg, sizeof r->endmsg};
+  int rc = cm_kindDrivMan.calc(r->dm, &ctx);
+  cm_dvaApply(r->dva, r->dict, CM_DVA_DM);
+  r->cycle++;
+  return rc;
+}
+
+/* run until time t (the cycle at t has been calculated) */
+static void rigTo(Rig* r, double t) {
+  while ((double)r->cycle * DT <= t + 1e-9 && !r->end) rigStep(r);
+}
+
+static void t_sequence_timing(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 3\nDrivMan.0.TimeLimit = 1\nDrivMan.1.TimeLimit = 2\n"
+                    "DrivMan.2.TimeLimit = 0.5\nDrivMan.2.Label = last\n") == 0);
+  int sw1 = -1, sw2 = -1, endc = -1;
+  for (int k = 0; k < 1000 && !r.end; k++) {
+    int before = r.dm->manNo;
+    rigStep(&r);
+    if (r.dm->manNo == 1 && before == 0) sw1 = k;
+    if (r.dm->manNo == 2 && before == 1) sw2 = k;
+    if (r.end) endc = k;
+  }
+  ENSURE(sw1 == 100 && sw2 == 300 && endc == 350);
+  ENSURE_STR(r.endmsg, "end of the last maneuver (DrivMan 2)");
+  ENSURE_NEAR(r.dm->manTime, 0.5, 1e-12);
+  rigFree(&r);
+}
+
+static void t_distance_limit(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 2\nDrivMan.0.DistLimit = 5\nDrivMan.1.TimeLimit = 1\n") == 0);
+  for (int k = 0; k < 10; k++) {
+    r.dist = k * 1.0;         /* 100 m/s */
+    rigStep(&r);
+  }
+  ENSURE(r.dm->manNo == 1 && !r.end);
+  ENSURE_NEAR(r.dm->manDist, 4.0, 1e-12);   /* maneuver 1 began at 5 m, now 9 m */
+  rigFree(&r);
+}
+
+static void t_pedal_ramps(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 2\n"
+                    "DrivMan.0.TimeLimit = 1\nDrivMan.0.LongDyn = Manual\n"
+                    "DrivMan.0.Gas = 0.6 0.1 0.2 abs\nDrivMan.0.Brake = 1 0 0 abs\n"
+                    "DrivMan.0.Gear = 2 0.5 0 abs\n"
+                    "DrivMan.1.TimeLimit = 1\nDrivMan.1.LongDyn = Manual\n"
+                    "DrivMan.1.Gas = 0.2 0 0.4 offset\nDrivMan.1.Brake = -0.5 0.2 0 offset\n"
+                    "DrivMan.1.Clutch = 0.3 0 0 abs\n") == 0);
+  rigTo(&r, 0.05);
+  ENSURE_NEAR(r.dm->out.gas, 0.0, 1e-12);              /* before t = 0.1 */
+  ENSURE_NEAR(r.dm->out.brake, 1.0, 1e-12);            /* ramp 0: at once */
+  rigTo(&r, 0.2);
+  ENSURE_NEAR(r.dm->out.gas, 0.3, 1e-9);               /* (0.2-0.1)/0.2 of 0.6 */
+  ENSURE(r.dm->out.gearNo == 0);
+  rigTo(&r, 0.5);
+  ENSURE_NEAR(r.dm->out.gas, 0.6, 1e-12);
+  ENSURE(r.dm->out.gearNo == 2);
+  rigTo(&r, 1.1);                                      /* maneuver 1, tm = 0.1 */
+  ENSURE(r.dm->manNo == 1);
+  ENSURE_NEAR(r.dm->out.gas, 0.6 + 0.2 * 0.25, 1e-9);
+  ENSURE_NEAR(r.dm->out.brake, 1.0, 1e-12);
+  ENSURE_NEAR(r.dm->out.clutch, 0.3, 1e-12);
+  rigTo(&r, 1.5);
+  ENSURE_NEAR(r.dm->out.gas, 0.8, 1e-12);
+  ENSURE_NEAR(r.dm->out.brake, 0.5, 1e-12);
+  ENSURE(r.dm->out.gearNo == 2);                       /* held */
+  rigFree(&r);
+}
+
+static void t_steer_step(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.Init.SteerAng = 10\nDrivMan.nDMan = 2\n"
+                    "DrivMan.0.TimeLimit = 1\nDrivMan.0.LatDyn = Step 30 0.5 0.2 abs 1\n"
+                    "DrivMan.1.TimeLimit = 1\nDrivMan.1.LatDyn = Step -40 0 0.5 offset 0\n") == 0);
+  rigTo(&r, 0.0);
+  ENSURE_NEAR(r.dm->out.steerAng, 10 * D2R, 1e-12);
+  rigTo(&r, 0.6);
+  ENSURE_NEAR(r.dm->out.steerAng, 20 * D2R, 1e-9);     /* halfway from 10 to 30 deg */
+  rigTo(&r, 0.9);
+  ENSURE_NEAR(r.dm->out.steerAng, 30 * D2R, 1e-12);
+  rigTo(&r, 1.25);
+  ENSURE_NEAR(r.dm->out.steerAng, 10 * D2R, 1e-9);     /* 30 - 40 * 0.5 */
+  rigTo(&r, 1.8);
+  ENSURE_NEAR(r.dm->out.steerAng, -10 * D2R, 1e-12);
+  rigFree(&r);
+}
+
+static void t_new_structure(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nMan = 1\nDrivMan.Man.Start.GearNo = 3\n"
+                    "DrivMan.Man.0.nLongSteps = 2\nDrivMan.Man.0.nLatSteps = 2\n"
+                    "DrivMan.Man.0.CombinedSteps = 1\n"
+                    "DrivMan.Man.0.LongStep.0.TimeLimit = 0.5\n"
+                    "DrivMan.Man.0.LongStep.0.Dyn = Manual\n"
+                    "DrivMan.Man.0.LongStep.0.Gas = 1 0 0 abs\n"
+                    "DrivMan.Man.0.LatStep.0.TimeLimit = 0.5\n"
+                    "DrivMan.Man.0.LatStep.0.Dyn = Step 0 0 0 abs 1\n"
+                    "DrivMan.Man.0.LongStep.1.TimeLimit = 0.3\n"
+                    "DrivMan.Man.0.LongStep.1.Dyn = Manual\n"
+                    "DrivMan.Man.0.LongStep.1.Brake = 1 0.0 0.2 abs\n"
+                    "DrivMan.Man.0.LongStep.1.Cmds:\n\tLog \"brake\"\n"
+                    "DrivMan.Man.0.LatStep.1.Cmds:\n\tLog \"brake\"\n"
+                    "DrivMan.Man.0.LatStep.1.Dyn = Step 90 0 0 abs 1\n") == 0);
+  ENSURE(r.dm->nman == 2 && r.dm->out.gearNo == 3);
+  rigTo(&r, 0.6);
+  ENSURE(r.dm->manNo == 1);
+  ENSURE_NEAR(r.dm->out.brake, 0.5, 1e-9);
+  ENSURE_NEAR(r.dm->out.steerAng, 90 * D2R, 1e-12);
+  ENSURE_STR(r.log, "0@0.50:brake;");                  /* the duplicated text runs once */
+  rigTo(&r, 2);
+  ENSURE(r.end && r.cycle == 81);
+  rigFree(&r);
+}
+
+static void t_dvawr_dvarel(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 2\nDrivMan.0.TimeLimit = 1\n"
+                    "DrivMan.0.Cmds:\n\t# hold\n\tDVAwr Test.q Abs 3 7\n"
+                    "\tTime=0.5 DVAwr DM.Brake Abs -1 0.4\n"
+                    "\tTime=0.2 Dist=0.3 Log \"early\"\n"
+                    "DrivMan.1.TimeLimit = 1\nDrivMan.1.Cmds:\n\tTime=0.1 DVArel DM.Brake\n"
+                    "DrivMan.Cmds:\n\tLogWrnS \"go\"\n") == 0);
+  r.q = 1;
+  rigStep(&r);                                         /* cycle 0: written in its own cycle */
+  ENSURE_NEAR(r.q, 7, 0);
+  rigStep(&r);
+  rigStep(&r);
+  ENSURE_NEAR(r.q, 7, 0);
+  r.q = 1;
+  rigStep(&r);                                         /* 3 cycles over */
+  ENSURE_NEAR(r.q, 1, 0);
+  r.dist = 0.35;
+  rigStep(&r);                                         /* Dist=0.3 before Time=0.2 */
+  ENSURE_STR(r.log, "1@0.00:go;0@0.04:early;");
+  rigTo(&r, 0.49);
+  ENSURE_NEAR(r.dm->out.brake, 0, 0);
+  rigTo(&r, 0.5);
+  ENSURE_NEAR(r.dm->out.brake, 0.4, 0);
+  rigTo(&r, 1.09);
+  ENSURE_NEAR(r.dm->out.brake, 0.4, 0);
+  rigTo(&r, 1.1);                                      /* released: DrivMan's own value */
+  ENSURE(!cm_dvaActive(r.dva, cm_dictFind(r.dict, "DM.Brake")));
+  rigFree(&r);
+}
+
+static void t_jumps(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 3\nDrivMan.0.TimeLimit = 1\n"
+                    "DrivMan.0.Cmds:\n\tTime=0.2 DMjmp fin\n"
+                    "DrivMan.1.TimeLimit = 1\nDrivMan.2.TimeLimit = 0.1\n"
+                    "DrivMan.2.Cmds:\n\tLabel fin\n\tDVArel *\n") == 0);
+  rigTo(&r, 0.2);
+  ENSURE(r.dm->manNo == 2);
+  rigTo(&r, 1);
+  ENSURE(r.end && r.cycle == 31);
+  rigFree(&r);
+}
+
+/* the exact message of a bad TestRun text */
+static int badMsg(const char* text, const char* want) {
+  Rig r;
+  int rc = rigNew(&r, text);
+  const char* got = rc == -1 ? cmi_diagText(&r.dg) : rc == -2 ? r.err : "";
+  int ok = strcmp(got, want) == 0;
+  if (!ok) cmt_fail(__FILE__, __LINE__, "got \"%s\"\nwant \"%s\"", got, want);
+  rigFree(&r);
+  return ok;
+}
+
+static void t_bad_forms(void) {
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Gas = 1 0 abs\n",
+                "tr:2: DrivMan.0.Gas: expected '<value> <t> <ramp> abs|offset' (t, ramp >= 0 s), "
+                "got '1 0 abs'\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.LatDyn = Step 5 0 1 rel 1\n",
+                "tr:2: DrivMan.0.LatDyn: expected 'Step <angle deg> <t> <ramp> abs|offset 0|1' "
+                "(t, ramp >= 0 s), got 'Step 5 0 1 rel 1'\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.LongDyn = Fly 3\n",
+                "tr:2: DrivMan.0.LongDyn: unknown longitudinal dynamics 'Fly' (known: Manual, "
+                "Driver, VelControl, Stop, Backward, VelExtInput)\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\t# c\n\tDVAwr DM.Gas Absolut -1 1\n",
+                "tr:2: DrivMan.0.Cmds: line 2: DVAwr: unknown mode 'Absolut' (known: Abs, Off, "
+                "Fac, FacOff, AbsRamp, OffRamp, FacRamp, FacOffRamp)\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tJump 3\n",
+                "tr:2: DrivMan.0.Cmds: line 1: unknown command 'Jump' (known: DVAwr, DVArel, "
+                "Log, LogWrnS, LogErrS, Label, DMjmp, DMjmpn)\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tDVAwr DM.Gas Abs -1\n",
+                "tr:2: DrivMan.0.Cmds: line 1: DVAwr: expected '<Quant> <Mode> <nCycles> <Val> "
+                "[Val2] [nCyclesRamp]', got 3 arguments\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tDVAwr No.Such Abs -1 1\n",
+                "tr:2: DrivMan.0.Cmds: line 1: DVAwr: unknown quantity 'No.Such'"));
+  ENSURE(badMsg("DrivMan.nDMan = 2\nDrivMan.1.Cmds:\n\tDMjmp nowhere\n",
+                "tr:2: DrivMan.1.Cmds: line 1: DMjmp: no maneuver has the label 'nowhere'\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.LatDyn = Step $amp 0 0 abs 1\n",
+                "tr:2: DrivMan.0.LatDyn: named value '$amp' has no default (give one with -D "
+                "'$amp=...')\n"));
+}
+
+static void t_unsupported_warns(void) {
+  const char* txt = "DrivMan.nDMan = 1\nDrivMan.0.LongDyn = Driver 1 0 80\n"
+                    "DrivMan.0.Cmds:\n\tEval first() ? Qu::x = 0\n";
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmiFile* f = NULL;
+  cmDrivMan* dm = NULL;
+  ENSURE(cmi_readMem("tr", txt, strlen(txt), &dg, &f) == 0);
+  ENSURE(cmi_buildDrivMan(f, &dm, &dg) == 0 && dg.nwarn == 2 && dg.nerr == 0);
+  cm_dmFree(dm);
+  ENSURE(cmi_buildDrivManEx(f, CMI_DM_STRICT, &dm, &dg) == -1 && !dm);
+  ENSURE(strstr(cmi_diagText(&dg), "tr:2: DrivMan.0.LongDyn: not supported yet: longitudinal "
+                                   "'Driver'\n"));
+  cmi_free(f);
+  cmi_diagFree(&dg);
+}
+
+/* every corpus TestRun's DrivMan section builds, or fails with "path:line: key: ..." */
+typedef struct Walk { int built, warned, failed, badmsg; } Walk;
+
+static void walkDir(const char* dir, Walk* w, int depth) {
+  DIR* d = opendir(dir);
+  if (!d || depth > 8) { if (d) closedir(d); return; }
+  struct dirent* de;
+  while ((de = readdir(d))) {
+    if (de->d_name[0] == '.') continue;
+    char p[4096];
+    snprintf(p, sizeof p, "%s/%s", dir, de->d_name);
+    struct stat st;
+    if (stat(p, &st) != 0) continue;
+    if (S_ISDIR(st.st_mode)) { walkDir(p, w, depth + 1); continue; }
+    cmiDiag dg;
+    cmi_diagInit(&dg);
+    cmiFile* f = NULL;
+    if (cmi_readFile(p, &dg, &f) == 0 &&
+        (cmi_has(f, "DrivMan.nDMan") || cmi_has(f, "DrivMan.nMan"))) {
+      cmDrivMan* dm = NULL;
+      if (cmi_buildDrivMan(f, &dm, &dg) == 0) {
+        if (dg.nwarn) w->warned++;
+        else w->built++;
+      } else {
+        w->failed++;
+        size_t n = strlen(p);
+        const char* t = cmi_diagText(&dg);
+        if (strncmp(t, p, n) != 0 || t[n] != ':') w->badmsg++;
+      }
+      cm_dmFree(dm);
+    }
+    cmi_free(f);
+    cmi_diagFree(&dg);
+  }
+  closedir(d);
+}
+
+static void t_corpus(void) {
+  const char* root = getenv("CMSIM_CORPUS");
+  if (!root) root = "../shared/corpus/carmaker";
+  DIR* d = opendir(root);
+  if (!d) return;                                      /* no corpus here: nothing to check */
+  Walk w = {0, 0, 0, 0};
+  struct dirent* de;
+  while ((de = readdir(d))) {
+    if (de->d_name[0] == '.') continue;
+    char p[4096];
+    snprintf(p, sizeof p, "%s/%s/Data/TestRun", root, de->d_name);
+    walkDir(p, &w, 0);
+    snprintf(p, sizeof p, "%s/%s/data/TestRun", root, de->d_name);
+    walkDir(p, &w, 0);
+  }
+  closedir(d);
+  ENSURE(w.badmsg == 0);
+  ENSURE(w.built + w.warned + w.failed >= 40);         /* 44 in the corpus of 2026 */
+  ENSURE(w.failed <= 1);                               /* Lenkwinkelsprung: $steerStepAmp */
+}
+
+const cmtTest test_drivman[] = {
+    {"sequence timing", t_sequence_timing},
+    {"distance limit", t_distance_limit},
+    {"pedal ramps", t_pedal_ramps},
+    {"steer step", t_steer_step},
+    {"new structure", t_new_structure},
+    {"DVAwr DVArel Log", t_dvawr_dvarel},
+    {"jumps", t_jumps},
+    {"bad forms", t_bad_forms},
+    {"unsupported warns", t_unsupported_warns},
+    {"corpus", t_corpus},
+    {NULL, NULL},
+};
