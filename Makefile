@@ -36,7 +36,8 @@ $(B)/libcmsim.a: $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(BIN)/cmsim: $(B)/cli/cmsim.o $(B)/cli/cli_ifile.o $(B)/cli/cli_run.o $(B)/cli/cli_util.o $(B)/libcmsim.a
+$(BIN)/cmsim: $(B)/cli/cmsim.o $(B)/cli/cli_ifile.o $(B)/cli/cli_run.o $(B)/cli/cli_util.o \
+              $(B)/cli/cli_diff.o $(B)/libcmsim.a
 	@mkdir -p $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
 
@@ -55,6 +56,15 @@ $(B)/tests/runner: $(TEST_OBJ) $(B)/libcmsim.a
 # unit tests, CLI tests, bad-input fixtures; one combined "N passed, N failed" line last
 test: $(BIN)/cmsim $(B)/tests/runner
 	@sh tests/run.sh $(B)/tests/runner $(BIN)/cmsim
+
+# golden results: every data/TestRun against tests/golden/ (also part of "make test");
+# golden-update rewrites the references (commit them with the reason for the change)
+.PHONY: golden golden-update
+golden: $(BIN)/cmsim
+	@CMSIM=$(BIN)/cmsim sh tests/cli/test_golden.sh
+
+golden-update: $(BIN)/cmsim
+	@GOLDEN_UPDATE=1 CMSIM=$(BIN)/cmsim sh tests/cli/test_golden.sh
 
 # the same tests under ASan+UBSan, in a separate build tree
 sanitize:
