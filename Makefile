@@ -72,9 +72,9 @@ sanitize:
 	  OPT='-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all' \
 	  LDFLAGS='-fsanitize=address,undefined' test
 
-# zero-warning build with clang (the default build uses $(CC), normally gcc)
+# zero-warning build with clang (the default build uses $(CC), normally gcc), tests included
 clang:
-	$(MAKE) --no-print-directory CC=clang B=build-clang BIN=build-clang/bin all
+	$(MAKE) --no-print-directory CC=clang B=build-clang BIN=build-clang/bin all build-clang/tests/runner
 
 # libFuzzer on the infofile reader; FUZZ_SECONDS bounds the run (not part of CI)
 FUZZ_SECONDS ?= 60

@@ -16,7 +16,7 @@ typedef struct cmtTest {
 } cmtTest;
 
 /* record a failure; the runner counts a test as failed if any check failed */
-void cmt_fail(const char* file, int line, const char* fmt, ...);
+void cmt_fail(const char* file, int line, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
 
 /* path of the built-in data/ folder and of a scratch folder private to this run */
 const char* cmt_datadir(void);
