@@ -278,6 +278,15 @@ static void checkModels(Checker* k, const char* path) {
       cmi_readFile(vp, &k->dg, &veh) == 0 && cmi_ovrApply(&k->c->ovr, "Vehicle", veh, &k->dg) == 0) {
     cmCar* car = NULL;
     if (cmi_buildCar(veh, tr, &k->proj, &k->c->ovr, 0.001, &car, &k->dg) == 0) cm_carFree(car);
+    /* the unknown-key report: what no model of this run reads (FileIdent & co. aside) */
+    if (k->c->unused && k->dg.nerr == 0) {
+      const cmiEntry* un[4096];
+      int n = cmi_unused(veh, un, 4096);
+      for (int i = 0; i < n && i < 4096; i++)
+        if (strcmp(un[i]->key, "FileIdent") && strcmp(un[i]->key, "FileCreator") &&
+            strcmp(un[i]->key, "Description"))
+          cmi_warn(&k->dg, veh->path, un[i]->line, un[i]->key, "not read by any model of cmsim");
+    }
   }
   cmi_free(veh);
   cmi_free(tr);
@@ -289,6 +298,7 @@ static int parseCommon(int* argc, char*** argv, cliCommon* c, const char* cmd) {
   char** av = *argv;
   for (; i < *argc; i++) {
     if (strcmp(av[i], "-p") == 0 && i + 1 < *argc) c->project = av[++i];
+    else if (strcmp(av[i], "--unused") == 0) c->unused = 1;
     else if (strcmp(av[i], "-D") == 0 && i + 1 < *argc) {
       if (cmi_ovrAdd(&c->ovr, av[++i], err, sizeof err) < 0) { cli_error("%s", err); return -1; }
     } else if (strncmp(av[i], "-D", 2) == 0 && av[i][2]) {

@@ -14,6 +14,7 @@
 typedef struct cliCommon {
   const char* project;        /* -p DIR or NULL */
   cmiOverrides ovr;           /* -D */
+  int unused;                 /* check --unused: list the keys no model read */
 } cliCommon;
 
 /* "cmsim: message" on stderr */

@@ -58,4 +58,8 @@ run check-kind 2 "$CMSIM" check -D Vehicle:SuspF.Spring.Kind=Magic DemoRun &&
   has_text check-kind "SuspF.Spring.Kind: (set with -D) kind 'Magic' is not supported (supported: Hookean)" "$TMP/err"
 run check-mass 2 "$CMSIM" check -D Vehicle:Body.mass=abc DemoRun &&
   has_text check-mass "Body.mass: (set with -D) 'abc' is not a number" "$TMP/err"
+# the unknown-key report: keys that no model reads, with their lines
+run check-unused 0 "$CMSIM" check --unused -D Vehicle:Body.Colour=red DemoRun &&
+  has_text check-unused "DemoCar: Body.Colour: warning: not read by any model of cmsim" "$TMP/err.n"
+has_text check-unused-line "/data/Vehicle/DemoCar:8: RefPointInputSystem: warning: not read by any model of cmsim" "$TMP/err.n"
 finish
