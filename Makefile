@@ -26,7 +26,7 @@ TEST_OBJ   := $(TEST_SRC:%.c=$(B)/%.o)
 CLI_TOOLS  := cmsim
 
 .PHONY: all test unit sanitize clang fuzz bench run install clean
-all: $(BIN)/cmsim $(BIN)/tireutil
+all: $(BIN)/cmsim $(BIN)/tireutil $(BIN)/obstutil
 
 $(B)/%.o: %.c
 	@mkdir -p $(dir $@)
@@ -45,6 +45,10 @@ $(BIN)/tireutil: $(B)/cli/tireutil.o $(B)/libcmsim.a
 	@mkdir -p $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
 
+$(BIN)/obstutil: $(B)/cli/obstutil.o $(B)/libcmsim.a
+	@mkdir -p $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
+
 # the suite list: one X(name) per tests/test_*.c (no hand-kept table to forget)
 $(B)/tests/suites.h: $(wildcard tests/test_*.c) tests/gen_suites.sh
 	@mkdir -p $(dir $@)
@@ -58,7 +62,7 @@ $(B)/tests/runner: $(TEST_OBJ) $(B)/libcmsim.a
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
 
 # unit tests, CLI tests, bad-input fixtures; one combined "N passed, N failed" line last
-test: $(BIN)/cmsim $(BIN)/tireutil $(B)/tests/runner
+test: $(BIN)/cmsim $(BIN)/tireutil $(BIN)/obstutil $(B)/tests/runner
 	@sh tests/run.sh $(B)/tests/runner $(BIN)/cmsim
 
 # golden results: every data/TestRun against tests/golden/ (also part of "make test");
@@ -101,11 +105,12 @@ $(B)/bench/bench: $(B)/bench/bench.o $(B)/libcmsim.a
 run: $(BIN)/cmsim
 	$(BIN)/cmsim check -p . DemoRun
 
-install: $(BIN)/cmsim $(BIN)/tireutil
+install: $(BIN)/cmsim $(BIN)/tireutil $(BIN)/obstutil
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 \
 	  $(DESTDIR)$(PREFIX)/share/man/man5 $(DESTDIR)$(PREFIX)/share/cmsim
 	install -m 755 $(BIN)/cmsim $(DESTDIR)$(PREFIX)/bin/
 	install -m 755 $(BIN)/tireutil $(DESTDIR)$(PREFIX)/bin/
+	install -m 755 $(BIN)/obstutil $(DESTDIR)$(PREFIX)/bin/
 	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 	install -m 644 man/*.5 $(DESTDIR)$(PREFIX)/share/man/man5/
 	cp -R data $(DESTDIR)$(PREFIX)/share/cmsim/

@@ -1,0 +1,168 @@
+/* pt.h - the powertrain (spec chapter 8): engine, clutch, gearbox, driveline, wheel spin.
+ *
+ * The powertrain owns the rotation of the four wheels (spec 8.1.3: "four wheels and the
+ * engine potentially rotating with different speeds"). The car hands in, per wheel, the tire
+ * torque about the axle, the brake torque magnitude and the spin inertia, plus the driver's
+ * gas, clutch and gear; the powertrain returns wheel speeds and angles, drive torques and the
+ * PT.* quantities of 12.3. Interface of 8.7, Fig. 8.20.
+ *
+ * Kinds: GenFront and GenRear (8.2) with the engine "Mapping" (DragFullLoad or linear2D,
+ * 8.3.1), the clutch "Manual" (three-plate model, EQ 37-46), the gearbox "Manual" (8.5.1,
+ * EQ 50, nFit ramp) and an open differential (8.2.3, no coupling).
+ *
+ * Degrees of freedom: engine + clutch input (omE); clutch output + gearbox input (omC, a
+ * free DOF only in neutral, else omC = iG iD (omL + omR) / 2); the four wheels, the two
+ * driven ones coupled through the open differential (cage speed = mean of both).
+ * Integration: one linearly implicit (backward) Euler step of the whole system per call;
+ * the clutch spring-damper and an optional tire slope dTauTire are implicit, brakes and the
+ * engine's ignition-off drag are Coulomb friction solved by an active set (a wheel can be held
+ * at rest), the clutch torque limits by saturation. Stable at 1 ms for any clutch stiffness;
+ * no allocation in cm_ptStep. docs/MODELS-pt.md has the equations and readings.
+ *
+ * Sign conventions: speeds positive rolling forward; tauTire is the torque of the tire force
+ * about the wheel axis (negative when the road resists forward rolling, as vhcl_eom's
+ * tauSpin); TrqDrive is the torque of the driveline on the wheel. */
+#ifndef CMSIM_PT_H
+#define CMSIM_PT_H
+
+#include <stddef.h>
+
+#include "dict.h"
+#include "util/table.h"
+
+#define CM_PT_MAXGEAR 16
+
+typedef enum cmtPtKind { CM_PT_GENFRONT = 0, CM_PT_GENREAR } cmtPtKind;
+typedef enum cmtPtEtKind { CM_PT_ET_DRAGFULL = 0, CM_PT_ET_LINEAR2D } cmtPtEtKind;
+
+/* engine torque, 8.3.1; speeds in the tables in rpm, everything else SI */
+typedef struct cmPtEngine {
+  int kind;                   /* cmtPtEtKind */
+  cmuLut1 drag, full;         /* DragFullLoad: torque [Nm] over speed [rpm], held outside */
+  double ampDrag, ampFull;    /* DragPower.Amplify, FullLoadPower.Amplify */
+  double exponent;            /* gas exponent (1 = linear) */
+  cmuMapSec map;              /* linear2D: torque over (rpm, gas) */
+  double ampMap;              /* Mapping.Amplify */
+  double I;                   /* Engine.I [kg m^2] */
+  double nIdle;               /* informational idle speed [rpm] (0: from the drag line) */
+  double rotvOff;             /* stall speed [rad/s]: the engine stops below it (0: never) */
+  double starterTrq;          /* starter torque [Nm] */
+  double starterOff;          /* starter switch-off speed [rad/s] */
+  double trqKl15Off;          /* drag with ignition off [Nm] (negative; Coulomb-like) */
+} cmPtEngine;
+
+/* manual clutch, EQ 37-46; SI units (the file's deg based units converted by the reader) */
+typedef struct cmPtClutch {
+  double Iin, Iout;           /* [kg m^2] */
+  double conPos, disPos;      /* ConnectPos, DisconnectPos [0..1] */
+  double trqFric, trqKd;      /* Trq_max_fric, Trq_max_kd [Nm] */
+  double dFric;               /* d_fric [Nm s/rad] */
+  double kFP;                 /* k_FP [Nm/rad] */
+  double dFP;                 /* d_FP [Nm s/rad] */
+} cmPtClutch;
+
+/* manual gearbox, 8.5.1 */
+typedef struct cmPtGearBox {
+  double Iin, Iout;           /* [kg m^2] */
+  double iFwd[CM_PT_MAXGEAR]; /* forward ratios, gear 1.. */
+  double iBwd[CM_PT_MAXGEAR]; /* backward ratios (stored negative), gear -1.. */
+  int nFwd, nBwd;
+  int nFit;                   /* synchronisation steps (ratio ramps over nFit calls) */
+} cmPtGearBox;
+
+/* open differential of the driven axle, 8.2.3 */
+typedef struct cmPtDiff {
+  double i;                   /* input shaft to cage */
+  double Iin, Iout, Icage;    /* input, each output shaft, cage [kg m^2] */
+} cmPtDiff;
+
+typedef struct cmPtPrm {
+  int kind;                   /* cmtPtKind */
+  cmPtEngine eng;
+  cmPtClutch cl;
+  cmPtGearBox gb;
+  cmPtDiff diff;
+  double Idl;                 /* DriveLine.I_in [kg m^2] */
+} cmPtPrm;
+
+/* the car's inputs for one step */
+typedef struct cmPtIn {
+  double tauTire[4];          /* tire torque about the axle [Nm] (FL FR RL RR) */
+  double dTauTire[4];         /* optional d tauTire / d omega [Nm s/rad] (<= 0); 0 = explicit */
+  double Tbrake[4];           /* brake torque magnitude [Nm], against the rotation */
+  double Iwheel[4];           /* wheel spin inertia [kg m^2] (> 0) */
+  double gas;                 /* DM.Gas [0..1] */
+  double clutch;              /* DM.Clutch [0..1], 1 = pedal pressed = open */
+  int gear;                   /* DM.GearNo: 0 neutral, 1.. forward, -1.. backward */
+  int ignition;               /* DM.Ignition (Kl15) */
+  int starter;                /* DM.StarterCtrl (Kl50) */
+  double dt;                  /* step [s] */
+} cmPtIn;
+
+/* outputs: the PT.* quantities (12.3) and what the car needs */
+typedef struct cmPtOut {
+  double rotv[4], rot[4];     /* PT.W<pos>.rotv [rad/s], .rot [rad] (rot in [0, 2 pi)) */
+  double trqDrive[4];         /* PT.W<pos>.TrqDrive [Nm] */
+  double trqB2W[4];           /* PT.W<pos>.Trq_B2W [Nm] (signed, the applied brake torque) */
+  double engRotv, engRot, engTrq; /* PT.Engine.rotv / rot / Trq */
+  int engOn, engStarter;      /* PT.Engine.on, PT.Engine.Starter */
+  double clRotvIn, clRotvOut, clRotIn, clRotOut;
+  double clTrqE2C, clTrqC2GB; /* PT.Clutch.Trq_E2C, Trq_C2GB [Nm] */
+  double gbRotvIn, gbRotvOut, gbRotIn, gbRotOut;
+  double gbTrqC2GB, gbTrqGB2DL, gbI; /* PT.GearBox.Trq_C2GB, Trq_GB2DL, i */
+  int gbGearNo;               /* PT.GearBox.GearNo */
+  double diffRotvIn, diffTrqIn; /* PT.Gen.DL.FDiff|RDiff.rotv_in, Trq_ext2in */
+} cmPtOut;
+
+typedef struct cmPt {
+  cmPtPrm p;
+  /* state */
+  double omE, rotE;           /* engine + clutch input */
+  double omC, rotC;           /* clutch output + gearbox input */
+  double phi;                 /* clutch spring deflection friction plate -> output [rad] */
+  double om[4], rot[4];       /* wheels */
+  double rotGbOut;            /* gearbox output angle [rad] */
+  int on;                     /* engine running */
+  int gear;                   /* gear in force */
+  double iG;                  /* gearbox ratio in force (ramps during a shift) */
+  double iFrom, iTo;          /* shift ramp */
+  int shiftLeft;              /* ramp calls left */
+  cmPtOut o;
+} cmPt;
+
+/* --- components (pt_engine.c, pt_clutch.c, pt_gearbox.c) ------------------------------ */
+
+/* engine torque [Nm] from the map at speed om [rad/s] and gas [0..1] (running engine) */
+double cm_ptEngineMap(const cmPtEngine* e, double om, double gas);
+/* the idle speed [rad/s] of Fig. 8.12: the highest speed where the drag line crosses zero
+ * from positive to negative; 0 if it never does */
+double cm_ptEngineIdle(const cmPtEngine* e);
+/* the stall speed of Fig. 8.12: the lower zero crossing (negative to positive); 0 if none */
+double cm_ptEngineStallDefault(const cmPtEngine* e);
+void cm_ptEngineFree(cmPtEngine* e);
+
+/* clutch weighting lambda of EQ 38-39 for the pedal (0 = closed .. 1 = open) */
+double cm_ptClutchLambda(const cmPtClutch* c, double pedal);
+
+/* ratio of a gear (0 for neutral or a gear the box does not have) */
+double cm_ptGearRatio(const cmPtGearBox* g, int gear);
+/* 1 if the box has the gear (0 always) */
+int cm_ptGearValid(const cmPtGearBox* g, int gear);
+
+/* --- the powertrain (pt_generic.c) --------------------------------------------------- */
+
+/* check parameters: 0, or -1 with a reason */
+int cm_ptCheck(const cmPtPrm* p, char* err, size_t nerr);
+/* take over p (tables are owned by pt from now on) and set the state: engine running at
+ * its idle speed (nIdle, else the drag zero crossing), neutral, wheels at rest */
+void cm_ptInit(cmPt* pt, const cmPtPrm* p);
+void cm_ptFree(cmPt* pt);
+/* start rolling: wheels at om [rad/s] each, gearbox in gear with the clutch closed and the
+ * engine following (gear 0: engine keeps its speed) */
+void cm_ptSetRolling(cmPt* pt, const double om[4], int gear);
+/* one step of in->dt; 0, or -1 if the inputs are not usable (message in err) */
+int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr);
+/* register the PT.* quantities of pt->o in d; 0 or -1 (message in err) */
+int cm_ptRegister(cmPt* pt, cmDict* d, char* err, size_t nerr);
+
+#endif

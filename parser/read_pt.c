@@ -1,0 +1,275 @@
+/* read_pt.c - PowerTrain.* of a vehicle (GenFront / GenRear, Mapping, Manual, Manual) */
+#include "read_pt.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "infofile_table.h"
+
+#define PI 3.14159265358979323846
+#define RPM (PI / 30.0)
+#define PERDEG (180.0 / PI)   /* x per deg -> x per rad */
+
+typedef struct rd {
+  cmiFile* f;
+  cmiDiag* dg;
+  char key[160];
+} rd;
+
+/* the corpus' PowerTrain.Engine.X if present, else the spec's PowerTrain.ET.X */
+static const char* ek(rd* r, const char* x) {
+  snprintf(r->key, sizeof r->key, "PowerTrain.Engine.%s", x);
+  if (cmi_has(r->f, r->key)) return r->key;
+  snprintf(r->key, sizeof r->key, "PowerTrain.ET.%s", x);
+  return r->key;
+}
+
+static const char* k2(rd* r, const char* a, const char* b) {
+  snprintf(r->key, sizeof r->key, "PowerTrain.%s.%s", a, b);
+  return r->key;
+}
+
+static void nonNeg(rd* r, const char* key, double def, double* out) {
+  if (cmi_getDbl(r->f, key, def, out, r->dg) == 1 && !(*out >= 0.0)) {
+    cmi_entryError(r->f, cmi_find(r->f, key), r->dg, "must be >= 0");
+    *out = def;
+  }
+}
+
+static void unsupported(rd* r, const char* kind, const char* which) {
+  cmi_entryError(r->f, cmi_find(r->f, r->key), r->dg, "kind '%s' is not supported (supported: %s)",
+                 kind, which);
+}
+
+/* mark keys under prefix whose rest starts with one of the names as read */
+static void accept(rd* r, const char* prefix, const char* const* names, int warn) {
+  size_t n = strlen(prefix);
+  for (int k = 0; k < r->f->ne; k++) {
+    cmiEntry* e = &r->f->e[k];
+    if (e->type == CMI_COMMENT || e->used || strncmp(e->key, prefix, n) != 0) continue;
+    for (int i = 0; names[i]; i++) {
+      if (strncmp(e->key + n, names[i], strlen(names[i])) != 0) continue;
+      e->used = 1;
+      if (warn) cmi_warn(r->dg, r->f->path, e->line, e->key, "not modelled (ignored)");
+      break;
+    }
+  }
+}
+
+static void leftovers(rd* r, const char* prefix) {
+  size_t n = strlen(prefix);
+  for (int k = 0; k < r->f->ne; k++) {
+    cmiEntry* e = &r->f->e[k];
+    if (e->type == CMI_COMMENT || e->used || strncmp(e->key, prefix, n) != 0) continue;
+    cmi_entryError(r->f, e, r->dg, "key is not supported by this powertrain");
+    e->used = 1;
+  }
+}
+
+/* a component of a kind not supported: its other keys are not reported one by one */
+static void swallow(rd* r, const char* prefix) {
+  size_t n = strlen(prefix);
+  for (int k = 0; k < r->f->ne; k++)
+    if (strncmp(r->f->e[k].key, prefix, n) == 0) r->f->e[k].used = 1;
+}
+
+static void engine(rd* r, cmPtEngine* e) {
+  cmiKind kind;
+  const char* key = ek(r, "Kind");
+  int rc = cmi_getKind(r->f, key, &kind, r->dg);
+  if (rc == 0) cmi_error(r->dg, r->f->path, 0, "PowerTrain.Engine.Kind", "missing required key");
+  if (rc <= 0) return;
+  const char* mk = kind.name;
+  char mkind[96] = "";
+  if (strcmp(kind.name, "Mapping") == 0) {
+    const char* s;
+    key = ek(r, "Mapping.Kind");
+    if (cmi_getStr(r->f, key, "DragFullLoad", &s, r->dg) >= 0) snprintf(mkind, sizeof mkind, "%s", s);
+    mk = mkind;
+    /* "DragFullLoad 1" style */
+    char* sp = strchr(mkind, ' ');
+    if (sp) *sp = '\0';
+  } else {
+    snprintf(r->key, sizeof r->key, "%s", cmi_find(r->f, "PowerTrain.Engine.Kind")
+                                              ? "PowerTrain.Engine.Kind" : "PowerTrain.ET.Kind");
+  }
+  if (strcmp(mk, "DragFullLoad") == 0) {
+    e->kind = CM_PT_ET_DRAGFULL;
+    if (cmi_getLut1(r->f, ek(r, "DragPower"), CMU_EXTRAP_HOLD, &e->drag, r->dg) == 0)
+      cmi_error(r->dg, r->f->path, 0, "PowerTrain.Engine.DragPower", "missing required key");
+    if (cmi_getLut1(r->f, ek(r, "FullLoadPower"), CMU_EXTRAP_HOLD, &e->full, r->dg) == 0)
+      cmi_error(r->dg, r->f->path, 0, "PowerTrain.Engine.FullLoadPower", "missing required key");
+    (void)cmi_getDbl(r->f, ek(r, "DragPower.Amplify"), 1.0, &e->ampDrag, r->dg);
+    (void)cmi_getDbl(r->f, ek(r, "FullLoadPower.Amplify"), 1.0, &e->ampFull, r->dg);
+    if (cmi_getDbl(r->f, ek(r, "Exponent"), 1.0, &e->exponent, r->dg) == 1 && !(e->exponent > 0.0)) {
+      cmi_entryError(r->f, cmi_find(r->f, r->key), r->dg, "must be > 0");
+      e->exponent = 1.0;
+    }
+  } else if (strcmp(mk, "linear2D") == 0 || strcmp(mk, "Linear2D") == 0) {
+    e->kind = CM_PT_ET_LINEAR2D;
+    e->exponent = 1.0;
+    if (cmi_getMapSec(r->f, ek(r, "Mapping.Data"), &e->map, r->dg) == 0)
+      cmi_error(r->dg, r->f->path, 0, "PowerTrain.Engine.Mapping.Data", "missing required key");
+    (void)cmi_getDbl(r->f, ek(r, "Mapping.Amplify"), 1.0, &e->ampMap, r->dg);
+  } else {
+    unsupported(r, mk, "Mapping with Mapping.Kind DragFullLoad or linear2D");
+    swallow(r, "PowerTrain.Engine.");
+    swallow(r, "PowerTrain.ET.");
+    return;
+  }
+  if (cmi_reqDbl(r->f, ek(r, "I"), &e->I, r->dg) == 1 && !(e->I > 0.0))
+    cmi_entryError(r->f, cmi_find(r->f, r->key), r->dg, "must be > 0");
+  nonNeg(r, ek(r, "nIdle"), 0.0, &e->nIdle);
+  double v;
+  if (cmi_getDbl(r->f, ek(r, "rotvOff"), -1.0, &v, r->dg) == 1) e->rotvOff = v * RPM;
+  else e->rotvOff = -1.0;
+  (void)cmi_getDbl(r->f, ek(r, "Starter.Trq"), 10.0, &e->starterTrq, r->dg);
+  if (cmi_getDbl(r->f, ek(r, "Starter.rotvOff"), -1.0, &v, r->dg) == 1) e->starterOff = v * RPM;
+  else e->starterOff = -1.0;
+  (void)cmi_getDbl(r->f, ek(r, "TrqKl15Off"), -80.0, &e->trqKl15Off, r->dg);
+}
+
+static void clutch(rd* r, cmPtClutch* c) {
+  cmiKind kind;
+  int rc = cmi_getKind(r->f, k2(r, "Clutch", "Kind"), &kind, r->dg);
+  if (rc == 0) cmi_error(r->dg, r->f->path, 0, "PowerTrain.Clutch.Kind", "missing required key");
+  if (rc <= 0) return;
+  if (strcmp(kind.name, "Manual") != 0) {
+    unsupported(r, kind.name, "Manual");
+    swallow(r, "PowerTrain.Clutch.");
+    return;
+  }
+  nonNeg(r, k2(r, "Clutch", "I_in"), 0.0, &c->Iin);
+  nonNeg(r, k2(r, "Clutch", "I_out"), 0.0, &c->Iout);
+  nonNeg(r, k2(r, "Clutch", "ConnectPos"), 0.3, &c->conPos);
+  nonNeg(r, k2(r, "Clutch", "DisconnectPos"), 0.7, &c->disPos);
+  double tmax;
+  nonNeg(r, k2(r, "Clutch", "Trq_max"), 300.0, &tmax);
+  nonNeg(r, k2(r, "Clutch", "Trq_max_fric"), tmax, &c->trqFric);
+  nonNeg(r, k2(r, "Clutch", "Trq_max_kd"), tmax, &c->trqKd);
+  nonNeg(r, k2(r, "Clutch", "d_fric"), 0.0175, &c->dFric);
+  nonNeg(r, k2(r, "Clutch", "d_FP"), 0.1167, &c->dFP);
+  c->dFric *= PERDEG;
+  c->dFP *= PERDEG;
+  if (cmi_has(r->f, "PowerTrain.Clutch.c")) {
+    nonNeg(r, k2(r, "Clutch", "c"), 0.0, &c->kFP);
+    const char* s;
+    if (cmi_getStr(r->f, k2(r, "Clutch", "c.Kind"), "Linear", &s, r->dg) == 1 &&
+        strncmp(s, "Linear", 6) != 0)
+      unsupported(r, s, "Linear");
+  } else {
+    nonNeg(r, k2(r, "Clutch", "k_FP"), 1.6667, &c->kFP);
+    c->kFP *= PERDEG;
+  }
+  if (!(c->disPos >= c->conPos))
+    cmi_error(r->dg, r->f->path, 0, "PowerTrain.Clutch.DisconnectPos", "must be >= ConnectPos");
+}
+
+static void gearbox(rd* r, cmPtGearBox* g) {
+  cmiKind kind;
+  int rc = cmi_getKind(r->f, k2(r, "GearBox", "Kind"), &kind, r->dg);
+  if (rc == 0) cmi_error(r->dg, r->f->path, 0, "PowerTrain.GearBox.Kind", "missing required key");
+  if (rc <= 0) return;
+  if (strcmp(kind.name, "Manual") != 0) {
+    unsupported(r, kind.name, "Manual");
+    swallow(r, "PowerTrain.GearBox.");
+    return;
+  }
+  nonNeg(r, k2(r, "GearBox", "I_in"), 0.0, &g->Iin);
+  nonNeg(r, k2(r, "GearBox", "I_out"), 0.0, &g->Iout);
+  rc = cmi_getNums(r->f, k2(r, "GearBox", "iForwardGears"), CM_PT_MAXGEAR, g->iFwd, &g->nFwd, r->dg);
+  if (rc == 0) cmi_error(r->dg, r->f->path, 0, r->key, "missing required key");
+  for (int i = 0; rc == 1 && i < g->nFwd; i++)
+    if (!(g->iFwd[i] > 0.0)) {
+      cmi_entryError(r->f, cmi_find(r->f, r->key), r->dg, "gear %d: ratio must be > 0", i + 1);
+      break;
+    }
+  if (rc == 1 && g->nFwd == 0) cmi_entryError(r->f, cmi_find(r->f, r->key), r->dg, "no gears");
+  (void)cmi_getNums(r->f, k2(r, "GearBox", "iBackwardGears"), CM_PT_MAXGEAR, g->iBwd, &g->nBwd, r->dg);
+  /* backward gears turn the output the other way, whatever sign the file writes */
+  for (int i = 0; i < g->nBwd; i++) g->iBwd[i] = -(g->iBwd[i] < 0 ? -g->iBwd[i] : g->iBwd[i]);
+  long nfit;
+  if (cmi_getInt(r->f, k2(r, "GearBox", "nFit"), 50, &nfit, r->dg) == 1 && (nfit < 0 || nfit > 100000)) {
+    cmi_entryError(r->f, cmi_find(r->f, r->key), r->dg, "must be 0..100000");
+    nfit = 50;
+  }
+  g->nFit = (int)nfit;
+}
+
+static void diff(rd* r, const char* d, cmPtDiff* df, double* idl) {
+  char pre[64];
+  snprintf(pre, sizeof pre, "DL.%s", d);
+  int rc = cmi_getDbl(r->f, k2(r, pre, "i"), 0.0, &df->i, r->dg);
+  if (rc == 0) rc = cmi_getDbl(r->f, "PowerTrain.DL.iDiff_mean", 0.0, &df->i, r->dg);
+  if (rc == 0) cmi_error(r->dg, r->f->path, 0, k2(r, pre, "i"), "missing required key");
+  else if (rc == 1 && !(df->i > 0.0))
+    cmi_error(r->dg, r->f->path, 0, k2(r, pre, "i"), "must be > 0");
+  nonNeg(r, k2(r, pre, "I_in"), 0.0, &df->Iin);
+  nonNeg(r, k2(r, pre, "I_out"), 0.0, &df->Iout);
+  nonNeg(r, k2(r, pre, "I_Cage"), 0.0, &df->Icage);
+  const char* s;
+  if (cmi_getStr(r->f, k2(r, pre, "Cpl.Kind"), "", &s, r->dg) == 1 && s[0]) {
+    char kn[96];
+    snprintf(kn, sizeof kn, "%s", s);
+    kn[strcspn(kn, " ")] = '\0';
+    unsupported(r, kn, "none (open differential)");
+    snprintf(kn, sizeof kn, "PowerTrain.%s.Cpl.", pre);
+    swallow(r, kn);
+  }
+  nonNeg(r, "PowerTrain.DriveLine.I_in", 0.0, idl);
+  double x;
+  const char* zero[] = {"FlexShaft", "TrqExt2DiffOn", "TrqExt2WheelOn"};
+  for (int i = 0; i < 3; i++)
+    if (cmi_getDbl(r->f, k2(r, "DL", zero[i]), 0.0, &x, r->dg) == 1 && x != 0.0)
+      cmi_entryError(r->f, cmi_find(r->f, r->key), r->dg, "only 0 is supported");
+}
+
+int cmi_ptRead(cmiFile* f, cmPtPrm* out, cmiDiag* dg) {
+  memset(out, 0, sizeof *out);
+  rd r = {f, dg, ""};
+  cmiKind kind;
+  int rc = cmi_getKind(f, "PowerTrain.Kind", &kind, dg);
+  if (rc <= 0) return rc;
+  if (strcmp(kind.name, "none") == 0) return 0;
+  int nerr = dg->nerr;
+  const char* name = kind.name;
+  cmiKind dl;
+  snprintf(r.key, sizeof r.key, "PowerTrain.Kind");
+  if (strcmp(kind.name, "Generic") == 0) {
+    rc = cmi_getKind(f, "PowerTrain.DL.Kind", &dl, dg);
+    if (rc == 0) cmi_error(dg, f->path, 0, "PowerTrain.DL.Kind", "missing required key");
+    if (rc <= 0) return -1;
+    name = dl.name;
+    snprintf(r.key, sizeof r.key, "PowerTrain.DL.Kind");
+  }
+  if (strcmp(name, "GenFront") == 0) out->kind = CM_PT_GENFRONT;
+  else if (strcmp(name, "GenRear") == 0) out->kind = CM_PT_GENREAR;
+  else {
+    unsupported(&r, name, "GenFront, GenRear, Generic with DL.Kind GenFront or GenRear");
+    return -1;
+  }
+  engine(&r, &out->eng);
+  clutch(&r, &out->cl);
+  gearbox(&r, &out->gb);
+  diff(&r, out->kind == CM_PT_GENFRONT ? "FDiff" : "RDiff", &out->diff, &out->Idl);
+  static const char* const quiet[] = {"Bdy.", "Fuel", "Tank", "Turbo.", "PwrCorr.", "IMP.",
+                                      "tBuildUp", "Crankshaft.", NULL};
+  static const char* const noted[] = {"Eta", "LossKind", "slope", NULL};
+  static const char* const body[] = {"Bdy.", NULL};
+  accept(&r, "PowerTrain.GearBox.", body, 0);
+  accept(&r, "PowerTrain.Clutch.", body, 0);
+  accept(&r, "PowerTrain.Engine.", quiet, 0);
+  accept(&r, "PowerTrain.ET.", quiet, 0);
+  accept(&r, "PowerTrain.GearBox.", noted, 1);
+  accept(&r, "PowerTrain.Clutch.", noted, 1);
+  accept(&r, out->kind == CM_PT_GENFRONT ? "PowerTrain.DL.FDiff." : "PowerTrain.DL.RDiff.", noted, 1);
+  static const char* const pre[] = {"PowerTrain.Engine.", "PowerTrain.ET.", "PowerTrain.Clutch.",
+                                    "PowerTrain.GearBox.", "PowerTrain.DL.", "PowerTrain.DriveLine."};
+  for (int i = 0; i < 6; i++) leftovers(&r, pre[i]);
+  if (dg->nerr != nerr) {
+    cm_ptEngineFree(&out->eng);
+    memset(out, 0, sizeof *out);
+    return -1;
+  }
+  return 1;
+}

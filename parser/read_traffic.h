@@ -1,0 +1,40 @@
+/* read_traffic.h - obstacles from a TestRun's Traffic section or an obstacle infofile
+ * (spec Appendix B.1, B.2.3) into the core/traffic obstacle management.
+ *
+ * Per obstacle (prefix "Traffic.<i>" or "Obstacle.<i>"): Info, Color, Kind, Basics.Offset,
+ * Basics.Dimension, Basics.VelMax / LongAccMax / LongDecMax / LatAccMax, Init.Road,
+ * Init.v, Init.Orientation (deg), DrvLaps and the "Man:" block of B.1.1, one mini maneuver
+ * a line: "<limit> <long> <lat> <suplong> <suplat>", '-' for nothing, trailing columns
+ * may be left out. Traffic.SpeedUnit = kmh scales Init.v and Basics.VelMax.
+ *
+ * The CarMaker 4+ forms (StartPos, Routing, Man.N / Man.<n>.LongStep...) are not
+ * supported: an error "path:line: key: message" at the first such key of an obstacle.
+ * Keys that do not affect the motion (Name, Movie.*, Motion.*, ...) are left unread. */
+#ifndef CMSIM_READ_TRAFFIC_H
+#define CMSIM_READ_TRAFFIC_H
+
+#include <stddef.h>
+
+#include "diag.h"
+#include "infofile.h"
+#include "traffic/obstacles.h"
+
+typedef cmiFile tInfos;
+
+/* one maneuver line -> *m; 0, or -1 with a message in msg */
+int cmi_obstManParse(const char* line, tObstMan* m, char* msg, size_t nmsg);
+
+/* the obstacle with prefix key ("Traffic.0"); 0 and *out (Obsts_ObstclDelete), or -1
+ * with the messages in dg and *out = NULL. speedUnit: 1 (m/s) or 1/3.6 (km/h). */
+int cmi_readObstcl(cmiFile* f, const char* key, double speedUnit, tObstcl** out, cmiDiag* dg);
+
+/* every obstacle of the file: "Traffic.N" with Traffic.<i>.*, else "nObstacles" with
+ * Obstacle.<i>.* (the example of B.2.14); none of them: 0 obstacles. Returns the count
+ * and *out (obstacles added, Obsts_EndOfInput not yet called), or -1 with the messages
+ * in dg and *out = NULL. */
+int cmi_readTraffic(cmiFile* f, tObsts** out, cmiDiag* dg);
+
+/* B.2.3: NULL if the obstacle is missing or malformed (messages dropped) */
+tObstcl* Obsts_iGetObstcl(tInfos* Inf, const char* key);
+
+#endif

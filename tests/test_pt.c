@@ -1,0 +1,388 @@
+/* test_pt.c - powertrain (spec chapter 8). Expected values are worked out by hand in the
+ * comments from the equations of 8.3-8.5 and Newton's law, not taken from the code. */
+#include <stdlib.h>
+
+#include "infofile.h"
+#include "powertrain/pt.h"
+#include "read_pt.h"
+#include "test.h"
+
+#define PI 3.14159265358979323846
+#define RPM (PI / 30.0)
+
+/* the spec's example drag line (8.3.1) and a full-load line */
+static const double kDrag[] = {500, -10, 600, 0, 700, 5, 800, 0, 1000, -10, 2000, -20};
+static const double kFull[] = {500, 10, 1000, 140, 2000, 155, 3000, 165};
+
+static void basePrm(cmPtPrm* p, const double* drag, int nd, const double* full, int nf) {
+  memset(p, 0, sizeof *p);
+  p->kind = CM_PT_GENFRONT;
+  cmPtEngine* e = &p->eng;
+  e->kind = CM_PT_ET_DRAGFULL;
+  cmu_lut1InitPairs(&e->drag, drag, nd, CMU_EXTRAP_HOLD);
+  cmu_lut1InitPairs(&e->full, full, nf, CMU_EXTRAP_HOLD);
+  e->ampDrag = e->ampFull = 1.0;
+  e->exponent = 1.0;
+  e->I = 0.2;
+  e->rotvOff = -1.0;
+  e->starterOff = -1.0;
+  e->starterTrq = 10.0;
+  e->trqKl15Off = -80.0;
+  p->cl.Iin = 0.01;
+  p->cl.Iout = 0.01;
+  p->cl.conPos = 0.3;
+  p->cl.disPos = 0.7;
+  p->cl.trqFric = p->cl.trqKd = 300.0;
+  p->cl.dFric = 0.0175 * 180.0 / PI;
+  p->cl.kFP = 1.6667 * 180.0 / PI;
+  p->cl.dFP = 0.1167 * 180.0 / PI;
+  p->gb.Iin = 0.005;
+  p->gb.Iout = 0.02;
+  p->gb.nFwd = 2;
+  p->gb.iFwd[0] = 3.5;
+  p->gb.iFwd[1] = 2.0;
+  p->gb.nBwd = 1;
+  p->gb.iBwd[0] = -3.2;
+  p->gb.nFit = 50;
+  p->diff.i = 4.1;
+  p->diff.Iin = 0.002;
+  p->diff.Iout = 0.001;
+  p->diff.Icage = 0.01;
+  p->Idl = 0.003;
+}
+
+static void baseIn(cmPtIn* in) {
+  memset(in, 0, sizeof *in);
+  for (int k = 0; k < 4; k++) in->Iwheel[k] = 1.0;
+  in->ignition = 1;
+  in->dt = 0.001;
+  in->clutch = 1.0;
+}
+
+static void pt_engine_map(void) {
+  cmPtPrm p;
+  basePrm(&p, kDrag, 6, kFull, 4);
+  /* 1500 rpm: drag -15, full 147.5; gas 0.5, Exponent 2: w = 0.25
+   * x = -15 * 0.75 + 147.5 * 0.25 = 25.625 */
+  p.eng.exponent = 2.0;
+  ENSURE_NEAR(cm_ptEngineMap(&p.eng, 1500 * RPM, 0.5), 25.625, 1e-9);
+  /* DragPower.Amplify 2: -30 * 0.75 + 36.875 = 14.375 */
+  p.eng.ampDrag = 2.0;
+  ENSURE_NEAR(cm_ptEngineMap(&p.eng, 1500 * RPM, 0.5), 14.375, 1e-9);
+  /* gas 0 and 1 give the lines themselves; out-of-range gas is clamped */
+  ENSURE_NEAR(cm_ptEngineMap(&p.eng, 1500 * RPM, 0.0), -30.0, 1e-9);
+  ENSURE_NEAR(cm_ptEngineMap(&p.eng, 1500 * RPM, 1.5), 147.5, 1e-9);
+  /* Fig. 8.12: idle at the zero crossing 800 rpm, stall below 600 rpm */
+  ENSURE_NEAR(cm_ptEngineIdle(&p.eng), 800 * RPM, 1e-9);
+  ENSURE_NEAR(cm_ptEngineStallDefault(&p.eng), 600 * RPM, 1e-9);
+  cm_ptEngineFree(&p.eng);
+}
+
+static void pt_idle_and_stall(void) {
+  cmPtPrm p;
+  basePrm(&p, kDrag, 6, kFull, 4);
+  cmPt pt;
+  cm_ptInit(&pt, &p);
+  cmPtIn in;
+  baseIn(&in);
+  char err[128];
+  pt.omE = 1500 * RPM;
+  for (int i = 0; i < 20000; i++) ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE(pt.o.engOn);
+  ENSURE_NEAR(pt.o.engRotv / (800 * RPM), 1.0, 0.02);
+  /* below the lower crossing the drag is negative: it stalls and stops (Coulomb drag) */
+  pt.omE = 550 * RPM;
+  for (int i = 0; i < 3000; i++) ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE(!pt.o.engOn);
+  ENSURE_NEAR(pt.o.engRotv, 0.0, 0.0);
+  /* starter (Kl50) until running, then it idles at the crossing */
+  in.starter = 1;
+  for (int i = 0; i < 20000; i++) ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE(pt.o.engOn);
+  ENSURE_NEAR(pt.o.engRotv / (800 * RPM), 1.0, 0.02);
+  cm_ptFree(&pt);
+}
+
+/* zero torque engine for the conservation tests */
+static const double kZero[] = {0, 0};
+
+static void pt_clutch_momentum(void) {
+  cmPtPrm p;
+  basePrm(&p, kZero, 1, kZero, 1);
+  p.eng.trqKl15Off = 0.0;
+  cmPt pt;
+  cm_ptInit(&pt, &p);
+  cmPtIn in;
+  baseIn(&in);
+  char err[128];
+  pt.omE = 100.0;
+  pt.omC = 0.0;
+  double JE = 0.2 + 0.01, JC = 0.01 + 0.005;
+  double L0 = JE * 100.0;
+  /* neutral: release the pedal over 0.5 s; the clutch torque is internal */
+  for (int i = 0; i < 3000; i++) {
+    in.clutch = i < 500 ? 1.0 - i / 500.0 : 0.0;
+    ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+    ENSURE_NEAR(JE * pt.omE + JC * pt.omC, L0, 1e-9 * L0);
+  }
+  /* locked: common speed L0 / (JE + JC) */
+  ENSURE_NEAR(pt.omE, L0 / (JE + JC), 1e-6);
+  ENSURE_NEAR(pt.omC, L0 / (JE + JC), 1e-6);
+  cm_ptFree(&pt);
+}
+
+static void pt_brake_holds(void) {
+  cmPtPrm p;
+  basePrm(&p, kZero, 1, kZero, 1);
+  cmPt pt;
+  cm_ptInit(&pt, &p);
+  cmPtIn in;
+  baseIn(&in);
+  char err[128];
+  /* a non-driven wheel at 10 rad/s, I = 1, brake 100 Nm: stops after 0.1 s and stays */
+  pt.om[2] = 10.0;
+  in.Tbrake[2] = 100.0;
+  for (int i = 0; i < 99; i++) ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE_NEAR(pt.om[2], 0.1, 1e-9);
+  ENSURE_NEAR(pt.o.trqB2W[2], -100.0, 1e-9);
+  for (int i = 0; i < 100; i++) ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE_NEAR(pt.om[2], 0.0, 0.0);
+  /* held against a tire torque smaller than the brake: the brake supplies exactly it */
+  in.tauTire[2] = 60.0;
+  ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE_NEAR(pt.om[2], 0.0, 0.0);
+  ENSURE_NEAR(pt.o.trqB2W[2], -60.0, 1e-9);
+  /* a larger one wins by the difference: I omdot = 160 - 100 */
+  in.tauTire[2] = 160.0;
+  ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE_NEAR(pt.om[2], 0.06, 1e-12);
+  cm_ptFree(&pt);
+}
+
+static void pt_open_diff(void) {
+  cmPtPrm p;
+  basePrm(&p, kDrag, 6, kFull, 4);
+  p.diff.Iout = 0.0;          /* torque on the output shafts goes to the wheels unchanged */
+  cmPt pt;
+  cm_ptInit(&pt, &p);
+  cmPtIn in;
+  baseIn(&in);
+  in.clutch = 0.0;
+  in.gas = 1.0;
+  in.gear = 1;
+  in.tauTire[0] = -50.0;
+  in.tauTire[1] = -10.0;
+  double om[4] = {20, 20, 20, 20};
+  cm_ptSetRolling(&pt, om, 1);
+  char err[128];
+  for (int i = 0; i < 200; i++) {
+    ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+    /* open differential: equal torques left and right */
+    ENSURE_NEAR(pt.o.trqDrive[0], pt.o.trqDrive[1], 1e-9 * (1 + fabs(pt.o.trqDrive[0])));
+    /* gearbox input = iG iD x cage speed, cage = (L + R) / 2 */
+    ENSURE_NEAR(pt.o.gbRotvIn, 3.5 * 4.1 * 0.5 * (pt.om[0] + pt.om[1]), 1e-9);
+    ENSURE_NEAR(pt.o.gbRotvOut, 4.1 * 0.5 * (pt.om[0] + pt.om[1]), 1e-9);
+  }
+  /* the wheel with less resistance turns faster */
+  ENSURE(pt.om[1] > pt.om[0]);
+  /* non-driven wheels free */
+  ENSURE_NEAR(pt.om[2], 20.0, 1e-12);
+  ENSURE_NEAR(pt.o.trqDrive[2], 0.0, 1e-9);
+  cm_ptFree(&pt);
+}
+
+/* flat engine lines so that full gas gives 150 Nm at any speed */
+static const double kFlatFull[] = {0, 150};
+static const double kFlatDrag[] = {0, -20};
+
+static void pt_accel_first_gear(void) {
+  cmPtPrm p;
+  basePrm(&p, kFlatDrag, 1, kFlatFull, 1);
+  p.eng.rotvOff = 0.0;
+  cmPt pt;
+  cm_ptInit(&pt, &p);
+  cmPtIn in;
+  baseIn(&in);
+  in.clutch = 0.0;
+  in.gas = 1.0;
+  in.gear = 1;
+  /* a car-less vehicle: mass m on four wheels of radius R, tire Fx = C (om R - v) */
+  const double m = 1200.0, R = 0.3, C = 2e4, dt = in.dt;
+  double v = 5.0, om[4];
+  for (int k = 0; k < 4; k++) om[k] = v / R;
+  cm_ptSetRolling(&pt, om, 1);
+  char err[128];
+  double v1 = 0.0;
+  for (int i = 0; i < 1000; i++) {
+    for (int k = 0; k < 4; k++) {
+      in.tauTire[k] = -R * C * (pt.om[k] * R - v);
+      in.dTauTire[k] = -R * R * C;
+    }
+    ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+    double fx = 0.0;
+    for (int k = 0; k < 4; k++) fx += C * (pt.om[k] * R - v);
+    v += dt * fx / m;
+    if (i == 499) v1 = v;
+    ENSURE(isfinite(v));
+  }
+  /* reduced inertia at the wheels: m R^2 + 4 Iw + 2 Iout + Jcage + (JE + JC) (iG iD)^2,
+   * Jcage = (GB.I_out + DL.I_in + Diff.I_in) iD^2 + I_cage; a = 150 iG iD R / Jred */
+  double iT = 3.5 * 4.1;
+  double jcage = (0.02 + 0.003 + 0.002) * 4.1 * 4.1 + 0.01;
+  double jred = m * R * R + 4.0 + 2 * 0.001 + jcage + (0.21 + 0.015) * iT * iT;
+  double a = 150.0 * iT * R / jred;
+  /* the soft clutch spring (k_FP 1.6667 Nm/deg) starts unloaded and settles in ~0.4 s */
+  ENSURE_NEAR((v - v1) / 0.5, a, 0.002 * a);
+  /* rolling in gear: engine speed = wheel speed x total ratio (clutch stuck) */
+  ENSURE_NEAR(pt.o.engRotv / (iT * 0.5 * (pt.om[0] + pt.om[1])), 1.0, 1e-3);
+  ENSURE_NEAR(pt.o.gbRotvIn, iT * 0.5 * (pt.om[0] + pt.om[1]), 1e-9);
+  ENSURE_NEAR(pt.o.engTrq, 150.0, 1e-9);
+  cm_ptFree(&pt);
+}
+
+static void pt_zero_speed_no_nan(void) {
+  cmPtPrm p;
+  basePrm(&p, kDrag, 6, kFull, 4);
+  cmPt pt;
+  cm_ptInit(&pt, &p);
+  pt.omE = 0.0;
+  pt.on = 0;
+  cmPtIn in;
+  baseIn(&in);
+  in.ignition = 0;
+  char err[128];
+  for (int g = -1; g <= 2; g++) {
+    in.gear = g;
+    in.clutch = 0.0;
+    in.gas = 1.0;
+    for (int k = 0; k < 4; k++) in.Tbrake[k] = 10.0;
+    for (int i = 0; i < 100; i++) ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+    ENSURE(pt.o.engRotv == 0.0);
+    for (int k = 0; k < 4; k++) ENSURE(pt.om[k] == 0.0 && isfinite(pt.o.trqDrive[k]));
+  }
+  in.gear = 7;
+  ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == -1);
+  cm_ptFree(&pt);
+}
+
+static void pt_shift_ramp(void) {
+  cmPtPrm p;
+  basePrm(&p, kDrag, 6, kFull, 4);
+  cmPt pt;
+  cm_ptInit(&pt, &p);
+  cmPtIn in;
+  baseIn(&in);
+  in.gear = 1;
+  char err[128];
+  ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE_NEAR(pt.o.gbI, 3.5, 0.0);   /* from neutral: at once */
+  in.gear = 2;
+  /* 1 -> 2: linear over nFit = 50 steps, 25 steps in: halfway */
+  for (int i = 0; i < 25; i++) ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE_NEAR(pt.o.gbI, 2.75, 1e-12);
+  for (int i = 0; i < 25; i++) ENSURE(cm_ptStep(&pt, &in, err, sizeof err) == 0);
+  ENSURE_NEAR(pt.o.gbI, 2.0, 1e-12);
+  ENSURE(pt.o.gbGearNo == 2);
+  cm_ptFree(&pt);
+}
+
+static const char kCorpusPt[] =
+    "PowerTrain.Kind = Generic 1\n"
+    "PowerTrain.Engine.Kind = Mapping 1\n"
+    "PowerTrain.Engine.I = 0.197\n"
+    "PowerTrain.Engine.Crankshaft.Orientation = x-axis\n"
+    "PowerTrain.Engine.Mapping.Kind = DragFullLoad\n"
+    "PowerTrain.Engine.TrqKl15Off = -80.0\n"
+    "PowerTrain.Engine.rotvOff = 500.0\n"
+    "PowerTrain.Engine.nIdle = 806.23\n"
+    "PowerTrain.Engine.Exponent = 0.8\n"
+    "PowerTrain.Engine.DragPower.Amplify = 1.0\n"
+    "PowerTrain.Engine.DragPower:\n\t500 -10\n\t600 0\n\t700 5\n\t800 0\n\t2000 -20\n"
+    "PowerTrain.Engine.FullLoadPower.Amplify = 1.0\n"
+    "PowerTrain.Engine.FullLoadPower:\n\t500 10\n\t2000 155\n"
+    "PowerTrain.Engine.Turbo.Active = 0\n"
+    "PowerTrain.Clutch.Kind = Manual 1\n"
+    "PowerTrain.Clutch.I_in = 0.012\n"
+    "PowerTrain.Clutch.I_out = 0.012\n"
+    "PowerTrain.Clutch.Trq_max = 705.0\n"
+    "PowerTrain.Clutch.c.Kind = Linear\n"
+    "PowerTrain.Clutch.c = 1500.0\n"
+    "PowerTrain.GearBox.Kind = Manual 1\n"
+    "PowerTrain.GearBox.I_in = 0.001\n"
+    "PowerTrain.GearBox.I_out = 0.087\n"
+    "PowerTrain.GearBox.iForwardGears = 4.822 2.82 1.815 1.284 1.0 0.856\n"
+    "PowerTrain.GearBox.iBackwardGears = -4.822\n"
+    "PowerTrain.GearBox.nFit = 50\n"
+    "PowerTrain.GearBox.EtaForwardGears = 0.95 0.95 0.95 0.95 0.95 0.95\n"
+    "PowerTrain.DL.Kind = GenRear 1\n"
+    "PowerTrain.DL.FlexShaft = 0\n"
+    "PowerTrain.DL.RDiff.i = 2.788\n"
+    "PowerTrain.DL.RDiff.I_in = 0.001\n"
+    "PowerTrain.DL.RDiff.I_out = 0.001\n"
+    "PowerTrain.DL.RDiff.I_Cage = 0.0\n"
+    "PowerTrain.DL.RDiff.Cpl.Kind =\n"
+    "PowerTrain.DL.TrqExt2DiffOn = 0\n"
+    "PowerTrain.DL.TrqExt2WheelOn = 0\n";
+
+static void pt_read_corpus(void) {
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmiFile* f = NULL;
+  ENSURE(cmi_readMem("V", kCorpusPt, sizeof kCorpusPt - 1, &dg, &f) == 0);
+  cmPtPrm p;
+  int rc = cmi_ptRead(f, &p, &dg);
+  if (rc != 1) cmt_fail(__FILE__, __LINE__, "%s", cmi_diagText(&dg));
+  ENSURE(rc == 1);
+  ENSURE(p.kind == CM_PT_GENREAR);
+  ENSURE_NEAR(p.eng.I, 0.197, 0.0);
+  ENSURE_NEAR(p.eng.rotvOff, 500 * RPM, 1e-9);
+  ENSURE_NEAR(p.cl.kFP, 1500.0, 0.0);
+  ENSURE_NEAR(p.cl.trqKd, 705.0, 0.0);
+  ENSURE(p.gb.nFwd == 6 && p.gb.nBwd == 1);
+  ENSURE_NEAR(p.gb.iBwd[0], -4.822, 0.0);
+  ENSURE_NEAR(p.diff.i, 2.788, 0.0);
+  ENSURE(dg.nerr == 0 && dg.nwarn == 1);   /* EtaForwardGears: not modelled */
+  char err[128];
+  ENSURE(cm_ptCheck(&p, err, sizeof err) == 0);
+  cmPt pt;
+  cm_ptInit(&pt, &p);
+  ENSURE_NEAR(pt.omE, 800 * RPM, 1e-9);
+  cm_ptFree(&pt);
+  cmi_free(f);
+  cmi_diagFree(&dg);
+}
+
+static void pt_read_unsupported(void) {
+  static const char txt[] = "PowerTrain.Kind = Generic 1\nPowerTrain.DL.Kind = Gen4WD 1\n";
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmiFile* f = NULL;
+  ENSURE(cmi_readMem("V", txt, sizeof txt - 1, &dg, &f) == 0);
+  cmPtPrm p;
+  ENSURE(cmi_ptRead(f, &p, &dg) == -1);
+  ENSURE(strstr(cmi_diagText(&dg), "V:2: PowerTrain.DL.Kind: kind 'Gen4WD' is not supported") != NULL);
+  cmi_free(f);
+  cmi_diagClear(&dg);
+  /* the old DemoCar guess: FullLoad: is not a key of the model */
+  static const char old[] =
+      "PowerTrain.Kind = GenFront 1\nPowerTrain.Engine.Kind = Mapping 1\nPowerTrain.Engine.I = 0.2\n"
+      "PowerTrain.Engine.FullLoad:\n\t800 90\n";
+  ENSURE(cmi_readMem("V", old, sizeof old - 1, &dg, &f) == 0);
+  ENSURE(cmi_ptRead(f, &p, &dg) == -1);
+  ENSURE(strstr(cmi_diagText(&dg), "PowerTrain.Engine.FullLoad: key is not supported") != NULL);
+  cmi_free(f);
+  cmi_diagFree(&dg);
+}
+
+const cmtTest test_pt[] = {
+    {"pt_engine_map", pt_engine_map},
+    {"pt_idle_and_stall", pt_idle_and_stall},
+    {"pt_clutch_momentum", pt_clutch_momentum},
+    {"pt_brake_holds", pt_brake_holds},
+    {"pt_open_diff", pt_open_diff},
+    {"pt_accel_first_gear", pt_accel_first_gear},
+    {"pt_zero_speed_no_nan", pt_zero_speed_no_nan},
+    {"pt_shift_ramp", pt_shift_ramp},
+    {"pt_read_corpus", pt_read_corpus},
+    {"pt_read_unsupported", pt_read_unsupported},
+    {NULL, NULL}};

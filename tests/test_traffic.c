@@ -1,0 +1,556 @@
+/* test_traffic.c - traffic obstacles (Appendix B): motion per maneuver column, road poses,
+ * relative quantities, API return values, the infofile reader and the corpus. Expected
+ * numbers are worked out by hand in the comments (constant acceleration kinematics, the arc
+ * formula, rotation + translation), not taken from the code. */
+#include <dirent.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+
+#include "read_traffic.h"
+#include "road/road.h"
+#include "test.h"
+
+#define PI 3.14159265358979323846
+#define TOL 1e-9
+
+static cmRoad* straightRoad(double len, double x, double y, double h) {
+  cmRoadSeg s = cm_roadSegDefault(len);
+  cmRoadOrigin o = {x, y, 0.0, h};
+  cmRoad* r = NULL;
+  return cm_roadBuild(&s, 1, &o, -1.0, &r, NULL, 0) == 0 ? r : NULL;
+}
+
+/* a left arc of radius R and angle ang from the origin heading along x: centre (0, R) */
+static cmRoad* arcRoad(double R, double ang) {
+  cmRoadSeg s = cm_roadSegDefault(0.0);
+  s.kind = CMR_ARC;
+  s.radius = R;
+  s.angle = ang;
+  cmRoad* r = NULL;
+  return cm_roadBuild(&s, 1, NULL, -1.0, &r, NULL, 0) == 0 ? r : NULL;
+}
+
+/* one obstacle from maneuver lines (NULL-terminated), EndOfInput done */
+static tObsts* one(const cmRoad* road, double s0, double y0, double v0, const char* const* man,
+                   double vmax, int laps) {
+  tObstcl* o = Obsts_ObstclNew();
+  tObstMan m[8];
+  int n = 0;
+  char msg[256];
+  for (; man && man[n]; n++)
+    if (cmi_obstManParse(man[n], &m[n], msg, sizeof msg) != 0) {
+      fprintf(stderr, "  %s: %s\n", man[n], msg);
+      Obsts_ObstclDelete(o);
+      return NULL;
+    }
+  o->Init.sRoad = s0;
+  o->Init.yRoad = y0;
+  o->Init.v = v0;
+  o->Basics.VelMax = vmax;
+  o->DriveEndless = laps;
+  o->nMan = n;
+  o->Man = m;
+  tObsts* os = Obsts_New();
+  int rc = Obsts_ObstclAdd(os, o);
+  o->Man = NULL;
+  Obsts_ObstclDelete(o);
+  if (rc != 0 || Obsts_EndOfInput(os, road) != 1) {
+    Obsts_Delete(os);
+    return NULL;
+  }
+  return os;
+}
+
+static tObstVec at(tObsts* os, const cmRoad* road, double T) {
+  tObstVec v;
+  memset(&v, 0, sizeof v);
+  if (Obsts_Calc(os, road, T, -1.0) != 0 || Obsts_GetObstsAbs(os, &v) != 0) v.isActive = -1;
+  return v;
+}
+
+/* constant v on a straight at 30 deg from (10, 5): s = s0 + v t, Pos = origin + s e */
+static void const_v(void) {
+  double h = 30.0 * PI / 180.0;
+  cmRoad* r = straightRoad(1000.0, 10.0, 5.0, h);
+  tObsts* os = one(r, 20.0, 0.0, 10.0, NULL, 0.0, 0);
+  ENSURE(os);
+  tObstVec v = at(os, r, 3.0);
+  ENSURE(v.isActive == 1);
+  ENSURE_NEAR(v.sRoad, 50.0, TOL);
+  ENSURE_NEAR(v.LongVel, 10.0, TOL);
+  ENSURE_NEAR(v.Pos[0], 10.0 + 50.0 * cos(h), 1e-9);
+  ENSURE_NEAR(v.Pos[1], 5.0 + 50.0 * sin(h), 1e-9);
+  ENSURE_NEAR(v.Vel[0], 10.0 * cos(h), 1e-9);
+  ENSURE_NEAR(v.Vel[1], 10.0 * sin(h), 1e-9);
+  ENSURE_NEAR(v.Rot[2], h, 1e-12);
+  ENSURE_NEAR(v.TraMat[0][0], cos(h), 1e-12);
+  ENSURE_NEAR(v.TraMat[1][0], sin(h), 1e-12);
+  /* going back in time restarts: t = 1 gives 30 */
+  v = at(os, r, 1.0);
+  ENSURE_NEAR(v.sRoad, 30.0, TOL);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* a = 2 from v0 = 5 with VelMax 15: 15 reached at t = 5 (s0 + 25 + 25), then constant */
+static void accel_vmax(void) {
+  cmRoad* r = straightRoad(1000.0, 0.0, 0.0, 0.0);
+  const char* man[] = {"t=10s a=2m/s^2", NULL};
+  tObsts* os = one(r, 100.0, 0.0, 5.0, man, 15.0, 0);
+  ENSURE(os);
+  tObstVec v = at(os, r, 3.0);
+  ENSURE_NEAR(v.sRoad, 100.0 + 5.0 * 3.0 + 0.5 * 2.0 * 9.0, TOL);
+  ENSURE_NEAR(v.LongVel, 11.0, TOL);
+  ENSURE_NEAR(v.LongAcc, 2.0, TOL);
+  ENSURE_NEAR(v.Acc[0], 2.0, TOL);
+  v = at(os, r, 8.0);
+  ENSURE_NEAR(v.sRoad, 100.0 + 50.0 + 15.0 * 3.0, TOL);
+  ENSURE_NEAR(v.LongVel, 15.0, TOL);
+  ENSURE_NEAR(v.LongAcc, 0.0, TOL);
+  /* lifetime: the only step ends at t = 10 */
+  v = at(os, r, 10.5);
+  ENSURE(v.isActive == 0);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* t= then s= steps: 0 -> 10 m/s in 5 s (a = 2, 25 m); then to 0 within 50 m:
+ * a = -100 / 100 = -1, 10 s; at t = 10: 25 + 10*5 - 5^2/2 = 62.5, v = 5; at 15: 75 */
+static void limits_t_s(void) {
+  cmRoad* r = straightRoad(1000.0, 0.0, 0.0, 0.0);
+  const char* man[] = {"t=5s v=10m/s", "s=50m v=0m/s", "t=1s", NULL};
+  tObsts* os = one(r, 0.0, 0.0, 0.0, man, 0.0, 0);
+  ENSURE(os);
+  tObstVec v = at(os, r, 5.0);
+  ENSURE_NEAR(v.sRoad, 25.0, TOL);
+  ENSURE_NEAR(v.LongVel, 10.0, TOL);
+  v = at(os, r, 10.0);
+  ENSURE_NEAR(v.sRoad, 62.5, 1e-9);
+  ENSURE_NEAR(v.LongVel, 5.0, 1e-9);
+  ENSURE_NEAR(v.LongAcc, -1.0, 1e-9);
+  v = at(os, r, 15.5);
+  ENSURE(v.isActive == 1);
+  ENSURE_NEAR(v.sRoad, 75.0, 1e-9);
+  ENSURE_NEAR(v.LongVel, 0.0, 1e-9);
+  v = at(os, r, 16.5);
+  ENSURE(v.isActive == 0);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* t_abs / s_abs limits and s= / s_abs= nominal motion:
+ * step 1 until t = 4: s= 40 in 4 s from 0: a = 2*40/16 = 5; step 2 until s = 100 at 20 m/s
+ * constant (v after step 1: 20): 60 m in 3 s, ends at t = 7; step 3: s_abs=160 in 2 s from
+ * v = 20: a = 2*(60 - 40)/4 = 10 */
+static void limits_abs(void) {
+  cmRoad* r = straightRoad(1000.0, 0.0, 0.0, 0.0);
+  const char* man[] = {"t_abs=4s s=40m", "s_abs=100m", "t=2s s_abs=160m", NULL};
+  tObsts* os = one(r, 0.0, 0.0, 0.0, man, 0.0, 0);
+  ENSURE(os);
+  tObstVec v = at(os, r, 4.0);
+  ENSURE_NEAR(v.sRoad, 40.0, 1e-9);
+  ENSURE_NEAR(v.LongVel, 20.0, 1e-9);
+  v = at(os, r, 6.0);
+  ENSURE_NEAR(v.sRoad, 80.0, 1e-9);
+  v = at(os, r, 8.0);
+  ENSURE_NEAR(v.sRoad, 100.0 + 20.0 + 5.0, 1e-9);
+  v = at(os, r, 9.0);
+  ENSURE_NEAR(v.sRoad, 160.0, 1e-9);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* arc R = 100 from (0,0) heading x, centre (0, 100); at y = 2 the point is
+ * (98 sin th, 100 - 98 cos th); speed 10 (1 - 2/100), centripetal 9.8^2 / 98 */
+static void on_arc(void) {
+  cmRoad* r = arcRoad(100.0, PI);
+  tObsts* os = one(r, 0.0, 2.0, 10.0, NULL, 0.0, 0);
+  ENSURE(os);
+  double th = PI / 4.0, T = 100.0 * th / 10.0;
+  tObstVec v = at(os, r, T);
+  ENSURE_NEAR(v.Pos[0], 98.0 * sin(th), 1e-7);
+  ENSURE_NEAR(v.Pos[1], 100.0 - 98.0 * cos(th), 1e-7);
+  ENSURE_NEAR(v.Vel[0], 9.8 * cos(th), 1e-7);
+  ENSURE_NEAR(v.Vel[1], 9.8 * sin(th), 1e-7);
+  ENSURE_NEAR(v.Acc[0], -0.98 * sin(th), 1e-6);
+  ENSURE_NEAR(v.Acc[1], 0.98 * cos(th), 1e-6);
+  ENSURE_NEAR(v.Rot[2], th, 1e-9);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* y=2 over 4 s: linear, 0.5 at t = 1; held afterwards */
+static void lateral_y(void) {
+  cmRoad* r = straightRoad(1000.0, 0.0, 0.0, 0.0);
+  const char* man[] = {"t=4s - y=2m", "t=10s", NULL};
+  tObsts* os = one(r, 0.0, 0.0, 10.0, man, 0.0, 0);
+  ENSURE(os);
+  tObstVec v = at(os, r, 1.0);
+  ENSURE_NEAR(v.yRoad, 0.5, TOL);
+  ENSURE_NEAR(v.Pos[1], 0.5, 1e-9);
+  ENSURE_NEAR(v.Vel[1], 0.5, 1e-9);
+  v = at(os, r, 6.0);
+  ENSURE_NEAR(v.yRoad, 2.0, TOL);
+  ENSURE_NEAR(v.Vel[1], 0.0, TOL);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* lateral sinus=0.5,4 over 10 s: 0.5 sin(2 pi t / 4); then sinus=0,4 over 8 s: amplitude
+ * 0.5 (1 - u/8), phase continued from 2 pi 10/4 = 5 pi: at u = 1 0.4375 sin(5.5 pi) */
+static void sinus_lat(void) {
+  cmRoad* r = straightRoad(1000.0, 0.0, 0.0, 0.0);
+  const char* man[] = {"t=10s - - - sinus=0.5,4", "t=8s - - - sinus=0,4", "t=5s", NULL};
+  tObsts* os = one(r, 0.0, 0.0, 10.0, man, 0.0, 0);
+  ENSURE(os);
+  tObstVec v = at(os, r, 1.0);
+  ENSURE_NEAR(v.yRoad, 0.5, 1e-12);
+  v = at(os, r, 3.0);
+  ENSURE_NEAR(v.yRoad, -0.5, 1e-12);
+  v = at(os, r, 0.5);
+  ENSURE_NEAR(v.Vel[1], 0.5 * 2.0 * PI / 4.0 * cos(PI / 4.0), 1e-9);
+  v = at(os, r, 11.0);
+  ENSURE_NEAR(v.yRoad, -0.4375, 1e-12);
+  v = at(os, r, 19.0);
+  ENSURE_NEAR(v.yRoad, 0.0, 1e-12);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* longitudinal sinus by distance (s= limit): v = 10, at u = 12.5 m: 2 sin(2 pi 12.5/50) = 2;
+ * off then switches it off at once */
+static void sinus_long_dist(void) {
+  cmRoad* r = straightRoad(1000.0, 0.0, 0.0, 0.0);
+  const char* man[] = {"s=100m - - sinus=2m,50m -", "s=100m - - off", NULL};
+  tObsts* os = one(r, 0.0, 0.0, 10.0, man, 0.0, 0);
+  ENSURE(os);
+  tObstVec v = at(os, r, 1.25);
+  ENSURE_NEAR(v.sRoad, 12.5 + 2.0, 1e-9);
+  ENSURE_NEAR(v.LongVel, 10.0, 1e-9);   /* crest of the sinus: d/dt = 0 */
+  v = at(os, r, 10.5);
+  ENSURE_NEAR(v.sRoad, 105.0, 1e-9);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* triangle=1,2: 1 at 2, -1 at 6, 0 at 8; triangle=1,1,2,3,4: 1 at 1, 2 at 3, 0 at 4;
+ * cont continues (u = 4.5 -> 0.5), '-' holds the value at u = 5 (= 1 mod 4: 1) */
+static void triangles(void) {
+  cmRoad* r = straightRoad(1000.0, 0.0, 0.0, 0.0);
+  const char* man[] = {"t=20s - - - triangle=1,2", "t=4s - - - triangle=1,1,2,3,4",
+                       "t=1s - - - cont", "t=2.5s - - - -", NULL};
+  tObsts* os = one(r, 0.0, 0.0, 10.0, man, 0.0, 0);
+  ENSURE(os);
+  double t1[][2] = {{1, 0.5}, {2, 1}, {4, 0}, {6, -1}, {7, -0.5}, {8, 0}, {9, 0.5}};
+  for (int i = 0; i < 7; i++) ENSURE_NEAR(at(os, r, t1[i][0]).yRoad, t1[i][1], 1e-12);
+  double t2[][2] = {{20.5, 0.5}, {22, 1.5}, {23.5, 1.0}, {24.5, 0.5}, {26, 1.0}};
+  for (int i = 0; i < 5; i++) ENSURE_NEAR(at(os, r, t2[i][0]).yRoad, t2[i][1], 1e-12);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* DrvLaps on a 100 m road: at 10 m/s from 0, t = 12 -> 20 m; without laps 120 */
+static void laps(void) {
+  cmRoad* r = straightRoad(100.0, 0.0, 0.0, 0.0);
+  tObsts* os = one(r, 0.0, 0.0, 10.0, NULL, 0.0, 1);
+  ENSURE(os);
+  ENSURE_NEAR(at(os, r, 12.0).sRoad, 20.0, 1e-9);
+  ENSURE_NEAR(at(os, r, 12.0).Pos[0], 20.0, 1e-9);
+  Obsts_Delete(os);
+  os = one(r, 0.0, 0.0, 10.0, NULL, 0.0, 0);
+  ENSURE_NEAR(at(os, r, 12.0).sRoad, 120.0, 1e-9);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* a still sensor at (1, 2, 0) turned 90 deg: RelPos = R^T (p - t) */
+static void rel_static(void) {
+  cmRoad* r = straightRoad(1000.0, 0.0, 0.0, 0.0);
+  tObsts* os = one(r, 60.0, 5.0, 10.0, NULL, 0.0, 0);
+  ENSURE(os);
+  tObstVec v = at(os, r, 0.0);
+  tObstSensIF s;
+  memset(&s, 0, sizeof s);
+  s.t_0[0] = 1.0;
+  s.t_0[1] = 2.0;
+  Obsts_RotZYX(0.0, 0.0, PI / 2.0, s.Tr2Fr0);
+  ENSURE(Obsts_GetObstsRel(os, &v, &s) == 0);
+  /* p - t = (59, 3, 0); R^T rotates by -90 deg: (3, -59, 0); velocity (10,0,0) -> (0,-10,0) */
+  ENSURE_NEAR(v.RelPos[0], 3.0, 1e-9);
+  ENSURE_NEAR(v.RelPos[1], -59.0, 1e-9);
+  ENSURE_NEAR(v.RelVel[0], 0.0, 1e-9);
+  ENSURE_NEAR(v.RelVel[1], -10.0, 1e-9);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* sensor following 20 m behind on the centerline of an arc R = 100 at the same speed:
+ * RelPos = (R sin 0.2, R (1 - cos 0.2), 0) in its frame, RelVel = RelAcc = 0 */
+static void rel_follow_arc(void) {
+  double R = 100.0, v0 = 10.0;
+  cmRoad* r = arcRoad(R, PI);
+  tObsts* os = one(r, 30.0, 0.0, v0, NULL, 0.0, 0);
+  ENSURE(os);
+  for (double T = 0.0; T <= 10.0; T += 5.0) {
+    tObstVec v = at(os, r, T);
+    double th = (10.0 + v0 * T) / R;
+    tObstSensIF s;
+    memset(&s, 0, sizeof s);
+    s.t_0[0] = R * sin(th);
+    s.t_0[1] = R - R * cos(th);
+    s.v_0[0] = v0 * cos(th);
+    s.v_0[1] = v0 * sin(th);
+    s.a_0[0] = -v0 * v0 / R * sin(th);
+    s.a_0[1] = v0 * v0 / R * cos(th);
+    s.omega[2] = v0 / R;
+    Obsts_RotZYX(0.0, 0.0, th, s.Tr2Fr0);
+    ENSURE(Obsts_GetObstsRel(os, &v, &s) == 0);
+    ENSURE_NEAR(v.RelPos[0], R * sin(0.2), 1e-7);
+    ENSURE_NEAR(v.RelPos[1], R * (1.0 - cos(0.2)), 1e-7);
+    for (int j = 0; j < 3; j++) {
+      ENSURE_NEAR(v.RelVel[j], 0.0, 1e-7);
+      ENSURE_NEAR(v.RelAcc[j], 0.0, 1e-6);
+    }
+  }
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+/* documented return values of B.2 */
+static void api_returns(void) {
+  cmRoad* r = straightRoad(100.0, 0.0, 0.0, 0.0);
+  tObsts* os = Obsts_New();
+  tObstVec* vec = NULL;
+  tObstcl info;
+  ENSURE(os);
+  ENSURE(Obsts_ObstVecNew(os, &vec) == -1);
+  ENSURE(Obsts_Calc(os, r, 0.0, -1.0) == -1);
+  tObstcl* o = Obsts_ObstclNew();
+  ENSURE(o);
+  ENSURE(Obsts_ObstclAdd(os, o) == 0);
+  snprintf(o->Info, sizeof o->Info, "second");
+  o->Basics.Kind = ObstKind_Bus;
+  ENSURE(Obsts_ObstclAdd(os, o) == 1);
+  o->Init.v = -1.0;
+  ENSURE(Obsts_ObstclAdd(os, o) == -1);
+  ENSURE(Obsts_ObstclGetInfo(os, 1, &info) == 0);
+  ENSURE_STR(info.Info, "second");
+  ENSURE(info.nMan == 0 && info.Man == NULL && info.Basics.Kind == ObstKind_Bus);
+  ENSURE(Obsts_ObstclGetInfo(os, 2, &info) == -1);
+  ENSURE(Obsts_EndOfInput(os, NULL) == -2);
+  ENSURE(Obsts_EndOfInput(os, r) == 2);
+  ENSURE(Obsts_EndOfInput(os, r) == -1);
+  o->Init.v = 0.0;
+  ENSURE(Obsts_ObstclAdd(os, o) == -1);
+  ENSURE(Obsts_ObstVecNew(os, &vec) == 2);
+  ENSURE(Obsts_Calc(os, r, -1.0, -1.0) == -1);
+  ENSURE(Obsts_Calc(os, r, 1.0, -1.0) == 0);
+  ENSURE(Obsts_GetObstsAbs(os, vec) == 0);
+  ENSURE(Obsts_GetObstsRel(os, vec, NULL) == -1);
+  ENSURE(vec[1].isActive == 1);
+  double l, w, h, z;
+  ENSURE(Obsts_KindDims(Obsts_KindFromName("TrailerTruck"), &l, &w, &h, &z) == 0);
+  ENSURE(l == 18.0 && w == 2.5 && h == 3.2 && z == 0.3);
+  ENSURE(Obsts_KindFromName("Tank") == -1);
+  Obsts_ObstclDelete(o);
+  Obsts_ObstVecDelete(vec);
+  Obsts_Delete(os);
+  cm_roadFree(r);
+}
+
+static cmiFile* mem(const char* text, cmiDiag* dg) {
+  cmiFile* f = NULL;
+  cmi_readMem("t.info", text, strlen(text), dg, &f);
+  return f;
+}
+
+/* keys of B.1 with SpeedUnit kmh and a Kind */
+static void reader_keys(void) {
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmiFile* f = mem("Traffic.N = 1\nTraffic.SpeedUnit = kmh\nTraffic.0.Info = lead car\n"
+                   "Traffic.0.Kind = Bus\nTraffic.0.Color = 1.0 0.0 0.0\n"
+                   "Traffic.0.Basics.Offset = 0.4 0.5\nTraffic.0.Init.Road = 50 -1.5\n"
+                   "Traffic.0.Init.v = 36\nTraffic.0.Init.Orientation = 0 0 90\n"
+                   "Traffic.0.DrvLaps = 1\nTraffic.0.Man:\n\tt=5s v=20m/s\n"
+                   "\ts=100m - y=2m - sinus=0.5,50\n", &dg);
+  ENSURE(f);
+  tObsts* os = NULL;
+  ENSURE(cmi_readTraffic(f, &os, &dg) == 1);
+  const tObstcl* o = Obsts_Get(os, 0);
+  ENSURE(o);
+  ENSURE_STR(o->Info, "lead car");
+  ENSURE(o->Basics.Kind == ObstKind_Bus && o->Basics.l == 12.0 && o->Basics.h == 3.4);
+  ENSURE(o->Basics.zOff == 0.4 && o->Basics.lOff == 0.5);
+  ENSURE(o->Init.sRoad == 50.0 && o->Init.yRoad == -1.5);
+  ENSURE_NEAR(o->Init.v, 10.0, 1e-12);
+  ENSURE_NEAR(o->Init.rz, PI / 2.0, 1e-12);
+  ENSURE(o->DriveEndless == 1 && o->nMan == 2);
+  ENSURE(o->Man[0].LimKind == ObstLim_t && o->Man[0].Lim == 5.0);
+  ENSURE(o->Man[0].LongKind == ObstLong_v && o->Man[0].Long == 20.0);
+  ENSURE(o->Man[1].LimKind == ObstLim_s && o->Man[1].hasY && o->Man[1].y == 2.0);
+  ENSURE(o->Man[1].SupLat.Kind == ObstSup_Sinus && o->Man[1].SupLat.p[1] == 50.0);
+  Obsts_Delete(os);
+  cmi_free(f);
+  ENSURE(dg.nerr == 0);
+  cmi_diagFree(&dg);
+}
+
+static void reader_errors(void) {
+  static const char* const cases[][2] = {
+      {"Traffic.N = 1\nTraffic.0.Man:\n\tt=5s v=20m/s\n\tq=3\n",
+       "t.info:4: Traffic.0.Man: maneuver 2: 'q=3': not a limitation of B.1.1"},
+      {"Traffic.N = 1\nTraffic.0.Man:\n\tt=5s v=20km\n",
+       "t.info:3: Traffic.0.Man: maneuver 1: 'v=20km': expected a number with unit"},
+      {"Traffic.N = 1\nTraffic.0.Man:\n\t- - - sinus=1 -\n", "expected sinus=<amplitude>,<period>"},
+      {"Traffic.N = 1\nTraffic.0.Man:\n\t- - - - triangle=1,2,3\n", "expected triangle="},
+      {"Traffic.N = 1\nTraffic.0.Man:\n\t- - - - - x\n", "more than the five columns"},
+      {"Traffic.N = 1\nTraffic.0.Kind = Tank\n",
+       "t.info:2: Traffic.0.Kind: unknown obstacle class"},
+      {"Traffic.N = 1\nTraffic.0.StartPos = 0 1\n",
+       "t.info:2: Traffic.0.StartPos: not supported: the CarMaker 4+ traffic form"},
+      {"Traffic.N = 1\nTraffic.0.Init.v = -3\n",
+       "t.info:2: Traffic.0.Init.v: velocity must be >= 0"},
+      {"Traffic.N = -1\n", "t.info:1: Traffic.N: expected 0 .."},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    cmiDiag dg;
+    cmi_diagInit(&dg);
+    cmiFile* f = mem(cases[i][0], &dg);
+    ENSURE(f);
+    tObsts* os = (tObsts*)&dg;
+    int rc = cmi_readTraffic(f, &os, &dg);
+    int hit = strstr(cmi_diagText(&dg), cases[i][1]) != NULL;
+    if (!hit) fprintf(stderr, "  case %zu: %s", i, cmi_diagText(&dg));
+    cmi_free(f);
+    cmi_diagFree(&dg);
+    ENSURE(rc == -1 && os == NULL && hit);
+  }
+}
+
+/* the example of B.2.14 "by hand": nObstacles, Obstacle.<i>, iGetObstcl, Add, Delete */
+static void example_b214(void) {
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  tInfos* inf = mem("nObstacles = 2\nObstacle.0.Init.v = 10\nObstacle.1.Init.Road = 30 0\n"
+                    "Obstacle.1.Man:\n\tt=2s v=0m/s\n", &dg);
+  ENSURE(inf);
+  cmRoad* Road = straightRoad(500.0, 0.0, 0.0, 0.0);
+  long nObstacles = 0;
+  cmi_getInt(inf, "nObstacles", 0, &nObstacles, &dg);
+  tObsts* Obsts = Obsts_New();
+  for (int i = 0; i < (int)nObstacles; i++) {
+    char key[32];
+    snprintf(key, sizeof key, "Obstacle.%d", i);
+    tObstcl* obst = Obsts_iGetObstcl(inf, key);
+    if (obst == NULL) continue;
+    Obsts_ObstclAdd(Obsts, obst);
+    Obsts_ObstclDelete(obst);
+  }
+  cmi_free(inf);
+  int n = Obsts_EndOfInput(Obsts, Road);
+  tObstVec* ObstVec = NULL;
+  int nv = Obsts_ObstVecNew(Obsts, &ObstVec);
+  tObstSensIF sens;
+  memset(&sens, 0, sizeof sens);
+  Obsts_RotZYX(0, 0, 0, sens.Tr2Fr0);
+  for (double t = 0.0; t <= 3.0; t += 0.01) {
+    Obsts_Calc(Obsts, Road, t, -1.0);
+    Obsts_GetObstsAbs(Obsts, ObstVec);
+    Obsts_GetObstsRel(Obsts, ObstVec, &sens);
+  }
+  /* obstacle 1 stops from 0 in 2 s: stays at 30 m, lifetime over after 2 s */
+  int ok = n == 2 && nv == 2 && fabs(ObstVec[0].RelPos[0] - 30.0) < 0.2 &&
+           ObstVec[1].isActive == 0 && fabs(ObstVec[1].sRoad - 30.0) < 1e-12;
+  Obsts_ObstVecDelete(ObstVec);
+  Obsts_Delete(Obsts);
+  cm_roadFree(Road);
+  cmi_diagFree(&dg);
+  ENSURE(ok);
+}
+
+/* corpus TestRuns: the Traffic sections either read or fail with "not supported" */
+typedef struct Walk {
+  int nfile, nzero, nread, nunsup, nother;
+} Walk;
+
+static void checkFile(Walk* w, const char* path) {
+  FILE* fp = fopen(path, "rb");
+  if (!fp) return;
+  char* text = malloc(1 << 20);
+  size_t n = text ? fread(text, 1, (1 << 20) - 1, fp) : 0;
+  fclose(fp);
+  if (!text) return;
+  text[n] = '\0';
+  if (strlen(text) != n || !strstr(text, "\nTraffic.N = ")) {
+    free(text);
+    return;
+  }
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  cmiFile* f = NULL;
+  if (cmi_readMem(path, text, n, &dg, &f) == 0) {
+    tObsts* os = NULL;
+    int rc = cmi_readTraffic(f, &os, &dg);
+    w->nfile++;
+    if (rc == 0) w->nzero++;
+    else if (rc > 0) w->nread++;
+    else if (strstr(cmi_diagText(&dg), "not supported")) w->nunsup++;
+    else {
+      fprintf(stderr, "  %s:\n%s", path, cmi_diagText(&dg));
+      w->nother++;
+    }
+    Obsts_Delete(os);
+    cmi_free(f);
+  }
+  cmi_diagFree(&dg);
+  free(text);
+}
+
+static void walk(Walk* w, const char* dir) {
+  DIR* d = opendir(dir);
+  if (!d) return;
+  struct dirent* e;
+  while ((e = readdir(d))) {
+    if (e->d_name[0] == '.') continue;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+    struct stat st;
+    if (stat(path, &st) != 0) continue;
+    if (S_ISDIR(st.st_mode)) walk(w, path);
+    else if (S_ISREG(st.st_mode) && st.st_size < (1 << 20) && strstr(path, "/TestRun/"))
+      checkFile(w, path);
+  }
+  closedir(d);
+}
+
+static void corpus(void) {
+  const char* dir = getenv("CMSIM_CORPUS");
+  Walk w = {0, 0, 0, 0, 0};
+  walk(&w, dir ? dir : "../shared/corpus/carmaker");
+  if (getenv("CMSIM_TRAFFIC_REPORT"))
+    fprintf(stderr, "  traffic corpus: %d files, %d without obstacles, %d read, %d not supported\n",
+            w.nfile, w.nzero, w.nread, w.nunsup);
+  ENSURE(w.nother == 0);
+  ENSURE(w.nfile >= 20);
+}
+
+const cmtTest test_traffic[] = {
+    {"traffic.const_v", const_v},
+    {"traffic.accel_vmax", accel_vmax},
+    {"traffic.limits_t_s", limits_t_s},
+    {"traffic.limits_abs", limits_abs},
+    {"traffic.on_arc", on_arc},
+    {"traffic.lateral_y", lateral_y},
+    {"traffic.sinus_lat", sinus_lat},
+    {"traffic.sinus_long_dist", sinus_long_dist},
+    {"traffic.triangles", triangles},
+    {"traffic.laps", laps},
+    {"traffic.rel_static", rel_static},
+    {"traffic.rel_follow_arc", rel_follow_arc},
+    {"traffic.api_returns", api_returns},
+    {"traffic.reader_keys", reader_keys},
+    {"traffic.reader_errors", reader_errors},
+    {"traffic.example_b214", example_b214},
+    {"traffic.corpus", corpus},
+    {NULL, NULL}};
