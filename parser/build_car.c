@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "read_aero.h"
+#include "read_brake.h"
 #include "read_kc.h"
 #include "read_steer.h"
 #include "read_susp.h"
@@ -197,7 +198,7 @@ static int suspension(cmiFile* veh, const cmiProject* proj, cmCar* c, cmiDiag* d
   return bad ? -1 : 0;
 }
 
-static int others(cmiFile* veh, cmiFile* tr, cmCar* c, cmiDiag* dg) {
+static int others(cmiFile* veh, cmiFile* tr, const cmiProject* proj, cmCar* c, cmiDiag* dg) {
   int bad = 0;
   double wb = c->v.p.wheel[0].pos0[0] - c->v.p.wheel[2].pos0[0];
   int ra = cmi_aeroRead(veh, wb, &c->aero, dg);
@@ -213,11 +214,11 @@ static int others(cmiFile* veh, cmiFile* tr, cmCar* c, cmiDiag* dg) {
     if (cmi_steerRead(veh, &c->steer, dg) < 0) bad = 1;
     else c->hasSteer = 1;
   }
-  /* interim brake: PresDistrib pedal -> pMC -> torque */
-  double def4[4] = {0, 0, 0, 0};
-  if (cmi_getDbl(veh, "Brake.System.PedalAct2pMC", 0, &c->pedal2p, dg) < 0) bad = 1;
-  if (cmi_getVec(veh, "Brake.System.pWB2Trq", 4, def4, c->pWB2Trq, dg) < 0) bad = 1;
-  if (cmi_getVec(veh, "Brake.Park.Trq_max", 4, def4, c->parkTrq, dg) < 0) bad = 1;
+  /* the brake system (chapter 9); HydESP parameter sets come from Data/Misc */
+  int rb = cmi_brakeRead(veh, proj, &c->brake, dg);
+  if (rb < 0) bad = 1;
+  c->hasBrake = rb > 0;
+  cm_brakeIFInit(&c->brakeIF);
   /* initial speed: DrivMan.Init.Velocity (old) or DrivMan.Man.Start.Velocity (new), km/h
    * unless DrivMan.SpeedUnit says m/s */
   if (tr) {
@@ -242,7 +243,7 @@ int cmi_buildCar(cmiFile* veh, cmiFile* tr, const cmiProject* proj, const cmiOve
   if (wheels(veh, c, dg) < 0) bad = 1;
   if (tires(veh, tr, proj, c, dg) < 0) bad = 1;
   if (suspension(veh, proj, c, dg) < 0) bad = 1;
-  if (others(veh, tr, c, dg) < 0) bad = 1;
+  if (others(veh, tr, proj, c, dg) < 0) bad = 1;
   char err[300];
   if (!bad && cm_vhclCheck(&c->v.p, err, sizeof err) < 0) {
     cmi_error(dg, veh->path, 0, NULL, "%s", err);

@@ -85,6 +85,7 @@ void cm_carFree(cmCar* c) {
   }
   if (c->hasAero) cm_aeroFree(&c->aero);
   if (c->hasSteer) cm_steerFree(&c->steer);
+  if (c->hasBrake) cm_brakeFree(&c->brake);
   free(c);
 }
 
@@ -109,7 +110,7 @@ static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
       {"Car.Distance", "m", &c->distance}, {"Car.SideSlipAngle", "rad", &c->sideslip},
       {"Vhcl.Steer.Ang", "rad", &c->steerAng}, {"Steer.L.q", "m", &c->rack},
       {"Car.Aero.Frc_1.x", "N", &c->aeroF[0]}, {"Car.Aero.Frc_1.y", "N", &c->aeroF[1]},
-      {"Car.Aero.Frc_1.z", "N", &c->aeroF[2]}, {"Brake.pMC", "bar", &c->pMC},
+      {"Car.Aero.Frc_1.z", "N", &c->aeroF[2]},
   };
   for (size_t i = 0; i < sizeof q / sizeof q[0]; i++)
     if (add(d, q[i].n, q[i].u, q[i].p, err, nerr) < 0) return -1;
@@ -124,13 +125,16 @@ static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
         {"Car.Toe", "", "rad", &c->toe[k]},        {"Car.Spring", ".Frc", "N", &c->springF[k]},
         {"Car.Spring", ".l", "m", &c->springL[k]}, {"Car.Damp", ".Frc", "N", &c->dampF[k]},
         {"Car.Damp", ".v", "m/s", &c->dampV[k]},   {"Car.Buffer", ".Frc", "N", &c->bufF[k]},
-        {"Car.Stabi", ".Frc", "N", &c->stabiF[k]}, {"Brake.pWB_", "", "bar", &c->pWB[k]},
-        {"Brake.Trq_WB_", "", "Nm", &c->trqB[k]},
+        {"Car.Stabi", ".Frc", "N", &c->stabiF[k]},
     };
     for (size_t i = 0; i < sizeof w / sizeof w[0]; i++) {
       snprintf(n, sizeof n, "%s%s%s", w[i].pre, POS[k], w[i].post);
       if (add(d, n, w[i].u, w[i].p, err, nerr) < 0) return -1;
     }
+  }
+  if (c->hasBrake && cm_brakeAddQuants(d, &c->brake, &c->brakeIF) < 0) {
+    snprintf(err, nerr, "cannot register the brake quantities");
+    return -1;
   }
   return 0;
 }
@@ -192,16 +196,16 @@ static void steering(cmCar* c, double dt) {
   c->rack = q;
 }
 
-/* interim PresDistrib: pMC = pedal * PedalAct2pMC, pWB = pMC, Trq = pWB2Trq * pWB */
-static void brakes(cmCar* c) {
-  double pedal = c->dmBrake ? fmax(0.0, fmin(1.0, *c->dmBrake)) : 0.0;
-  double park = c->dmBrakePark ? fmax(0.0, fmin(1.0, *c->dmBrakePark)) : 0.0;
-  c->pMC = pedal * c->pedal2p;
+/* the brake system: pedal and park lever in, the total torque per wheel out (chapter 9) */
+static int brakes(cmCar* c) {
+  c->brakeIF.Pedal = c->dmBrake ? *c->dmBrake : 0.0;
+  c->brakeIF.Park = c->dmBrakePark ? *c->dmBrakePark : 0.0;
+  if (c->hasBrake && cm_brakeCalc(&c->brake, &c->brakeIF, c->v.dt) < 0) return -1;
   for (int k = 0; k < 4; k++) {
-    c->pWB[k] = c->pMC;
-    c->trqB[k] = c->pWB2Trq[k] * c->pWB[k] + park * c->parkTrq[k];
+    c->trqB[k] = c->hasBrake ? c->brakeIF.Trq_tot[k] : 0.0;
     c->v.in.Tbrake[k] = c->trqB[k];
   }
+  return 0;
 }
 
 static int carStart(void* self, char* err, size_t nerr) {
@@ -225,7 +229,10 @@ static int carCalc(void* self, const cmStepCtx* ctx) {
   cmCar* c = self;
   c->v.dt = ctx->dt;
   steering(c, ctx->dt);
-  brakes(c);
+  if (brakes(c) < 0) {
+    snprintf(ctx->err, ctx->nerr, "the brake inputs are not finite");
+    return -1;
+  }
   if (cm_vhclStep(&c->v) < 0) {
     snprintf(ctx->err, ctx->nerr, "the equations of motion failed (mass matrix not positive definite)");
     return -1;

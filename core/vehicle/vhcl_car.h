@@ -9,6 +9,7 @@
 #define CMSIM_VHCL_CAR_H
 
 #include "aero/aero.h"
+#include "brake/brake.h"
 #include "model.h"
 #include "steer/steer.h"
 #include "susp/forces.h"
@@ -32,10 +33,10 @@ typedef struct cmCar {
   cmSteer steer;
   cmSteerIF sif;
   double q1prev[2];                  /* rack travel history for its rates */
-  /* interim brake (PresDistrib pedal -> pressure -> torque, spec 9.5 EQ 52-54) */
-  double pedal2p;                    /* pMC per pedal [bar] */
-  double pWB2Trq[4];                 /* [Nm/bar] */
-  double parkTrq[4];                 /* [Nm] */
+  /* brake system (chapter 9) through tBrakeIF */
+  int hasBrake;
+  cmBrake brake;
+  tBrakeIF brakeIF;
   double v0;                         /* initial speed [m/s] */
   /* inputs from DrivMan (bound at build; see dm_inputs.h) */
   const double* dmSteerAng;
@@ -46,7 +47,7 @@ typedef struct cmCar {
   double roll, pitch, yaw, distance, sideslip;
   double Fx[4], Fy[4], Fz[4], slip[4], alpha[4], wspd[4], wrot[4], camber[4], toe[4];
   double springF[4], springL[4], dampF[4], dampV[4], bufF[4], stabiF[4];
-  double pMC, pWB[4], trqB[4];
+  double trqB[4];
   double steerAng, rack;
   double aeroF[3];
 } cmCar;
