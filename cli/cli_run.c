@@ -371,6 +371,12 @@ static int buildModels(const RunOpts* o, const Loaded* L, cmSim* s, Log* log, ch
         car->dmSteerAng = quantPtr(s, "DM.Steer.Ang");
         car->dmBrake = quantPtr(s, "DM.Brake");
         car->dmBrakePark = quantPtr(s, "DM.BrakePark");
+        car->dmGas = quantPtr(s, "DM.Gas");
+        car->dmClutch = quantPtr(s, "DM.Clutch");
+        cmColumn gc;
+        int gi = cm_dictFind(cm_simDict(s), "DM.GearNo");
+        if (gi >= 0 && cm_dictColumn(cm_simDict(s), gi, &gc) == 0 && gc.type == CM_QINT)
+          car->dmGear = gc.ptr;
       }
     }
     cmi_free(veh);

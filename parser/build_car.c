@@ -9,6 +9,7 @@
 #include "read_aero.h"
 #include "read_brake.h"
 #include "read_kc.h"
+#include "read_pt.h"
 #include "read_steer.h"
 #include "read_susp.h"
 #include "tir.h"
@@ -213,6 +214,26 @@ static int others(cmiFile* veh, cmiFile* tr, const cmiProject* proj, cmCar* c, c
   if (cmi_has(veh, "Steering.Kind")) {
     if (cmi_steerRead(veh, &c->steer, dg) < 0) bad = 1;
     else c->hasSteer = 1;
+  }
+  /* the powertrain (chapter 8) */
+  cmPtPrm pp;
+  int rp = cmi_ptRead(veh, &pp, dg);
+  if (rp < 0) bad = 1;
+  else if (rp > 0) {
+    char e[300];
+    if (cm_ptCheck(&pp, e, sizeof e) < 0) {
+      cmi_error(dg, veh->path, 0, "PowerTrain", "%s", e);
+      cm_ptEngineFree(&pp.eng);
+      bad = 1;
+    } else {
+      cm_ptInit(&c->pt, &pp);
+      c->hasPt = 1;
+    }
+  }
+  if (tr) {
+    long g = 0;
+    if (cmi_getInt(tr, "DrivMan.Init.GearNo", 0, &g, dg) < 0) bad = 1;
+    c->initGear = (int)g;
   }
   /* the brake system (chapter 9); HydESP parameter sets come from Data/Misc */
   int rb = cmi_brakeRead(veh, proj, &c->brake, dg);

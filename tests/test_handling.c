@@ -69,7 +69,8 @@ static int verbose(void) { return getenv("CMT_VERBOSE") != NULL; }
  * steer, camber, caster or track change; the front wheels steer by rz = 5 q1
  * (the chain mirrors rz and q1 for the right wheel, so both steer alike). The driver's
  * trim load sits on the centre line so that the static loads are symmetric. No aero:
- * its lift would move the loads away from the static ones the closed forms use. */
+ * its lift would move the loads away from the static ones the closed forms use. No
+ * powertrain: the test holds the speed with its own drive torque. */
 static const char* const VSET[] = {
     "TrimLoad.0.pos", "1.30 0 0.55",
     "SuspF.Kin.0.L.tx", "0 0 0", "SuspF.Kin.0.L.ty", "0 0 0", "SuspF.Kin.0.L.tz", "0 1 0",
@@ -77,6 +78,8 @@ static const char* const VSET[] = {
     "SuspR.Kin.0.L.tx", "0 0 0", "SuspR.Kin.0.L.ty", "0 0 0", "SuspR.Kin.0.L.tz", "0 1 0",
     "SuspR.Kin.0.L.rx", "0 0 0", "SuspR.Kin.0.L.ry", "0 0 0", "SuspR.Kin.0.L.rz", "0 0 0",
     "Aero.Kind", "",
+    /* free wheels driven by the test's speed controller (Tdrive), not the powertrain */
+    "PowerTrain.Kind", "none",
     NULL};
 
 

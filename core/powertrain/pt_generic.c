@@ -83,8 +83,12 @@ void cm_ptSetRolling(cmPt* pt, const double om[4], int gear) {
     int a = drivenFirst(pt);
     pt->omC = pt->iG * pt->p.diff.i * 0.5 * (om[a] + om[a + 1]);
     pt->omE = pt->omC;
-    pt->on = pt->omE > pt->p.eng.rotvOff && pt->omE > 0.0;
   }
+  /* a run starts with the engine running: at least at idle (the clutch slips if the
+   * driveline turns slower) */
+  double idle = pt->p.eng.nIdle * (2.0 * M_PI / 60.0);
+  if (pt->omE < idle) pt->omE = idle;
+  pt->on = pt->omE > pt->p.eng.rotvOff && pt->omE > 0.0;
 }
 
 /* solve A x = b (n <= NF) by Gauss with partial pivoting; A, b destroyed; 0 or -1 */

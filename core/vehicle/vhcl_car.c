@@ -66,12 +66,34 @@ static void hookAero(void* ud, const double vair[3], double F[3], double M[3]) {
   M[2] = c->aout.trq[2] + p[0] * f[1] - p[1] * f[0];
 }
 
+/* the powertrain turns the wheels: tire torques and brakes in, spin rates out (8.1.3) */
+static int hookSpin(void* ud, const double tau[4], double dt, double om[4]) {
+  cmCar* c = ud;
+  cmPtIn in;
+  memset(&in, 0, sizeof in);
+  for (int k = 0; k < 4; k++) {
+    in.tauTire[k] = tau[k];
+    in.Tbrake[k] = c->trqB[k];
+    in.Iwheel[k] = c->v.p.wheel[k].Ispin;
+  }
+  in.gas = c->dmGas ? *c->dmGas : 0.0;
+  in.clutch = c->dmClutch ? *c->dmClutch : 0.0;
+  in.gear = c->dmGear ? *c->dmGear : c->initGear;
+  in.ignition = 1;
+  in.dt = dt;
+  char err[200];
+  if (cm_ptStep(&c->pt, &in, err, sizeof err) < 0) return -1;
+  for (int k = 0; k < 4; k++) om[k] = c->pt.o.rotv[k];
+  return 0;
+}
+
 void cm_carBindHooks(cmCar* c) {
   c->v.h.ud = c;
   c->v.h.kin = hookKin;
   c->v.h.susp = hookSusp;
   c->v.h.tire = hookTire;
   c->v.h.aero = c->hasAero ? hookAero : NULL;
+  c->v.h.spin = c->hasPt ? hookSpin : NULL;
 }
 
 void cm_carFree(cmCar* c) {
@@ -86,6 +108,7 @@ void cm_carFree(cmCar* c) {
   if (c->hasAero) cm_aeroFree(&c->aero);
   if (c->hasSteer) cm_steerFree(&c->steer);
   if (c->hasBrake) cm_brakeFree(&c->brake);
+  if (c->hasPt) cm_ptFree(&c->pt);
   free(c);
 }
 
@@ -132,6 +155,7 @@ static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
       if (add(d, n, w[i].u, w[i].p, err, nerr) < 0) return -1;
     }
   }
+  if (c->hasPt && cm_ptRegister(&c->pt, d, err, nerr) < 0) return -1;
   if (c->hasBrake && cm_brakeAddQuants(d, &c->brake, &c->brakeIF) < 0) {
     snprintf(err, nerr, "cannot register the brake quantities");
     return -1;
@@ -220,6 +244,7 @@ static int carStart(void* self, char* err, size_t nerr) {
     c->v.s.om[k] = re > 0 ? c->v0 / re : 0;
     c->tire[k].u = c->tire[k].v = 0;
   }
+  if (c->hasPt) cm_ptSetRolling(&c->pt, c->v.s.om, c->dmGear ? *c->dmGear : c->initGear);
   if (cm_vhclEval(&c->v) < 0) { snprintf(err, nerr, "the mass matrix is not positive definite"); return -1; }
   outputs(c);
   return 0;
@@ -234,7 +259,8 @@ static int carCalc(void* self, const cmStepCtx* ctx) {
     return -1;
   }
   if (cm_vhclStep(&c->v) < 0) {
-    snprintf(ctx->err, ctx->nerr, "the equations of motion failed (mass matrix not positive definite)");
+    snprintf(ctx->err, ctx->nerr, "the equations of motion failed (mass matrix not positive "
+             "definite, or the powertrain step failed)");
     return -1;
   }
   c->distance += ctx->dt * c->vabs;

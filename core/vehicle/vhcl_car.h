@@ -11,6 +11,7 @@
 #include "aero/aero.h"
 #include "brake/brake.h"
 #include "model.h"
+#include "powertrain/pt.h"
 #include "steer/steer.h"
 #include "susp/forces.h"
 #include "tire/tire_mf52.h"
@@ -33,6 +34,10 @@ typedef struct cmCar {
   cmSteer steer;
   cmSteerIF sif;
   double q1prev[2];                  /* rack travel history for its rates */
+  /* powertrain (chapter 8): integrates the wheel spin when present */
+  int hasPt;
+  cmPt pt;
+  int initGear;
   /* brake system (chapter 9) through tBrakeIF */
   int hasBrake;
   cmBrake brake;
@@ -42,6 +47,9 @@ typedef struct cmCar {
   const double* dmSteerAng;
   const double* dmBrake;
   const double* dmBrakePark;
+  const double* dmGas;
+  const double* dmClutch;
+  const int* dmGear;
   /* quantities */
   double tx, ty, tz, vx, vy, vz, vabs, ax, ay, az, yawrate, rollvel, pitchvel;
   double roll, pitch, yaw, distance, sideslip;

@@ -359,9 +359,15 @@ int cm_vhclStep(cmVhcl* c) {
     double ud = c->o.udot[i] - c->damp_settle * s->u[i];
     s->u[i] += dt * ud;
   }
+  /* wheel spin: the powertrain's when there is one, else free wheels with drive and brake */
+  int usePt = c->h.spin && c->damp_settle <= 0;
+  if (usePt && c->h.spin(c->h.ud, c->o.tauSpin, dt, s->om) < 0) return -1;
   for (int k = 0; k < 4; k++) {
-    double tau = c->o.tauSpin[k] + c->in.Tdrive[k];
-    double om = spinUpdate(s->om[k], dt, c->p.wheel[k].Ispin, tau, c->in.Tbrake[k]);
+    double om = s->om[k];
+    if (!usePt) {
+      double tau = c->o.tauSpin[k] + c->in.Tdrive[k];
+      om = spinUpdate(s->om[k], dt, c->p.wheel[k].Ispin, tau, c->in.Tbrake[k]);
+    }
     if (c->damp_settle > 0) om = 0;
     s->om[k] = om;
     s->rot[k] = fmod(s->rot[k] + dt * om, 2 * M_PI);

@@ -56,6 +56,9 @@ typedef struct cmVhclHooks {
   /* aerodynamics: air velocity relative to the body in Fr1 -> force and torque about the
    * Fr1 origin, in Fr1 (may be NULL) */
   void (*aero)(void* ud, const double vair[3], double F[3], double M[3]);
+  /* wheel spin (may be NULL): the powertrain integrates the wheels from the tire torques
+   * about their axes (8.1.3) and returns the new spin rates; 0 or -1 */
+  int (*spin)(void* ud, const double tau[4], double dt, double om[4]);
 } cmVhclHooks;
 
 /* what the rest of the car sets each cycle */
