@@ -1,4 +1,5 @@
 /* test_output.c - ERG and CSV result writers, checked with a reader written from ERG.md */
+#include "output/bgwrite.h"
 #include "output/output.h"
 #include "test.h"
 
@@ -6,6 +7,7 @@
 #include <signal.h>
 #include <float.h>
 #include <limits.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <sys/resource.h>
@@ -206,7 +208,7 @@ static rdErg* rd_open(const char* ergPath, char* why, size_t nwhy) {
   char* text = (char*)slurp(ipath, &n);
   int rc = -1;
   if (!text) {
-    snprintf(r->why, sizeof r->why, "cannot read %s", ipath);
+    snprintf(r->why, sizeof r->why, "cannot read %.200s", ipath);
   } else if (rd_info(r, text) == 0) {
     const char* fmt = rd_get(r, "File.Format");
     const char* bo = rd_get(r, "File.ByteOrder");
@@ -305,7 +307,11 @@ static double dval(int k) {
 
 static float fval(int k) { return k == 1 ? FLT_MAX : (float)(k * 0.37) - 5.0f; }
 
-static int ival(int k) { return k == 0 ? INT_MIN : k == 1 ? INT_MAX : (k % 2 ? -k : k) * 100003; }
+/* (no overflow for any row number: the long tests go past 21474 rows) */
+static int ival(int k) {
+  if (k < 2) return k == 0 ? INT_MIN : INT_MAX;
+  return (int)((long long)(k % 2 ? -k : k) * 100003 % 2000000000);
+}
 
 static unsigned char uval(int k) { return (unsigned char)(k * 37 + 1); }
 
@@ -396,7 +402,7 @@ static void erg_roundtrip(void) {
   const char* d = testdir("erg_roundtrip");
   char base[512], path[600], err[256];
   pathOf(base, sizeof base, d, "rt");
-  /* 5000 records of 25 bytes: more than one 64 KiB buffer */
+  /* 5000 records of 25 bytes (erg_many_buffers crosses buffers) */
   const int nrows = 5000;
   ENSURE(writeRun("erg", base, nrows, &baseOpt, 1, NULL, err, sizeof err) == 0);
   cat2(path, sizeof path, base, ".erg");
@@ -636,7 +642,7 @@ static void open_errors(void) {
   /* 8192 Doubles = 65536 bytes: one more than the u16 record size allows */
   enum { NBIG = 8192 };
   cmColumn* big = malloc(NBIG * sizeof *big);
-  char(*names)[8] = malloc(NBIG * sizeof *names);
+  char(*names)[16] = malloc(NBIG * sizeof *names);
   ENSURE(big && names);
   for (int i = 0; i < NBIG; i++) {
     snprintf(names[i], sizeof names[i], "Q%d", i);
@@ -673,7 +679,7 @@ static void record_limit_msg(void) {
   enum { NBIG = 8192 };
   double v = 0;
   cmColumn* big = malloc(NBIG * sizeof *big);
-  char(*names)[8] = malloc(NBIG * sizeof *names);
+  char(*names)[16] = malloc(NBIG * sizeof *names);
   ENSURE(big && names);
   for (int i = 0; i < NBIG; i++) {
     snprintf(names[i], sizeof names[i], "Q%d", i);
@@ -937,6 +943,254 @@ static void io_error(void) {
   ENSURE_STR(l, "");
 }
 
+
+/* ---- the writer thread: buffers, order, failures, no thread left behind ---- */
+
+/* a sink that checks the byte sequence 0, 1, .., 250, 0, .. and counts */
+typedef struct probe {
+  unsigned next;              /* next expected byte value */
+  size_t bytes, calls, rec;
+  size_t failAt;              /* this call (1-based) fails; 0: none */
+  long sleepNs;               /* per call: a slow disk */
+  int bad;                    /* wrong byte, or a call not of whole records */
+} probe;
+
+static int probeSink(void* ctx, const unsigned char* p, size_t n) {
+  probe* q = ctx;
+  q->calls++;
+  if (q->sleepNs > 0) {
+    struct timespec ts = {0, q->sleepNs};
+    nanosleep(&ts, NULL);
+  }
+  if (q->calls == q->failAt) return -1;
+  if (n == 0 || n % q->rec != 0) q->bad = 1;
+  for (size_t i = 0; i < n; i++) {
+    if (p[i] != q->next) q->bad = 1;
+    q->next = (q->next + 1) % 251;
+  }
+  q->bytes += n;
+  return 0;
+}
+
+/* append one record of the probe's sequence; -1 when cmo_bgAppend refuses */
+static int probeAppend(cmoBg* b, unsigned* seq, size_t rec) {
+  unsigned char* p = cmo_bgAppend(b, rec);
+  if (!p) return -1;
+  for (size_t i = 0; i < rec; i++) {
+    p[i] = (unsigned char)*seq;
+    *seq = (*seq + 1) % 251;
+  }
+  return 0;
+}
+
+static void bg_order(void) {
+  /* a slow sink: the producer runs into full buffers and must wait, never overwrite */
+  char err[256];
+  probe q = {0, 0, 0, 7, 0, 20000, 0};
+  cmoBg* b;
+  ENSURE(cmo_bgStart(&b, 1000, 3, probeSink, &q, err, sizeof err) == 0);
+  unsigned seq = 0;
+  int rc = 0;
+  for (int k = 0; k < 20000 && rc == 0; k++) rc = probeAppend(b, &seq, 7);
+  ENSURE(rc == 0);
+  ENSURE(cmo_bgFinish(b) == 0);
+  /* 994 bytes (142 records) per full buffer; the rest in the last call */
+  ENSURE(q.bytes == 140000 && q.bad == 0);
+  ENSURE(q.calls == 140000 / 994 + 1);
+}
+
+static void bg_failure(void) {
+  /* the third buffer fails: appends stop within the buffers in flight, nothing more is
+   * passed on, and finish reports it */
+  char err[256];
+  probe q = {0, 0, 0, 10, 3, 0, 0};
+  cmoBg* b;
+  ENSURE(cmo_bgStart(&b, 1000, 2, probeSink, &q, err, sizeof err) == 0);
+  unsigned seq = 0;
+  int k = 0;
+  while (k < 1000000 && probeAppend(b, &seq, 10) == 0) k++;
+  ENSURE(k >= 300 && k <= 500);     /* 3 failed + 2 buffers at most, of 100 records */
+  ENSURE(cmo_bgAppend(b, 10) == NULL);
+  ENSURE(cmo_bgFinish(b) == -1);
+  ENSURE(q.calls == 3 && q.bytes == 2000 && q.bad == 0);
+}
+
+static void bg_discard(void) {
+  /* discard drops what is pending: the partly filled buffer never reaches the sink */
+  char err[256];
+  probe q = {0, 0, 0, 10, 0, 2000000, 0};
+  cmoBg* b;
+  ENSURE(cmo_bgStart(&b, 1000, 4, probeSink, &q, err, sizeof err) == 0);
+  unsigned seq = 0;
+  for (int k = 0; k < 350; k++) ENSURE(probeAppend(b, &seq, 10) == 0);
+  cmo_bgDiscard(b);
+  cmo_bgDiscard(NULL);
+  ENSURE(q.calls <= 3 && q.bytes == 1000 * q.calls && q.bad == 0);
+}
+
+/* threads of this process; -1 without /proc */
+static int threadCount(void) {
+  DIR* d = opendir("/proc/self/task");
+  if (!d) return -1;
+  int n = 0;
+  struct dirent* e;
+  while ((e = readdir(d)))
+    if (e->d_name[0] != '.') n++;
+  closedir(d);
+  return n;
+}
+
+static void thread_lifetime(void) {
+  /* one thread per open writer, gone after close, abandon and a failed open: nothing
+   * is left running when the caller forks or exits */
+  const char* d = testdir("thread_lifetime");
+  char base[512], err[256], l[4096];
+  pathOf(base, sizeof base, d, "t");
+  int n0 = threadCount();
+  if (n0 < 0) return;
+  model m;
+  cmColumn c[5];
+  columns(c, &m);
+  setRow(&m, 1);
+  cmoWriter *we, *wc, *wz;
+  ENSURE(cmo_open(&we, "erg", base, c, 5, &baseOpt, err, sizeof err) == 0);
+  ENSURE(cmo_open(&wc, "csv", base, c, 5, &baseOpt, err, sizeof err) == 0);
+  ENSURE(cmo_open(&wz, "csv.gz", base, c, 5, &baseOpt, err, sizeof err) == 0);
+  ENSURE(threadCount() == n0 + 3);
+  for (int k = 0; k < 30000; k++)
+    ENSURE(cmo_row(we) == 0 && cmo_row(wc) == 0 && cmo_row(wz) == 0);
+  ENSURE(cmo_close(we, 1, NULL, err, sizeof err) == 0);
+  cmo_abandon(wc);
+  ENSURE(threadCount() == n0 + 1);
+  ENSURE(cmo_close(wz, 1, NULL, err, sizeof err) == 0);
+  ENSURE(threadCount() == n0);
+  cmoWriter* w;
+  ENSURE(cmo_open(&w, "erg", "/nonexistent-cmsim/t", c, 5, NULL, err, sizeof err) == -1);
+  ENSURE(threadCount() == n0);
+  listDir(d, l, sizeof l);
+  ENSURE_STR(l, "t.csv.gz t.erg t.erg.info");
+}
+
+static void erg_many_buffers(void) {
+  /* 100 Doubles and an Int, 10000 rows: 8 MB through the ring of buffers several times */
+  enum { NC = 101, NR = 10000 };
+  const char* d = testdir("erg_many");
+  char base[512], path[600], err[256];
+  pathOf(base, sizeof base, d, "m");
+  static double v[NC - 1];
+  static char names[NC][16];
+  int iv = 0;
+  cmColumn c[NC];
+  for (int i = 0; i < NC - 1; i++) {
+    snprintf(names[i], sizeof names[i], i ? "Q%d" : "Time", i);
+    c[i] = (cmColumn){names[i], "", CM_QDOUBLE, &v[i]};
+  }
+  c[NC - 1] = (cmColumn){"N", "", CM_QINT, &iv};
+  cmoWriter* w;
+  ENSURE(cmo_open(&w, "erg", base, c, NC, &baseOpt, err, sizeof err) == 0);
+  for (int k = 0; k < NR; k++) {
+    for (int i = 0; i < NC - 1; i++) v[i] = k * 0.001 + i * 1e-7;
+    iv = k;
+    ENSURE(cmo_row(w) == 0);
+  }
+  ENSURE(cmo_close(w, 1, NULL, err, sizeof err) == 0);
+  cat2(path, sizeof path, base, ".erg");
+  rdErg* r = rd_open(path, err, sizeof err);
+  if (!r) cmt_fail(__FILE__, __LINE__, "reader: %s", err);
+  ENSURE(r);
+  ENSURE(r->rows == NR && r->rec == 804);
+  int bad = 0;
+  for (int k = 0; k < NR; k++) {
+    if (rd_int(r, (size_t)k, NC - 1) != k) bad++;
+    for (int i = 0; i < NC - 1; i++)
+      if (rd_double(r, (size_t)k, i) != k * 0.001 + i * 1e-7) bad++;
+  }
+  rd_free(r);
+  ENSURE(bad == 0);
+}
+
+static void csv_many_buffers(void) {
+  /* 60000 rows: the raw records fill the writer thread's buffers several times over, the
+   * text is formatted there; plain and gzip must still be the same rows in order */
+  const char* d = testdir("csv_many");
+  char base[512], path[600], err[256];
+  pathOf(base, sizeof base, d, "c");
+  const int nrows = 60000;
+  ENSURE(writeRun("csv", base, nrows, &baseOpt, 1, NULL, err, sizeof err) == 0);
+  ENSURE(writeRun("csv.gz", base, nrows, &baseOpt, 1, NULL, err, sizeof err) == 0);
+  size_t n;
+  cat2(path, sizeof path, base, ".csv");
+  char* text = (char*)slurp(path, &n);
+  ENSURE(text);
+  cat2(path, sizeof path, base, ".csv.gz");
+  gzFile g = gzopen(path, "rb");
+  char* back = malloc(n + 1);
+  int got = g && back ? gzread(g, back, (unsigned)n + 1) : -1;
+  if (g) gzclose(g);
+  int same = got == (int)n && memcmp(back, text, n) == 0;
+  free(back);
+  /* every row in order (splitCsv cuts the text up) */
+  char* line = strchr(text, '\n');
+  line = line ? strchr(line + 1, '\n') : NULL;
+  int bad = line == NULL, k = 0;
+  for (; line && line[1] && k < nrows; k++) {
+    char* start = line + 1;
+    line = strchr(start, '\n');
+    if (!line) break;
+    *line = '\0';
+    char* f[8];
+    double t = -1, dv = 0, want = dval(k);
+    long iv = 0;
+    if (splitCsv(start, f, 8) == 5) {
+      t = strtod(f[0], NULL);
+      dv = strtod(f[1], NULL);
+      iv = strtol(f[3], NULL, 10);
+    }
+    if (t != k * 0.001 || !sameBits(&dv, &want, 8) || iv != ival(k)) bad++;
+  }
+  int end = line && line[1] == '\0';
+  free(text);
+  ENSURE(bad == 0 && k == nrows && end);
+  ENSURE(same);
+}
+
+/* one writer per thread at the same time (run under -fsanitize=thread too) */
+typedef struct job {
+  char base[600];
+  int rc;
+} job;
+
+static void* jobRun(void* arg) {
+  job* j = arg;
+  char err[256];
+  j->rc = writeRun("erg", j->base, 20000, &baseOpt, 1, NULL, err, sizeof err);
+  if (j->rc == 0) j->rc = writeRun("csv", j->base, 2000, &baseOpt, 1, NULL, err, sizeof err);
+  return NULL;
+}
+
+static void parallel_writers(void) {
+  const char* d = testdir("parallel");
+  job j[2];
+  pthread_t th[2];
+  for (int i = 0; i < 2; i++) {
+    pathOf(j[i].base, sizeof j[i].base, d, i ? "b" : "a");
+    j[i].rc = -1;
+  }
+  int started = 0;
+  for (int i = 0; i < 2; i++) started += pthread_create(&th[i], NULL, jobRun, &j[i]) == 0;
+  ENSURE(started == 2);
+  for (int i = 0; i < 2; i++) pthread_join(th[i], NULL);
+  ENSURE(j[0].rc == 0 && j[1].rc == 0);
+  static const char* const ext[] = {".erg", ".erg.info", ".csv"};
+  for (int i = 0; i < 3; i++) {
+    char a[700], b[700];
+    cat2(a, sizeof a, j[0].base, ext[i]);
+    cat2(b, sizeof b, j[1].base, ext[i]);
+    if (!sameFile(a, b)) cmt_fail(__FILE__, __LINE__, "%s differs", ext[i]);
+  }
+  ENSURE(!hasTmp(d));
+}
+
 const cmtTest test_output[] = {
     {"output.erg_header", erg_header},
     {"output.erg_roundtrip", erg_roundtrip},
@@ -953,5 +1207,12 @@ const cmtTest test_output[] = {
     {"output.determinism", determinism},
     {"output.sync", sync_option},
     {"output.io_error", io_error},
+    {"output.bg_order", bg_order},
+    {"output.bg_failure", bg_failure},
+    {"output.bg_discard", bg_discard},
+    {"output.thread_lifetime", thread_lifetime},
+    {"output.erg_many_buffers", erg_many_buffers},
+    {"output.csv_many_buffers", csv_many_buffers},
+    {"output.parallel_writers", parallel_writers},
     {NULL, NULL},
 };

@@ -8,23 +8,40 @@
 #include <unistd.h>
 #include <zlib.h>
 
-#define BUFSIZE 65536         /* bytes buffered before a write */
+#include "bgwrite.h"
+
+#define BUFSIZE 65536         /* text bytes buffered before a write */
 #define MAXFIELD 33           /* longest formatted value (cmo_fmtReal: < 32) and its comma */
+
+/* raw records go to the writer thread, which formats and writes them; formatting is the
+ * slow part, so a small ring (docs/OUTPUT.md, "Writer thread") */
+#define CSV_RAWSIZE (256 * 1024)
+#define CSV_NBUF 4
 
 typedef struct csvCol {
   const void* ptr;
   cmtQType type;
+  size_t off;                 /* offset in the raw record */
 } csvCol;
 
+/* raw bytes per type (the type order of cm_types.h); float and int are 4 bytes (out_erg.c) */
+static const size_t rawSize[] = {sizeof(double), 4, 4, 1};
+
+/* The stepping thread owns everything until the thread starts and after it is joined; in
+ * between only cmo_csvRow (col, rec, bg) runs there, and the writer thread alone uses the
+ * text buffer, gz, fd and the error fields. */
 typedef struct csvState {
   csvCol* col;                /* (ncol) */
   int ncol;
   int sync;
+  size_t rec;                 /* bytes of one raw record: the values as sampled */
+  cmoBg* bg;
   char* buf;                  /* pending text (len of cap) */
   size_t len, cap, maxrow;
   int fd;                     /* plain: the file; gz: kept for fsync after gzclose */
   gzFile gz;                  /* NULL for plain CSV */
-  int failed;                 /* an I/O error happened: no more rows, close fails */
+  int failed;                 /* a write failed: werr/zerr say why */
+  int werr, zerr;             /* errno; zlib error code (gz only, 0 if none) */
   char ioerr[256];
   char *path, *tmp;
 } csvState;
@@ -38,19 +55,18 @@ static void freeState(csvState* s) {
 }
 
 static int sink(csvState* s, const char* p, size_t n) {
+  if (s->failed) return -1;
   if (!s->gz) {
     if (cmo_writeAll(s->fd, p, n) == 0) return 0;
-    snprintf(s->ioerr, sizeof s->ioerr, "%s: write: %s", s->tmp, strerror(errno));
+    s->werr = errno;
     s->failed = 1;
     return -1;
   }
   while (n > 0) {
     unsigned part = n > (1u << 30) ? 1u << 30 : (unsigned)n;
     if (gzwrite(s->gz, p, part) != (int)part) {
-      int zerr;
-      const char* m = gzerror(s->gz, &zerr);
-      snprintf(s->ioerr, sizeof s->ioerr, "%s: write: %s", s->tmp,
-               zerr == Z_ERRNO ? strerror(errno) : m);
+      s->werr = errno;
+      gzerror(s->gz, &s->zerr);
       s->failed = 1;
       return -1;
     }
@@ -58,6 +74,13 @@ static int sink(csvState* s, const char* p, size_t n) {
     n -= part;
   }
   return 0;
+}
+
+/* the message of a failed sink, composed on the stepping thread (strerror is not MT-safe) */
+static void writeError(csvState* s) {
+  int z = 0;
+  const char* m = s->gz && s->zerr != Z_ERRNO ? gzerror(s->gz, &z) : strerror(s->werr);
+  snprintf(s->ioerr, sizeof s->ioerr, "%s: write: %s", s->tmp, m);
 }
 
 static int flush(csvState* s) {
@@ -76,6 +99,8 @@ static int headerLine(csvState* s, const cmColumn* cols, int units) {
   }
   return sink(s, "\n", 1);
 }
+
+static int rawSink(void* ctx, const unsigned char* p, size_t n);
 
 void* cmo_csvOpen(const char* base, const cmColumn* cols, int ncol, const cmoOptions* opt,
                   int flags, char* err, size_t nerr) {
@@ -99,6 +124,8 @@ void* cmo_csvOpen(const char* base, const cmColumn* cols, int ncol, const cmoOpt
   for (int i = 0; i < ncol; i++) {
     s->col[i].ptr = cols[i].ptr;
     s->col[i].type = cols[i].type;
+    s->col[i].off = s->rec;
+    s->rec += rawSize[cols[i].type];
   }
   int gz = flags & CMO_CSV_GZ;
   if (cmo_paths(base, gz ? ".csv.gz" : ".csv", &s->path, &s->tmp, err, nerr) != 0) {
@@ -124,7 +151,14 @@ void* cmo_csvOpen(const char* base, const cmColumn* cols, int ncol, const cmoOpt
     }
   }
   if (headerLine(s, cols, 0) != 0 || headerLine(s, cols, 1) != 0) {
+    writeError(s);
     cmo_setErr(err, nerr, "%s", s->ioerr);
+    cmo_csvAbandon(s);
+    return NULL;
+  }
+  /* the thread starts after the header: the gz stream sees the same writes as before */
+  size_t rawsize = CSV_RAWSIZE < s->rec ? s->rec : CSV_RAWSIZE;
+  if (cmo_bgStart(&s->bg, rawsize, CSV_NBUF, rawSink, s, err, nerr) != 0) {
     cmo_csvAbandon(s);
     return NULL;
   }
@@ -146,23 +180,71 @@ static size_t putInt(char* p, long v) {
   return k;
 }
 
-int cmo_csvRow(void* be) {
-  csvState* s = be;
-  if (s->failed) return -1;
-  if (s->cap - s->len < s->maxrow && flush(s) != 0) return -1;
-  char* p = s->buf + s->len;
+/* one text line from one raw record */
+static char* formatRecord(const csvState* s, char* p, const unsigned char* r) {
   for (int i = 0; i < s->ncol; i++) {
     const csvCol* c = &s->col[i];
+    const unsigned char* v = r + c->off;
     if (i > 0) *p++ = ',';
     switch (c->type) {
-      case CM_QDOUBLE: p += cmo_fmtReal(p, *(const double*)c->ptr, 0); break;
-      case CM_QFLOAT: p += cmo_fmtReal(p, (double)*(const float*)c->ptr, 1); break;
-      case CM_QINT: p += putInt(p, *(const int*)c->ptr); break;
-      case CM_QUCHAR: p += putInt(p, *(const unsigned char*)c->ptr); break;
+      case CM_QDOUBLE: {
+        double d;
+        memcpy(&d, v, sizeof d);
+        p += cmo_fmtReal(p, d, 0);
+        break;
+      }
+      case CM_QFLOAT: {
+        float f;
+        memcpy(&f, v, sizeof f);
+        p += cmo_fmtReal(p, (double)f, 1);
+        break;
+      }
+      case CM_QINT: {
+        int k;
+        memcpy(&k, v, sizeof k);
+        p += putInt(p, k);
+        break;
+      }
+      case CM_QUCHAR: p += putInt(p, *v); break;
     }
   }
   *p++ = '\n';
-  s->len = (size_t)(p - s->buf);
+  return p;
+}
+
+/* runs on the writer thread: whole records in, text out (flushed as the old row loop did,
+ * so that zlib gets the same chunks) */
+static int rawSink(void* ctx, const unsigned char* p, size_t n) {
+  csvState* s = ctx;
+  for (const unsigned char* end = p + n; p < end; p += s->rec) {
+    if (s->cap - s->len < s->maxrow && flush(s) != 0) return -1;
+    s->len = (size_t)(formatRecord(s, s->buf + s->len, p) - s->buf);
+  }
+  return 0;
+}
+
+int cmo_csvRow(void* be) {
+  csvState* s = be;
+  unsigned char* p = cmo_bgAppend(s->bg, s->rec);
+  if (!p) return -1;
+  /* sample only: the numbers are formatted on the writer thread. Fixed sizes, so that the
+   * copies compile to plain loads and stores */
+  for (const csvCol *c = s->col, *end = c + s->ncol; c < end; c++) {
+    switch (c->type) {
+      case CM_QDOUBLE:
+        memcpy(p, c->ptr, sizeof(double));
+        p += sizeof(double);
+        break;
+      case CM_QFLOAT:
+      case CM_QINT:
+        memcpy(p, c->ptr, 4);
+        p += 4;
+        break;
+      default:
+        *p++ = *(const unsigned char*)c->ptr;
+        break;
+    }
+  }
   return 0;
 }
 
@@ -170,7 +252,10 @@ int cmo_csvClose(void* be, int completed, const char* endmsg, char* err, size_t 
   (void)completed;
   (void)endmsg;
   csvState* s = be;
-  int rc = s->failed ? -1 : flush(s);
+  int rc = cmo_bgFinish(s->bg);
+  s->bg = NULL;
+  if (rc == 0) rc = flush(s);
+  if (rc != 0) writeError(s);
   if (s->gz) {
     int zrc = gzclose(s->gz);
     s->gz = NULL;
@@ -203,6 +288,7 @@ int cmo_csvClose(void* be, int completed, const char* endmsg, char* err, size_t 
 
 void cmo_csvAbandon(void* be) {
   csvState* s = be;
+  cmo_bgDiscard(s->bg);
   if (s->gz) gzclose(s->gz);
   if (s->fd >= 0) close(s->fd);
   unlink(s->tmp);

@@ -9,12 +9,16 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bgwrite.h"
+
 _Static_assert(sizeof(int) == 4, "ERG Int columns are 4 bytes");
 _Static_assert(sizeof(float) == 4 && sizeof(double) == 8, "IEEE float and double");
 
 #define HEADER_SIZE 16
 #define MAXRECORD 65535       /* the header's record size is a uint16 */
-#define BUFSIZE 65536         /* bytes buffered before a write */
+/* the ring of buffers handed to the writer thread (docs/OUTPUT.md, "Writer thread") */
+#define ERG_BUFSIZE (1024 * 1024)
+#define ERG_NBUF 4
 #define MAXMSG 1000           /* longest SimEnd.Message */
 
 /* how one column is sampled and stored */
@@ -30,10 +34,10 @@ typedef struct ergState {
   const cmColumn* cols;       /* the caller's columns, for names and units at close */
   int ncol;
   cmoOptions opt;             /* strings still owned by the caller */
-  unsigned char* buf;         /* pending bytes (len of cap) */
-  size_t len, cap, rec;
+  size_t rec;                 /* bytes per record */
+  cmoBg* bg;                  /* buffers and the thread that writes them to fd */
   int fd;
-  int failed;                 /* an I/O error happened: no more rows, close fails */
+  int werr;                   /* errno of a failed write, set on the writer thread */
   char ioerr[256];
   char *erg, *ergTmp, *info, *infoTmp;
 } ergState;
@@ -56,7 +60,6 @@ static inline void put64(unsigned char* p, uint64_t v) {
 
 static void freeState(ergState* s) {
   free(s->col);
-  free(s->buf);
   free(s->erg);
   free(s->ergTmp);
   free(s->info);
@@ -64,15 +67,12 @@ static void freeState(ergState* s) {
   free(s);
 }
 
-static int flush(ergState* s) {
-  if (s->len == 0) return 0;
-  if (cmo_writeAll(s->fd, s->buf, s->len) != 0) {
-    snprintf(s->ioerr, sizeof s->ioerr, "%s: write: %s", s->ergTmp, strerror(errno));
-    s->failed = 1;
-    return -1;
-  }
-  s->len = 0;
-  return 0;
+/* runs on the writer thread: only fd and werr are touched there */
+static int sink(void* ctx, const unsigned char* p, size_t n) {
+  ergState* s = ctx;
+  if (cmo_writeAll(s->fd, p, n) == 0) return 0;
+  s->werr = errno;
+  return -1;
 }
 
 void* cmo_ergOpen(const char* base, const cmColumn* cols, int ncol, const cmoOptions* opt,
@@ -114,11 +114,8 @@ void* cmo_ergOpen(const char* base, const cmColumn* cols, int ncol, const cmoOpt
     freeState(s);
     return NULL;
   }
-  s->cap = BUFSIZE + s->rec;
-  s->buf = malloc(s->cap);
-  if (!s->buf || cmo_paths(base, ".erg", &s->erg, &s->ergTmp, err, nerr) != 0 ||
+  if (cmo_paths(base, ".erg", &s->erg, &s->ergTmp, err, nerr) != 0 ||
       cmo_paths(base, ".erg.info", &s->info, &s->infoTmp, err, nerr) != 0) {
-    if (!s->buf) cmo_setErr(err, nerr, "out of memory");
     freeState(s);
     return NULL;
   }
@@ -127,23 +124,29 @@ void* cmo_ergOpen(const char* base, const cmColumn* cols, int ncol, const cmoOpt
     freeState(s);
     return NULL;
   }
+  /* whole records per buffer: a buffer holds at least one of the largest (64 KiB) */
+  size_t bufsize = ERG_BUFSIZE < MAXRECORD ? MAXRECORD : ERG_BUFSIZE;
+  if (cmo_bgStart(&s->bg, bufsize, ERG_NBUF, sink, s, err, nerr) != 0) {
+    close(s->fd);
+    unlink(s->ergTmp);
+    freeState(s);
+    return NULL;
+  }
   /* header (ERG.md 2.1): it depends only on the columns, so it goes first */
-  unsigned char* h = s->buf;
+  unsigned char* h = cmo_bgAppend(s->bg, HEADER_SIZE);
   memcpy(h, "CM-ERG\0\0", 8);
   h[8] = 1;                               /* format version */
   h[9] = 0;                               /* little endian */
   h[10] = (unsigned char)(s->rec & 0xff);
   h[11] = (unsigned char)(s->rec >> 8);
   memset(h + 12, 0, 4);
-  s->len = HEADER_SIZE;
   return s;
 }
 
 int cmo_ergRow(void* be) {
   ergState* s = be;
-  if (s->failed) return -1;
-  if (s->cap - s->len < s->rec && flush(s) != 0) return -1;
-  unsigned char* p = s->buf + s->len;
+  unsigned char* p = cmo_bgAppend(s->bg, s->rec);
+  if (!p) return -1;
   const ergCol* c = s->col;
   const ergCol* end = c + s->ncol;
   for (; c < end; c++) {
@@ -176,7 +179,6 @@ int cmo_ergRow(void* be) {
         break;
     }
   }
-  s->len += s->rec;
   return 0;
 }
 
@@ -309,7 +311,10 @@ static int writeInfo(const ergState* s, int completed, const char* endmsg, char*
 
 int cmo_ergClose(void* be, int completed, const char* endmsg, char* err, size_t nerr) {
   ergState* s = be;
-  int rc = s->failed ? -1 : flush(s);
+  int rc = cmo_bgFinish(s->bg);
+  s->bg = NULL;
+  if (rc != 0)
+    snprintf(s->ioerr, sizeof s->ioerr, "%s: write: %s", s->ergTmp, strerror(s->werr));
   if (rc == 0 && s->opt.sync && fsync(s->fd) != 0) {
     snprintf(s->ioerr, sizeof s->ioerr, "%s: fsync: %s", s->ergTmp, strerror(errno));
     rc = -1;
@@ -348,6 +353,7 @@ int cmo_ergClose(void* be, int completed, const char* endmsg, char* err, size_t 
 
 void cmo_ergAbandon(void* be) {
   ergState* s = be;
+  cmo_bgDiscard(s->bg);
   if (s->fd >= 0) close(s->fd);
   unlink(s->ergTmp);
   freeState(s);

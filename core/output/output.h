@@ -37,9 +37,16 @@
  * "FileCreator".
  *
  * Determinism: the output depends only on the columns, the sampled values, the options and
- * the end status; the writer never reads the clock, the host name or the environment.
+ * the end status; no byte depends on the clock, the host name or the environment (the
+ * writer thread's poll timer only decides when bytes are written, never which).
  * All functions report errors by return code (0 ok, -1 error) and a message in err; they
- * never print or exit. Writers share no state: each may be used from its own thread. */
+ * never print or exit. Writers share no state: each may be used from its own thread.
+ *
+ * Threads: every open writer runs one thread of its own (bgwrite.h) that does the write(2)
+ * calls, and for CSV the number formatting and zlib, so that cmo_row only copies the
+ * sampled values. The thread starts in cmo_open and is joined by cmo_close/cmo_abandon; its
+ * signals are blocked. Do not fork while a writer is open: cmsim run -j forks first and
+ * opens the writers in the child. */
 #ifndef CMSIM_OUTPUT_H
 #define CMSIM_OUTPUT_H
 
@@ -71,16 +78,18 @@ typedef struct cmoOptions {
 int cmo_open(cmoWriter** w, const char* kind, const char* base, const cmColumn* cols, int ncol,
              const cmoOptions* opt, char* err, size_t nerr);
 
-/* sample every column and append one record (buffered; no allocation). After an I/O error
- * it returns -1 and does nothing more; cmo_close reports the error. */
+/* sample every column and append one record to a buffer (no allocation, no system call
+ * unless a buffer is full; it waits only while the writer thread has every buffer). Once the
+ * thread hit an I/O error it returns -1 and does nothing more; cmo_close reports the error. */
 int cmo_row(cmoWriter* w);
 
-/* flush, write the .erg.info (completed = 1: "completed", else "aborted" with endmsg),
- * rename the temporary files to their final names and free w. On error nothing of this
- * run is left (temporary files removed) and w is freed as well. */
+/* write the rest, stop the thread, write the .erg.info (completed = 1: "completed", else
+ * "aborted" with endmsg), rename the temporary files to their final names and free w. On
+ * error nothing of this run is left (temporary files removed) and w is freed as well. */
 int cmo_close(cmoWriter* w, int completed, const char* endmsg, char* err, size_t nerr);
 
-/* remove the temporary files and free w (NULL is ignored) */
+/* stop the thread without writing what is pending, remove the temporary files and free w
+ * (NULL is ignored) */
 void cmo_abandon(cmoWriter* w);
 
 /* the known kinds, "erg, csv, csv.gz" */
