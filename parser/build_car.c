@@ -10,6 +10,7 @@
 #include "read_brake.h"
 #include "read_kc.h"
 #include "read_pt.h"
+#include "road45.h"
 #include "read_steer.h"
 #include "read_susp.h"
 #include "tir.h"
@@ -214,6 +215,23 @@ static int others(cmiFile* veh, cmiFile* tr, const cmiProject* proj, cmCar* c, c
   if (cmi_has(veh, "Steering.Kind")) {
     if (cmi_steerRead(veh, &c->steer, dg) < 0) bad = 1;
     else c->hasSteer = 1;
+  }
+  /* the road: an embedded IPGRoad 4.5 Road.Definition; rd5 files (Road.FName) are not read
+   * yet, the car then drives on flat ground */
+  if (tr) {
+    cmiRoad45 rd;
+    int rr = cmi_road45Get(tr, &rd, dg);
+    if (rr < 0) bad = 1;
+    else if (rr > 0) {
+      const cmiEntry* e = cmi_find(tr, "Road.Definition");
+      if (cmi_road45Build(&rd, 1.0, tr->path, e ? e->line : 0, &c->road, dg) < 0) bad = 1;
+      cmi_road45Free(&rd);
+    }
+    const char* rf = "";
+    cmi_getStr(tr, "Road.FName", "", &rf, dg);
+    if (rf[0] && !c->road)
+      cmi_warn(dg, tr->path, cmi_find(tr, "Road.FName")->line, "Road.FName",
+               "road files are not read yet: the car drives on flat ground (mu 1)");
   }
   /* the powertrain (chapter 8) */
   cmPtPrm pp;

@@ -136,7 +136,59 @@ static void coast_down(void) {
   }
 }
 
+/* the road's friction reaches the tires: all four wheels locked, the deceleration on a
+ * mu = 0.3 road is 0.3 of the one on mu = 1 (deep in the sliding region the MF curve is
+ * nearly flat, so the ratio of the sliding forces is the ratio of the road frictions) */
+static double lockedDecel(double mu) {
+  char p[700];
+  snprintf(p, sizeof p, "%s/lowmu%g", cmt_tmpdir(), mu);
+  FILE* f = fopen(p, "w");
+  if (!f) return -1;
+  fprintf(f, "FileIdent = CarMaker-TestRun 10\nVehicle = DemoCar\nRoad.Definition:\n"
+             "\tOrigin 0 0 0 0\n\tDefault 1.5 1.5 1.5 2.0 %g %g - 0 0 - 0 0\n"
+             "\tStraight 1000 - - - - 0 0 0\nDrivMan.Init.Velocity = 72\n", mu, mu);
+  fclose(f);
+  Rig r;
+  memset(&r, 0, sizeof r);
+  char err[600];
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  snprintf(err, sizeof err, "%s/..", cmt_datadir());
+  double a = -1;
+  if (cmi_projInit(&r.proj, err, NULL, NULL, err, sizeof err) == 0 && cmi_readFile(p, &dg, &r.tr) == 0) {
+    snprintf(p, sizeof p, "%s/Vehicle/DemoCar", cmt_datadir());
+    if (cmi_readFile(p, &dg, &r.veh) == 0) {
+      cmi_set(r.veh, "PowerTrain.Kind", "none");
+      cmi_set(r.veh, "Brake.System.pWB2Trq", "100 100 100 100");
+      cmSimConfig cfg = {0.001, 0, 0};
+      static double pedal = 1.0;
+      if (cmi_buildCar(r.veh, r.tr, &r.proj, NULL, 0.001, &r.car, &dg) == 0 &&
+          (r.sim = cm_simNew(&cfg, err, sizeof err)) != NULL &&
+          cm_simAddInstance(r.sim, &cm_familyVehicle, &cm_kindCar, r.car, "", err, sizeof err) == 0 &&
+          cm_simStart(r.sim, err, sizeof err) == 0) {
+        r.car->dmBrake = &pedal;
+        for (int i = 0; i < 500; i++) cm_simStep(r.sim);          /* the wheels lock */
+        double v0 = r.car->vx;
+        for (int i = 0; i < 500; i++) cm_simStep(r.sim);
+        a = (v0 - r.car->vx) / 0.5;
+      }
+    }
+  }
+  if (dg.nerr) fprintf(stderr, "%s", cmi_diagText(&dg));
+  cmi_diagFree(&dg);
+  rigFree(&r);
+  return a;
+}
+
+static void road_friction(void) {
+  double a1 = lockedDecel(1.0), a03 = lockedDecel(0.3);
+  ENSURE(a1 > 5 && a03 > 0);
+  if (getenv("CMT_VERBOSE")) fprintf(stderr, "  locked: a(mu 1) = %g, a(mu 0.3) = %g m/s^2\n", a1, a03);
+  ENSURE_NEAR(a03 / a1, 0.3, 0.05 * 0.3);
+}
+
 const cmtTest test_car[] = {
+    {"car.road_friction", road_friction},
     {"car.static_loads", static_loads},
     {"car.coast_down", coast_down},
     {NULL, NULL},

@@ -87,6 +87,13 @@ static int hookSpin(void* ud, const double tau[4], double dt, double om[4]) {
   return 0;
 }
 
+/* the road surface under a wheel: height, normal, friction (Appendix E road model) */
+static void hookSurface(void* ud, int k, double x, double y, double* z, double n[3], double* mu) {
+  cmCar* c = ud;
+  cm_roadSurface(c->road, x, y, z, n, mu, &c->roadHint[k]);
+  c->mu[k] = *mu;
+}
+
 void cm_carBindHooks(cmCar* c) {
   c->v.h.ud = c;
   c->v.h.kin = hookKin;
@@ -94,6 +101,8 @@ void cm_carBindHooks(cmCar* c) {
   c->v.h.tire = hookTire;
   c->v.h.aero = c->hasAero ? hookAero : NULL;
   c->v.h.spin = c->hasPt ? hookSpin : NULL;
+  c->v.h.surface = c->road ? hookSurface : NULL;
+  for (int k = 0; k < 4; k++) c->mu[k] = 1.0;
 }
 
 void cm_carFree(cmCar* c) {
@@ -109,6 +118,7 @@ void cm_carFree(cmCar* c) {
   if (c->hasSteer) cm_steerFree(&c->steer);
   if (c->hasBrake) cm_brakeFree(&c->brake);
   if (c->hasPt) cm_ptFree(&c->pt);
+  cm_roadFree(c->road);
   free(c);
 }
 
@@ -148,7 +158,7 @@ static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
         {"Car.Toe", "", "rad", &c->toe[k]},        {"Car.Spring", ".Frc", "N", &c->springF[k]},
         {"Car.Spring", ".l", "m", &c->springL[k]}, {"Car.Damp", ".Frc", "N", &c->dampF[k]},
         {"Car.Damp", ".v", "m/s", &c->dampV[k]},   {"Car.Buffer", ".Frc", "N", &c->bufF[k]},
-        {"Car.Stabi", ".Frc", "N", &c->stabiF[k]},
+        {"Car.Stabi", ".Frc", "N", &c->stabiF[k]}, {"Car.muRoad", "", "", &c->mu[k]},
     };
     for (size_t i = 0; i < sizeof w / sizeof w[0]; i++) {
       snprintf(n, sizeof n, "%s%s%s", w[i].pre, POS[k], w[i].post);

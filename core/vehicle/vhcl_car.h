@@ -12,6 +12,7 @@
 #include "brake/brake.h"
 #include "model.h"
 #include "powertrain/pt.h"
+#include "road/road.h"
 #include "steer/steer.h"
 #include "susp/forces.h"
 #include "tire/tire_mf52.h"
@@ -34,6 +35,10 @@ typedef struct cmCar {
   cmSteer steer;
   cmSteerIF sif;
   double q1prev[2];                  /* rack travel history for its rates */
+  /* the road under the tires (NULL: flat ground, mu 1) */
+  cmRoad* road;
+  int roadHint[4];
+  double mu[4];                      /* Car.muRoad<pos> */
   /* powertrain (chapter 8): integrates the wheel spin when present */
   int hasPt;
   cmPt pt;

@@ -242,17 +242,21 @@ int cm_vhclEval(cmVhcl* c) {
         Ik[i][j] = Rc[i][0] * wp->I[0] * Rc[j][0] + Rc[i][1] * wp->I[1] * Rc[j][1] +
                    Rc[i][2] * wp->I[2] * Rc[j][2];
 
-    /* tire contact on flat ground z = 0: the lowest point of the wheel plane */
+    /* tire contact: the point of the wheel plane closest to the road plane under the
+     * wheel centre (flat ground z = 0 without a road) */
     double wc0[3], yw0[3], ey[3] = {Rc[0][1], Rc[1][1], Rc[2][1]};
     matVec(wc0, R, cpos);
     axpy(wc0, 1, s->r);
     matVec(yw0, R, ey);
-    double n[3] = {0, 0, 1}, d[3];
+    double n[3] = {0, 0, 1}, d[3], zr = 0, mu = in->mu;
+    if (c->h.surface) c->h.surface(c->h.ud, k, wc0[0], wc0[1], &zr, n, &mu);
     double ny = dot(n, yw0);
     for (int i = 0; i < 3; i++) d[i] = -(n[i] - ny * yw0[i]);
     double dn = norm(d);
     for (int i = 0; i < 3; i++) d[i] /= dn;
-    double dist = d[2] < -1e-9 ? -wc0[2] / d[2] : 1e9;   /* centre to ground in the wheel plane */
+    /* centre to the road plane along d: n.(W + s d - (x, y, zr)) = 0 */
+    double nd = dot(n, d), hw = n[2] * (wc0[2] - zr);
+    double dist = nd < -1e-9 ? -hw / nd : 1e9;
     double defl = wp->R0 - dist;
     double P0[3];
     for (int i = 0; i < 3; i++) P0[i] = wc0[i] + (defl > 0 ? dist : wp->R0) * d[i];
@@ -285,7 +289,7 @@ int cm_vhclEval(cmVhcl* c) {
     ti->omega = s->om[k];
     ti->fz = fz;
     ti->camber = -asin(ny);
-    ti->mu = in->mu;
+    ti->mu = mu;
     ti->dt = c->dt;
     cmTireOut* to = &o->tout[k];
     memset(to, 0, sizeof *to);

@@ -59,6 +59,9 @@ typedef struct cmVhclHooks {
   /* wheel spin (may be NULL): the powertrain integrates the wheels from the tire torques
    * about their axes (8.1.3) and returns the new spin rates; 0 or -1 */
   int (*spin)(void* ud, const double tau[4], double dt, double om[4]);
+  /* road surface under wheel k at (x, y) in Fr0 (may be NULL: flat ground z = 0 with the
+   * input's mu): height, unit normal, friction */
+  void (*surface)(void* ud, int k, double x, double y, double* z, double n[3], double* mu);
 } cmVhclHooks;
 
 /* what the rest of the car sets each cycle */
