@@ -367,7 +367,10 @@ static int buildModels(const RunOpts* o, const Loaded* L, cmSim* s, Log* log, ch
     } else {
       logf_(log, "info", "vehicle %s", path);
       if (cm_simAddInstance(s, &cm_familyVehicle, &cm_kindCar, car, "", err, nerr) < 0) bad = 1;
-      else {
+      else if (cm_carAddStates(car, s) < 0) {
+        snprintf(err, nerr, "cannot declare the car's snapshot state");
+        bad = 1;
+      } else {
         car->dmSteerAng = quantPtr(s, "DM.Steer.Ang");
         car->dmBrake = quantPtr(s, "DM.Brake");
         car->dmBrakePark = quantPtr(s, "DM.BrakePark");

@@ -1,6 +1,8 @@
 /* vhcl_car.c - the car's parts wired into the equations of motion, and its quantities */
 #include "vehicle/vhcl_car.h"
 
+#include "sim.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -92,6 +94,38 @@ static void hookSurface(void* ud, int k, double x, double y, double* z, double n
   cmCar* c = ud;
   cm_roadSurface(c->road, x, y, z, n, mu, &c->roadHint[k]);
   c->mu[k] = *mu;
+}
+
+int cm_carAddStates(cmCar* c, cmSim* s) {
+  cmVhclState* v = &c->v.s;
+  int bad = cm_simAddState(s, "VhclStartCond.Fr1.t_0", v->r, 3) < 0;
+  bad |= cm_simAddState(s, "VhclStartCond.Fr1.quat", v->quat, 4) < 0;
+  bad |= cm_simAddState(s, "VhclStartCond.Fr1.v_1", v->u, 3) < 0;
+  bad |= cm_simAddState(s, "VhclStartCond.Fr1.omega_1", v->u + 3, 3) < 0;
+  bad |= cm_simAddState(s, "VhclStartCond.Susp.q", v->q0, 4) < 0;
+  bad |= cm_simAddState(s, "VhclStartCond.Susp.qp", v->u + 6, 4) < 0;
+  bad |= cm_simAddState(s, "VhclStartCond.W.rotv", v->om, 4) < 0;
+  bad |= cm_simAddState(s, "VhclStartCond.W.rot", v->rot, 4) < 0;
+  for (int k = 0; k < 4; k++) {
+    char n[64];
+    snprintf(n, sizeof n, "VhclStartCond.T%s.u", POS[k]);
+    bad |= cm_simAddState(s, n, &c->tire[k].u, 1) < 0;
+    snprintf(n, sizeof n, "VhclStartCond.T%s.v", POS[k]);
+    bad |= cm_simAddState(s, n, &c->tire[k].v, 1) < 0;
+  }
+  if (c->hasPt) {
+    cmPt* p = &c->pt;
+    bad |= cm_simAddState(s, "VhclStartCond.PT.Engine.rotv", &p->omE, 1) < 0;
+    bad |= cm_simAddState(s, "VhclStartCond.PT.Engine.rot", &p->rotE, 1) < 0;
+    bad |= cm_simAddState(s, "VhclStartCond.PT.Clutch.rotv_out", &p->omC, 1) < 0;
+    bad |= cm_simAddState(s, "VhclStartCond.PT.Clutch.rot_out", &p->rotC, 1) < 0;
+    bad |= cm_simAddState(s, "VhclStartCond.PT.Clutch.phi", &p->phi, 1) < 0;
+    bad |= cm_simAddState(s, "VhclStartCond.PT.W.rotv", p->om, 4) < 0;
+    bad |= cm_simAddState(s, "VhclStartCond.PT.W.rot", p->rot, 4) < 0;
+  }
+  bad |= cm_simAddState(s, "VhclStartCond.Steer.q", c->q1prev, 2) < 0;
+  bad |= cm_simAddState(s, "VhclStartCond.Distance", &c->distance, 1) < 0;
+  return bad ? -1 : 0;
 }
 
 void cm_carBindHooks(cmCar* c) {

@@ -65,6 +65,11 @@ typedef struct cmCar {
   double aeroF[3];
 } cmCar;
 
+/* declare the car's state for snapshots (Appendix D): body pose and speeds, suspension,
+ * wheel spin, tire deformations, powertrain; 0 or -1 */
+struct cmSim;
+int cm_carAddStates(cmCar* c, struct cmSim* s);
+
 /* hooks for cm_vhcl*: fill c->v.h (the car is its own user data) */
 void cm_carBindHooks(cmCar* c);
 void cm_carFree(cmCar* c);

@@ -56,6 +56,14 @@ run start-unknown 0 "$CMSIM" run -o "$TMP/g" --start "$TMP/snap" --tend 0.1 Demo
 run start-bad 2 "$CMSIM" run -o "$TMP/g" --start tests/bad/dupkey.info --tend 0.1 DemoRun &&
   has_text start-bad "tests/bad/dupkey.info:4: Body.mass: duplicate key" "$TMP/err"
 run snapshot-bad 2 "$CMSIM" run --snapshot -1 DemoRun
+# the car's state: 3 s, snapshot, 2 s more from it == 5 s in one go (bit for bit; DemoRun
+# coasts until 5 s, so the restarted maneuvers give the same inputs)
+Q="-f csv -q Car.vx -q Car.FzFL -q PT.Engine.rotv --dtout 0.5"
+run snap-car 0 "$CMSIM" run -o "$TMP/h" $Q --tend 3 --snapshot 3 DemoRun
+run snap-cont 0 "$CMSIM" run -o "$TMP/h" --name B $Q --start "$TMP/h/DemoRun.snapshot.info" --tend 2 DemoRun
+run snap-once 0 "$CMSIM" run -o "$TMP/h" --name C $Q --tend 5 DemoRun
+b=$(tail -1 "$TMP/h/B.csv" | cut -d, -f2-); c=$(tail -1 "$TMP/h/C.csv" | cut -d, -f2-)
+[ -n "$b" ] && [ "$b" = "$c" ] && ok || bad "snapshot continuation: '$b' vs '$c'"
 
 # quantities and params
 run quantities 0 "$CMSIM" quantities DemoRun && has_text quantities "CycleNo" "$TMP/out"
