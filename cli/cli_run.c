@@ -15,6 +15,8 @@
 #include "drivman/dm_inputs.h"
 #include "drivman/drivman.h"
 #include "read_drivman.h"
+#include "read_traffic.h"
+#include "traffic/traffic_model.h"
 #include "model.h"
 #include "params.h"
 #include "outquant.h"
@@ -381,6 +383,18 @@ static int buildModels(const RunOpts* o, const Loaded* L, cmSim* s, Log* log, ch
         if (gi >= 0 && cm_dictColumn(cm_simDict(s), gi, &gc) == 0 && gc.type == CM_QINT)
           car->dmGear = gc.ptr;
       }
+    }
+    /* traffic obstacles move along the car's road */
+    tObsts* os = NULL;
+    int no = bad ? 0 : cmi_readTraffic(L->tr, &os, &dg);
+    if (no < 0) bad = 1;
+    else if (no > 0) {
+      cmTraffic* tf = cm_trafficNew(os, car ? car->road : NULL, err, nerr);
+      if (!tf || cm_simAddInstance(s, &cm_familyTraffic, &cm_kindTraffic, tf, "", err, nerr) < 0)
+        bad = 1;
+      else logf_(log, "info", "%d traffic obstacle%s", no, no == 1 ? "" : "s");
+    } else if (os) {
+      Obsts_Delete(os);
     }
     cmi_free(veh);
   } else if (!bad) {

@@ -5,12 +5,14 @@
 #include <string.h>
 
 #include "drivman/dm_inputs.h"
+#include "traffic/traffic_model.h"
 #include "vehicle/vhcl_car.h"
 
 /* one row per model family; the model issues add theirs here */
 const cmFamily* const cm_families[] = {
     &cm_familyDrivMan,
     &cm_familyVehicle,
+    &cm_familyTraffic,
     NULL,
 };
 

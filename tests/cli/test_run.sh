@@ -65,6 +65,13 @@ run snap-once 0 "$CMSIM" run -o "$TMP/h" --name C $Q --tend 5 DemoRun
 b=$(tail -1 "$TMP/h/B.csv" | cut -d, -f2-); c=$(tail -1 "$TMP/h/C.csv" | cut -d, -f2-)
 [ -n "$b" ] && [ "$b" = "$c" ] && ok || bad "snapshot continuation: '$b' vs '$c'"
 
+# traffic: DemoRun's lead car starts at s = 40 m with 50 km/h: at t = 10 s it is at
+# s = 40 + 10 * 50 / 3.6 = 178.888... m
+run traffic 0 "$CMSIM" run -o "$TMP/t" -f csv --dtout 10 -q 'Traffic.0.sRoad' DemoRun
+s10=$(sed -n '4p' "$TMP/t/DemoRun.csv" | cut -d, -f2)
+awk -v s="$s10" 'BEGIN { e = 40 + 10 * 50 / 3.6; exit !(s - e < 1e-6 && e - s < 1e-6) }' && ok ||
+  bad "traffic: sRoad at 10 s is $s10"
+
 # quantities and params
 run quantities 0 "$CMSIM" quantities DemoRun && has_text quantities "CycleNo" "$TMP/out"
 run quantities-none 0 "$CMSIM" quantities && has_text quantities-none "Time " "$TMP/out"
