@@ -97,8 +97,9 @@ fuzz:
 
 bench: $(BIN)/cmsim $(B)/bench/bench
 	@$(B)/bench/bench
+	@sh bench/callgrind.sh $(BIN)/cmsim DemoRun
 
-$(B)/bench/bench: $(B)/bench/bench.o $(B)/libcmsim.a
+$(B)/bench/bench: $(B)/bench/bench.o $(B)/bench/bench_models.o $(B)/libcmsim.a
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
 
 # until the vehicle model lands, "run" validates the built-in demo project

@@ -144,6 +144,8 @@ static void benchEmptyStep(void) {
   printf("%-34s %8.1f ns per step (median of 5 x 1e6 steps)\n", "step loop, no models", 1e9 * t[2]);
 }
 
+void bench_models(void);   /* bench_models.c */
+
 int main(void) {
   const char* corpus = getenv("CMSIM_CORPUS");
   char path[4096];
@@ -157,5 +159,7 @@ int main(void) {
   benchWriter("ERG writer, 100 Double", "erg", 0, 0);
   benchWriter("CSV writer, 100 Double", "csv", 0, 0);
   benchEmptyStep();
+  fflush(stdout);
+  bench_models();
   return 0;
 }
