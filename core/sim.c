@@ -40,6 +40,7 @@ void cm_simFree(cmSim* s) {
   cm_dvaFree(s->dva);
   cm_dictFree(s->dict);
   free(s->checkidx);
+  free(s->checkptr);
   free(s);
 }
 
@@ -121,11 +122,20 @@ int cm_simStart(cmSim* s, char* err, size_t nerr) {
   /* every double quantity is checked for NaN/Inf after each cycle */
   int n = cm_dictCount(s->dict);
   s->checkidx = malloc((size_t)(n > 0 ? n : 1) * sizeof *s->checkidx);
-  if (!s->checkidx) { snprintf(err, nerr, "out of memory"); return -1; }
+  s->checkptr = malloc((size_t)(n > 0 ? n : 1) * sizeof *s->checkptr);
+  if (!s->checkidx || !s->checkptr) { snprintf(err, nerr, "out of memory"); return -1; }
   s->ncheck = 0;
-  for (int i = 0; i < n; i++)
-    if (cm_dictType(s->dict, i) == CM_QDOUBLE || cm_dictType(s->dict, i) == CM_QFLOAT)
+  for (int i = 0; i < n; i++) {
+    cmColumn col;
+    /* doubles by pointer (the loop reads them directly); floats through cm_qGet */
+    if (cm_dictType(s->dict, i) == CM_QDOUBLE && cm_dictColumn(s->dict, i, &col) == CM_DICT_OK) {
+      s->checkptr[s->ncheck] = col.ptr;
       s->checkidx[s->ncheck++] = i;
+    }
+  }
+  s->nfloat = 0;
+  for (int i = 0; i < n; i++)
+    if (cm_dictType(s->dict, i) == CM_QFLOAT) s->checkidx[s->ncheck + s->nfloat++] = i;
   s->started = 1;
   return 0;
 }
@@ -151,7 +161,12 @@ static int calcSlot(cmSim* s, int* k, cmtSlot slot, const cmStepCtx* ctx) {
 
 /* the state after the cycle: every double quantity finite */
 static int healthy(cmSim* s) {
-  for (int i = 0; i < s->ncheck; i++) {
+  /* a sum is finite only if every term is: one test per cycle, the search only on failure */
+  double sum = 0.0;
+  for (int i = 0; i < s->ncheck; i++) sum += *s->checkptr[i] * 0.0;
+  for (int i = 0; i < s->nfloat; i++) sum += cm_qGet(s->dict, s->checkidx[s->ncheck + i]) * 0.0;
+  if (sum == 0.0) return 1;
+  for (int i = 0; i < s->ncheck + s->nfloat; i++) {
     double v = cm_qGet(s->dict, s->checkidx[i]);
     if (!isfinite(v)) {
       snprintf(s->err, sizeof s->err, "t = %.6g s: %s became %s", s->time,

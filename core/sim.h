@@ -62,7 +62,9 @@ typedef struct cmSim {
   char endmsg[256];           /* and why */
   char warn[512];             /* the last warning text */
   int* checkidx;              /* double quantities checked for NaN/Inf each cycle (ncheck) */
+  const double** checkptr;    /* ... their storage, read directly in the loop (ncheck) */
   int ncheck;
+  int nfloat;                 /* float quantities checked after the doubles in checkidx */
   cmStateVar state[CM_MAXSTATE];     /* snapshot state (nstate) */
   int nstate;
 } cmSim;
