@@ -102,9 +102,10 @@ bench: $(BIN)/cmsim $(B)/bench/bench
 $(B)/bench/bench: $(B)/bench/bench.o $(B)/bench/bench_models.o $(B)/libcmsim.a
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@
 
-# until the vehicle model lands, "run" validates the built-in demo project
+# the built-in demo: check it, then run it (results in build/run/)
 run: $(BIN)/cmsim
 	$(BIN)/cmsim check -p . DemoRun
+	$(BIN)/cmsim run -p . -o $(B)/run -f erg -f csv DemoRun
 
 install: $(BIN)/cmsim $(BIN)/tireutil $(BIN)/obstutil
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 \
