@@ -21,7 +21,7 @@ PARSER_SRC := $(wildcard parser/*.c)
 CORE_SRC   := $(wildcard core/*.c core/*/*.c)
 LIB_SRC    := $(PARSER_SRC) $(CORE_SRC)
 LIB_OBJ    := $(LIB_SRC:%.c=$(B)/%.o)
-TEST_SRC   := $(wildcard tests/test_*.c) tests/runner.c
+TEST_SRC   := $(wildcard tests/test_*.c) $(wildcard tests/lib_*.c) tests/runner.c
 TEST_OBJ   := $(TEST_SRC:%.c=$(B)/%.o)
 CLI_TOOLS  := cmsim
 
