@@ -22,6 +22,7 @@ typedef struct Rd {
   int* manfirst;              /* file maneuver number -> engine maneuver (nfile) */
   int nfile;
   int oom;
+  double vunit;               /* DrivMan.SpeedUnit -> m/s */
 } Rd;
 
 typedef struct Toks {
@@ -131,24 +132,86 @@ static void readRamp(Rd* r, const char* key, double fac, cmDmRamp* out) {
 
 static const char* const longKnown = "Manual, Driver, VelControl, Stop, Backward, VelExtInput";
 
+/* tokens k.. of tk are all numbers (up to MAXTOK), into v[] */
+static int nums(const Toks* tk, int k, double* v) {
+  for (int i = k; i < tk->n; i++)
+    if (!num(tk->t[i], &v[i - k])) return 0;
+  return 1;
+}
+
 static void readLong(Rd* r, const char* key, cmDmMan* m) {
   const cmiEntry* e;
   const char* v = val(r, key, &e);
   Toks tk;
+  double a[MAXTOK];
   if (!v || tokenize(v, &tk) < 0 || tk.n == 0) return;
   const char* verb = tk.t[0];
+  if (namedLeft(r, e, v)) return;
   if (strcmp(verb, "Manual") == 0 && tk.n == 1) {
     m->lon = CM_DM_LONG_MANUAL;
   } else if (strcmp(verb, "Manual") == 0) {
     cmi_entryError(r->f, e, r->dg, "Manual takes no arguments, got '%s'", v);
-  } else if (strcmp(verb, "Driver") == 0 || strcmp(verb, "VelControl") == 0 ||
-             strcmp(verb, "Stop") == 0 || strcmp(verb, "Backward") == 0 ||
-             strcmp(verb, "VelExtInput") == 0 || strcmp(verb, "UserDriver") == 0) {
+  } else if (strcmp(verb, "VelControl") == 0) {
+    /* VelControl <v> [5 more numbers, meaning not known: ignored] */
+    if (tk.n < 2 || tk.n > 7 || !nums(&tk, 1, a) || a[0] < 0.0) {
+      cmi_entryError(r->f, e, r->dg, "expected 'VelControl <speed >= 0> [up to 5 numbers]', "
+                     "got '%s'", v);
+      return;
+    }
+    m->lon = CM_DM_LONG_SPEED;
+    m->vTrgt = a[0] * r->vunit;
+  } else if (strcmp(verb, "Driver") == 0) {
+    /* Driver [<flag> <flag> [<speed>]]: without a speed it keeps the one it starts with */
+    if (tk.n > 4 || !nums(&tk, 1, a) || (tk.n == 4 && a[2] < 0.0)) {
+      cmi_entryError(r->f, e, r->dg, "expected 'Driver [<n> <n> [<speed >= 0>]]', got '%s'", v);
+      return;
+    }
+    m->lon = CM_DM_LONG_SPEED;
+    m->vTrgt = tk.n == 4 ? a[2] * r->vunit : -1.0;
+  } else if (strcmp(verb, "Stop") == 0) {
+    /* Stop <decel m/s^2> [<n>] */
+    if (tk.n < 2 || tk.n > 3 || !nums(&tk, 1, a) || a[0] <= 0.0) {
+      cmi_entryError(r->f, e, r->dg, "expected 'Stop <deceleration > 0 m/s^2> [<n>]', got '%s'",
+                     v);
+      return;
+    }
+    m->lon = CM_DM_LONG_STOP;
+    m->decel = a[0];
+  } else if (strcmp(verb, "Backward") == 0 || strcmp(verb, "VelExtInput") == 0 ||
+             strcmp(verb, "UserDriver") == 0) {
     unsupported(r, e, "longitudinal '%s'", verb);
   } else {
     cmi_entryError(r->f, e, r->dg, "unknown longitudinal dynamics '%s' (known: %s)", verb,
                    longKnown);
   }
+}
+
+/* Sinus <amp deg> [time|freq] <period s | freq Hz> <t0 s> <periods> abs|offset <n> [<n>] */
+static void readSinus(Rd* r, const cmiEntry* e, const char* v, const Toks* tk, cmDmMan* m) {
+  cmDmSinus* s = &m->sinus;
+  int k = 2, freq = 0;
+  double flag = 0;
+  if (tk->n == 9) {
+    if (strcmp(tk->t[2], "time") == 0) k = 3;
+    else if (strcmp(tk->t[2], "freq") == 0) { k = 3; freq = 1; }
+    else k = -1;
+  } else if (tk->n != 7) {
+    k = -1;
+  }
+  memset(s, 0, sizeof *s);
+  if (k < 0 || !num(tk->t[1], &s->amp) || !num(tk->t[k], &s->period) || s->period <= 0.0 ||
+      !num(tk->t[k + 1], &s->t0) || s->t0 < 0.0 || !num(tk->t[k + 2], &s->nper) ||
+      s->nper < 0.0 || absOff(tk->t[k + 3], &s->offset) < 0 || !num(tk->t[k + 4], &flag) ||
+      (tk->n == 9 && !num(tk->t[8], &flag))) {
+    cmi_entryError(r->f, e, r->dg,
+                   "expected 'Sinus <amplitude deg> [time|freq] <period s|frequency Hz > 0> "
+                   "<t0 >= 0 s> <periods >= 0> abs|offset <n> [<n>]', got '%s'", v);
+    memset(s, 0, sizeof *s);
+    return;
+  }
+  if (freq) s->period = 1.0 / s->period;
+  s->amp *= DEG2RAD;
+  m->lat = CM_DM_LAT_SINUS;
 }
 
 /* Step <angle deg> <t> <ramp> abs|offset <0|1> */
@@ -174,8 +237,18 @@ static void readLat(Rd* r, const char* key, cmDmMan* m) {
     s->value *= DEG2RAD;
     s->set = 1;
     m->lat = CM_DM_LAT_STEP;
-  } else if (strcmp(verb, "Driver") == 0 || strcmp(verb, "Sinus") == 0 ||
-             strcmp(verb, "SinusSweep") == 0 || strcmp(verb, "SteerControl") == 0) {
+  } else if (strcmp(verb, "Sinus") == 0) {
+    if (!namedLeft(r, e, v)) readSinus(r, e, v, &tk, m);
+  } else if (strcmp(verb, "Driver") == 0) {
+    /* Driver [<lane offset m>] */
+    if (namedLeft(r, e, v)) return;
+    if (tk.n > 2 || (tk.n == 2 && !num(tk.t[1], &m->laneOff))) {
+      cmi_entryError(r->f, e, r->dg, "expected 'Driver [<lane offset m>]', got '%s'", v);
+      m->laneOff = 0.0;
+      return;
+    }
+    m->lat = CM_DM_LAT_DRIVER;
+  } else if (strcmp(verb, "SinusSweep") == 0 || strcmp(verb, "SteerControl") == 0) {
     unsupported(r, e, "lateral '%s'", verb);
   } else {
     cmi_entryError(r->f, e, r->dg,
@@ -559,6 +632,13 @@ int cmi_buildDrivManEx(cmiFile* tr, int flags, cmDrivMan** out, cmiDiag* dg) {
     cmi_entryError(tr, cmi_find(tr, key), dg, "expected a gear number -20..20, got %g", gear);
   r.dm = cm_dmNew(steer * DEG2RAD, (int)gear);
   r.nfile = (int)(hasnew > 0 ? nnew : nold);
+  /* DrivMan.SpeedUnit: km/h unless ms (as for the start velocity) */
+  r.vunit = 1.0 / 3.6;
+  const cmiEntry* ue;
+  const char* unit = val(&r, "DrivMan.SpeedUnit", &ue);
+  if (unit && strcmp(unit, "ms") == 0) r.vunit = 1.0;
+  else if (unit && unit[0] && strcmp(unit, "kmh") != 0)
+    cmi_entryError(tr, ue, dg, "expected 'kmh' or 'ms', got '%s'", unit);
   r.manfirst = calloc((size_t)r.nfile + 1, sizeof *r.manfirst);
   if (!r.dm || !r.manfirst) r.oom = 1;
   if (!r.oom) {
@@ -566,7 +646,6 @@ int cmi_buildDrivManEx(cmiFile* tr, int flags, cmDrivMan** out, cmiDiag* dg) {
     else readOld(&r, r.nfile);
   }
   if (!r.oom) {
-    markUsed(&r, "DrivMan.SpeedUnit");
     r.dm->gcmd0 = r.dm->ncmd;
     readCmds(&r, "DrivMan.Cmds", NULL);
     r.dm->ngcmd = r.dm->ncmd - r.dm->gcmd0;

@@ -260,7 +260,7 @@ static void t_bad_forms(void) {
 }
 
 static void t_unsupported_warns(void) {
-  const char* txt = "DrivMan.nDMan = 1\nDrivMan.0.LongDyn = Driver 1 0 80\n"
+  const char* txt = "DrivMan.nDMan = 1\nDrivMan.0.LongDyn = Backward 3.0 20\n"
                     "DrivMan.0.Cmds:\n\tEval first() ? Qu::x = 0\n";
   cmiDiag dg;
   cmi_diagInit(&dg);
@@ -271,7 +271,7 @@ static void t_unsupported_warns(void) {
   cm_dmFree(dm);
   ENSURE(cmi_buildDrivManEx(f, CMI_DM_STRICT, &dm, &dg) == -1 && !dm);
   ENSURE(strstr(cmi_diagText(&dg), "tr:2: DrivMan.0.LongDyn: not supported yet: longitudinal "
-                                   "'Driver'\n"));
+                                   "'Backward'\n"));
   cmi_free(f);
   cmi_diagFree(&dg);
 }

@@ -17,6 +17,8 @@ cmDrivMan* cm_dmNew(double initSteer, int initGear) {
   dm->out.steerAng = initSteer;
   dm->out.gearNo = initGear;
   dm->distIdx = -1;
+  dm->vxIdx = dm->txIdx = dm->tyIdx = dm->yawIdx = dm->rotvIdx = -1;
+  cm_dmDrvInit(&dm->drv);
   return dm;
 }
 
@@ -45,6 +47,25 @@ static int usesDist(const cmDrivMan* dm) {
   return 0;
 }
 
+static int usesLong(const cmDrivMan* dm) {
+  for (int i = 0; i < dm->nman; i++)
+    if (dm->man[i].lon == CM_DM_LONG_SPEED || dm->man[i].lon == CM_DM_LONG_STOP) return 1;
+  return 0;
+}
+
+static int usesLat(const cmDrivMan* dm) {
+  for (int i = 0; i < dm->nman; i++)
+    if (dm->man[i].lat == CM_DM_LAT_DRIVER) return 1;
+  return 0;
+}
+
+void cm_dmSetRoad(cmDrivMan* dm, const cmRoad* road) {
+  dm->drv.road = road;
+  dm->drv.roadHint = 0;
+}
+
+cmDmDrvPrm* cm_dmDriverPrm(cmDrivMan* dm) { return &dm->drv.prm; }
+
 int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_t nerr) {
   if (!dm || !dict) {
     snprintf(err, nerr, "DrivMan: no dictionary to resolve against");
@@ -67,6 +88,24 @@ int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_
       return -1;
     }
   }
+  dm->vxIdx = cm_dictFind(dict, "Car.vx");
+  dm->txIdx = cm_dictFind(dict, "Car.tx");
+  dm->tyIdx = cm_dictFind(dict, "Car.ty");
+  dm->yawIdx = cm_dictFind(dict, "Car.Yaw");
+  dm->rotvIdx = cm_dictFind(dict, "PT.Engine.rotv");
+  /* any negative index means absent */
+  dm->noSpeed = dm->vxIdx < 0;
+  dm->noPose = dm->vxIdx < 0 || dm->txIdx < 0 || dm->tyIdx < 0 || dm->yawIdx < 0;
+  int rc = 0;
+  if (dm->noSpeed && usesLong(dm)) {
+    snprintf(err, nerr, "DrivMan: the run has no Car.vx: VelControl, Stop and Driver hold the "
+                        "pedals");
+    rc = 1;
+  } else if (dm->noPose && usesLat(dm)) {
+    snprintf(err, nerr, "DrivMan: the run has no Car.tx, Car.ty, Car.Yaw or Car.vx: the "
+                        "steering Driver holds the angle");
+    rc = 1;
+  }
   dm->distIdx = cm_dictFind(dict, "Car.Distance");
   if (dm->distIdx < 0) {
     dm->distIdx = -1;
@@ -76,7 +115,7 @@ int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_
       return 1;
     }
   }
-  return 0;
+  return rc;
 }
 
 void cm_dmSetLog(cmDrivMan* dm, cmDmLogFn fn, void* user) {
@@ -153,6 +192,8 @@ static void startMan(cmDrivMan* dm, int k, double t, double s) {
   dm->v0[CM_DM_BRAKEPARK] = o->brakePark;
   dm->v0[CM_DM_GEAR] = o->gearNo;
   dm->steer0 = o->steerAng;
+  dm->vStart = dm->vxIdx >= 0 ? cm_qGet(dm->dict, dm->vxIdx) : 0.0;
+  cm_dmDrvRestart(&dm->drv);
   const cmDmMan* m = &dm->man[k];
   if (dm->done) memset(dm->done + m->cmd0, 0, (size_t)m->ncmd);
 }
@@ -207,7 +248,7 @@ static int runCmds(cmDrivMan* dm, int c0, int n, double tm, double sm, const cmS
 static double clamp01(double v) { return v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v; }
 
 /* the outputs of the running maneuver at maneuver time tm */
-static void outputs(cmDrivMan* dm, double tm) {
+static void outputs(cmDrivMan* dm, double tm, double dt) {
   const cmDmMan* m = &dm->man[dm->cur];
   cmDmInputs* o = &dm->out;
   if (m->lon == CM_DM_LONG_MANUAL) {
@@ -220,7 +261,21 @@ static void outputs(cmDrivMan* dm, double tm) {
       o->gearNo = (int)lround(v);
     }
   }
+  if ((m->lon == CM_DM_LONG_SPEED || m->lon == CM_DM_LONG_STOP) && !dm->noSpeed) {
+    double v = cm_qGet(dm->dict, dm->vxIdx);
+    double rotv = dm->rotvIdx >= 0 ? cm_qGet(dm->dict, dm->rotvIdx) : NAN;
+    double vt = m->vTrgt;
+    /* no speed given: keep the one at the start, or move off at the cruising speed */
+    if (vt < 0.0) vt = dm->vStart > dm->drv.prm.vStand ? dm->vStart : dm->drv.prm.vCruise;
+    cm_dmSpeedStep(&dm->drv, m->lon == CM_DM_LONG_STOP ? CM_DM_SPD_STOP : CM_DM_SPD_TRACK, vt,
+                   m->decel, v, rotv, dt, o);
+  }
   if (m->lat == CM_DM_LAT_STEP) o->steerAng = cm_dmRampAt(&m->steer, dm->steer0, tm);
+  else if (m->lat == CM_DM_LAT_SINUS) o->steerAng = cm_dmSinusAt(&m->sinus, dm->steer0, tm);
+  else if (m->lat == CM_DM_LAT_DRIVER && !dm->noPose)
+    o->steerAng = cm_dmSteerStep(&dm->drv, cm_qGet(dm->dict, dm->txIdx),
+                                 cm_qGet(dm->dict, dm->tyIdx), cm_qGet(dm->dict, dm->yawIdx),
+                                 cm_qGet(dm->dict, dm->vxIdx), m->laneOff);
 }
 
 static int dmCalc(void* self, const cmStepCtx* ctx) {
@@ -262,10 +317,11 @@ static int dmCalc(void* self, const cmStepCtx* ctx) {
   dm->manNo = dm->cur;
   dm->manTime = t - dm->tman0;
   dm->manDist = s - dm->dman0;
-  outputs(dm, dm->manTime);
+  outputs(dm, dm->manTime, ctx->dt);
   return warn;
 }
 
 const cmKind cm_kindDrivMan = {"Maneuver", dmParams, 2,
-                               "maneuver sequence: Manual pedals, Step steering, commands",
+                               "maneuver sequence: Manual pedals, speed control, Stop, Step/Sinus/Driver "
+                               "steering, commands",
                                dmCreate, dmReg, dmStart, dmCalc, cm_dmFree};

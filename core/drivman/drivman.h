@@ -4,7 +4,8 @@
  * One engine for both TestRun structures: the reader (parser/read_drivman.h) turns the
  * old DrivMan.N.* maneuvers and the new DrivMan.Man.N.LongStep/LatStep.M.* steps into one
  * flat list of cmDmMan. Each has a time limit, a distance limit (on Car.Distance), a
- * longitudinal part (Manual pedals or hold), a lateral part (Step or hold) and commands.
+ * longitudinal part (Manual pedals, VelControl/Driver speed control, Stop or hold), a
+ * lateral part (Step, Sinus, Driver path following or hold) and commands.
  * A maneuver ends when one of its limits is reached; the run ends after the last one.
  *
  * Build: reader -> cm_dmResolve (names -> dictionary indices, after every model has
@@ -15,6 +16,7 @@
 #include <stddef.h>
 
 #include "dict.h"
+#include "drivman/dm_driver.h"
 #include "drivman/dm_inputs.h"
 #include "dva.h"
 #include "model.h"
@@ -32,8 +34,12 @@ typedef struct cmDmRamp {
   double t0, ramp;            /* [s] */
 } cmDmRamp;
 
-typedef enum cmtDmLong { CM_DM_LONG_HOLD = 0, CM_DM_LONG_MANUAL } cmtDmLong;
-typedef enum cmtDmLat { CM_DM_LAT_HOLD = 0, CM_DM_LAT_STEP } cmtDmLat;
+/* SPEED: VelControl and Driver (speed controller, dm_driver.h); STOP: Stop */
+typedef enum cmtDmLong {
+  CM_DM_LONG_HOLD = 0, CM_DM_LONG_MANUAL, CM_DM_LONG_SPEED, CM_DM_LONG_STOP
+} cmtDmLong;
+/* DRIVER: path following of the lane centre plus laneOff */
+typedef enum cmtDmLat { CM_DM_LAT_HOLD = 0, CM_DM_LAT_STEP, CM_DM_LAT_SINUS, CM_DM_LAT_DRIVER } cmtDmLat;
 
 typedef enum cmtDmOp {
   CM_DM_NOP = 0,              /* Label: nothing to do at run time */
@@ -65,8 +71,12 @@ typedef struct cmDmMan {
   char label[64];
   cmtDmLong lon;
   cmDmRamp ped[CM_DM_NPED];
+  double vTrgt;               /* SPEED [m/s]; < 0: the speed at the maneuver start */
+  double decel;               /* STOP [m/s^2] > 0 */
   cmtDmLat lat;
   cmDmRamp steer;
+  cmDmSinus sinus;
+  double laneOff;             /* DRIVER [m], left > 0 */
   int cmd0, ncmd;             /* its commands: cmd[cmd0 .. cmd0+ncmd) */
 } cmDmMan;
 
@@ -93,6 +103,10 @@ typedef struct cmDrivMan {
   const cmDict* dict;
   cmDva* dva;
   int distIdx;                /* Car.Distance, -1 if the run has none */
+  int vxIdx, txIdx, tyIdx, yawIdx, rotvIdx;   /* Car.*, PT.Engine.rotv; -1: none */
+  int noSpeed, noPose;        /* a speed / steering controller lacks its inputs: holds */
+  double vStart;              /* Car.vx at the maneuver start */
+  cmDmDrv drv;                /* controller parameters and state */
   cmDmLogFn logfn;
   void* loguser;
 } cmDrivMan;
@@ -103,10 +117,19 @@ cmDrivMan* cm_dmNew(double initSteer, int initGear);
 void cm_dmFree(void* dm);
 
 /* after all models registered: quantity names of DVAwr/DVArel -> indices, Car.Distance
- * for DistLimit and Dist= conditions, the DVA table that commands write into.
+ * for DistLimit and Dist= conditions, Car.vx (speed control), Car.tx/ty/Yaw (steering
+ * Driver), PT.Engine.rotv (gear choice, optional), the DVA table that commands write into.
  * 0 OK; 1 usable with a warning in err (no Car.Distance but distances are used: they
- * never trigger); -1 error in err ("path:line: key: line N: DVAwr: unknown quantity 'X'") */
+ * never trigger; no Car.vx or pose for a controller: it holds its outputs); -1 error in err ("path:line: key: line N: DVAwr: unknown quantity 'X'") */
 int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_t nerr);
+
+/* the road the lateral Driver follows (the car's; NULL: the straight line through the
+ * position and heading of the first Driver cycle). Not owned; call before the run. */
+void cm_dmSetRoad(cmDrivMan* dm, const cmRoad* road);
+
+/* the controller parameters (defaults: cm_dmDrvDefaults), to tune before the run; maxGear
+ * should be the car's number of forward gears (0: DrivMan never touches DM.GearNo) */
+cmDmDrvPrm* cm_dmDriverPrm(cmDrivMan* dm);
 
 /* where Log/LogWrnS/LogErrS go (none: they are dropped) */
 void cm_dmSetLog(cmDrivMan* dm, cmDmLogFn fn, void* user);

@@ -72,6 +72,14 @@ s10=$(sed -n '4p' "$TMP/t/DemoRun.csv" | cut -d, -f2)
 awk -v s="$s10" 'BEGIN { e = 40 + 10 * 50 / 3.6; exit !(s - e < 1e-6 && e - s < 1e-6) }' && ok ||
   bad "traffic: sRoad at 10 s is $s10"
 
+# the driver: DemoCurve holds 60 km/h and follows a 90 deg left turn of radius 100 m that
+# starts at x = 300 m: at 40 s the car drives north on x = 300 + 100 = 400 m
+run driver 0 "$CMSIM" run -o "$TMP/d2" -f csv --dtout 40 -q Car.vx -q Car.tx -q Car.Yaw DemoCurve
+last=$(tail -1 "$TMP/d2/DemoCurve.csv")
+echo "$last" | awk -F, '{ v = $2; x = $3; y = $4;
+  exit !(v > 60/3.6 - 0.3 && v < 60/3.6 + 0.3 && x > 399.5 && x < 400.5 && y > 1.5608 && y < 1.5808) }' &&
+  ok || bad "driver: final Time,vx,tx,Yaw = $last"
+
 # quantities and params
 run quantities 0 "$CMSIM" quantities DemoRun && has_text quantities "CycleNo" "$TMP/out"
 run quantities-none 0 "$CMSIM" quantities && has_text quantities-none "Time " "$TMP/out"

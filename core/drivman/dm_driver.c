@@ -1,0 +1,174 @@
+/* dm_driver.c - speed controller, gear choice, path-following steering, Sinus */
+#include "drivman/dm_driver.h"
+
+#include <math.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+#define RPM 0.10471975511965977   /* rad/s per rpm */
+
+void cm_dmDrvDefaults(cmDmDrvPrm* p) {
+  p->kp = 1.0;
+  p->ki = 0.3;
+  p->aGas = 3.0;
+  p->aBrake = 9.0;
+  p->aUp = 2.0;
+  p->aDown = 3.0;
+  p->vLead = 3.0;
+  p->vStand = 0.05;
+  p->holdBrake = 0.3;
+  p->vCruise = 50.0 / 3.6;
+  p->maxGear = 5;
+  p->rotvUp = 3500 * RPM;
+  p->rotvDown = 1300 * RPM;
+  p->tShift = 0.3;
+  p->tShiftMin = 1.0;
+  p->vClutch = 3.0;
+  p->clutchStart = 0.6;
+  p->tPreview = 1.0;
+  p->lPreviewMin = 5.0;
+  p->wheelbase = 2.7;
+  p->steerRatio = 16.0;
+  p->steerMax = 540.0 * PI / 180.0;
+}
+
+void cm_dmDrvInit(cmDmDrv* d) {
+  memset(d, 0, sizeof *d);
+  cm_dmDrvDefaults(&d->prm);
+  d->sinceShift = 1e9;
+}
+
+void cm_dmDrvRestart(cmDmDrv* d) {
+  d->refSet = 0;
+  d->holding = 0;
+}
+
+static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* the gear of a manual box by engine speed; returns 1 while a shift is running */
+static int gears(cmDmDrv* d, cmtDmSpd mode, double v, double rotv, double acmd, double dt,
+                 cmDmInputs* o) {
+  const cmDmDrvPrm* p = &d->prm;
+  d->sinceShift += dt;
+  if (d->shiftLeft > 0.0) {
+    d->shiftLeft -= dt;
+    return 1;
+  }
+  if (mode == CM_DM_SPD_STOP || acmd < 0.0) {
+    /* braking: no up shifts; the clutch opens before the engine would stall */
+    if (o->gearNo > 1 && rotv < p->rotvDown && d->sinceShift >= p->tShiftMin) {
+      o->gearNo--;
+      d->shiftLeft = p->tShift;
+      d->sinceShift = 0.0;
+      return 1;
+    }
+    o->clutch = o->gearNo == 1 && v < p->vClutch ? 1.0 : 0.0;
+    return 0;
+  }
+  if (o->gearNo <= 0) {
+    o->gearNo = 1;            /* moving off from neutral */
+    d->sinceShift = 0.0;
+  } else if (d->sinceShift >= p->tShiftMin) {
+    int g = o->gearNo;
+    if (rotv > p->rotvUp && g < p->maxGear) g++;
+    else if (rotv < p->rotvDown && g > 1) g--;
+    if (g != o->gearNo) {
+      o->gearNo = g;
+      d->shiftLeft = p->tShift;
+      d->sinceShift = 0.0;
+      return 1;
+    }
+  }
+  /* start-up: the clutch slips, closing linearly up to vClutch */
+  o->clutch = o->gearNo == 1 && v < p->vClutch ? p->clutchStart * (1.0 - v / p->vClutch) : 0.0;
+  return 0;
+}
+
+void cm_dmSpeedStep(cmDmDrv* d, cmtDmSpd mode, double vt, double decel, double v, double rotv,
+                    double dt, cmDmInputs* o) {
+  const cmDmDrvPrm* p = &d->prm;
+  if (!d->refSet) {
+    d->vref = v;
+    d->refSet = 1;
+  }
+  double old = d->vref, aff;
+  if (mode == CM_DM_SPD_STOP) {
+    if (d->holding) {
+      d->integ = 0.0;
+      o->gas = 0.0;
+      o->brake = p->holdBrake;
+      o->vTrgt = 0.0;
+      if (isfinite(rotv) && p->maxGear > 0 && o->gearNo >= 1) o->clutch = 1.0;
+      return;
+    }
+    d->vref = old - decel * dt > 0.0 ? old - decel * dt : 0.0;
+  } else if (old < vt) {
+    d->vref = old + p->aUp * dt < vt ? old + p->aUp * dt : vt;
+  } else {
+    d->vref = old - p->aDown * dt > vt ? old - p->aDown * dt : vt;
+  }
+  /* a reference the car cannot follow (full gas, 1000 km/h) stays near the speed */
+  if (mode == CM_DM_SPD_TRACK) d->vref = clamp(d->vref, v - p->vLead, v + p->vLead);
+  aff = (d->vref - old) / dt;
+  if (mode == CM_DM_SPD_TRACK && fabs(aff) > (p->aUp > p->aDown ? p->aUp : p->aDown))
+    aff = 0.0;                /* a jump from the vLead clamp is no demand */
+  double e = d->vref - v;
+  double acmd = aff + p->kp * e + d->integ;
+  double hi = mode == CM_DM_SPD_STOP ? 0.0 : p->aGas;
+  /* anti-windup: integrate only while the demand is not saturated in the error's direction */
+  if (!((acmd >= hi && e > 0.0) || (acmd <= -p->aBrake && e < 0.0))) {
+    d->integ = clamp(d->integ + p->ki * e * dt, -p->aBrake, hi);
+  }
+  acmd = clamp(acmd, -p->aBrake, hi);
+  o->vTrgt = mode == CM_DM_SPD_STOP ? 0.0 : vt;
+  o->gas = acmd > 0.0 ? clamp(acmd / p->aGas, 0.0, 1.0) : 0.0;
+  o->brake = acmd < 0.0 ? clamp(-acmd / p->aBrake, 0.0, 1.0) : 0.0;
+  if (isfinite(rotv) && p->maxGear > 0 && gears(d, mode, v, rotv, acmd, dt, o)) {
+    o->gas = 0.0;             /* shifting: gas off, clutch pressed */
+    o->clutch = 1.0;
+  }
+  if (mode == CM_DM_SPD_STOP && d->vref <= 0.0 && fabs(v) < p->vStand) d->holding = 1;
+}
+
+static double wrapPi(double a) {
+  while (a > PI) a -= 2.0 * PI;
+  while (a < -PI) a += 2.0 * PI;
+  return a;
+}
+
+double cm_dmSteerStep(cmDmDrv* d, double x, double y, double yaw, double v, double off) {
+  const cmDmDrvPrm* p = &d->prm;
+  double l = p->tPreview * fabs(v);
+  if (l < p->lPreviewMin) l = p->lPreviewMin;
+  double xp, yp;
+  if (d->road) {
+    double s, t;
+    cm_roadToST(d->road, x, y, &s, &t, &d->roadHint);
+    cm_roadPoint(d->road, s + l, off, &xp, &yp, NULL, NULL, NULL);
+  } else {
+    if (!d->lineSet) {
+      d->lineSet = 1;
+      d->x0 = x;
+      d->y0 = y;
+      d->psi0 = yaw;
+    }
+    double c = cos(d->psi0), sn = sin(d->psi0);
+    double s = (x - d->x0) * c + (y - d->y0) * sn + l;
+    xp = d->x0 + s * c - off * sn;
+    yp = d->y0 + s * sn + off * c;
+  }
+  /* pure pursuit: the arc through the preview point, its road wheel angle times the ratio */
+  double alpha = wrapPi(atan2(yp - y, xp - x) - yaw);
+  double dist = hypot(xp - x, yp - y);
+  if (dist < 1e-6) return 0.0;
+  double delta = atan(2.0 * p->wheelbase * sin(alpha) / dist);
+  return clamp(p->steerRatio * delta, -p->steerMax, p->steerMax);
+}
+
+double cm_dmSinusAt(const cmDmSinus* s, double steer0, double tm) {
+  double base = s->offset ? steer0 : 0.0;
+  if (tm < s->t0) return steer0;
+  double u = tm - s->t0;
+  if (s->nper > 0.0 && u > s->nper * s->period) u = s->nper * s->period;
+  return base + s->amp * sin(2.0 * PI * u / s->period);
+}

@@ -1,0 +1,86 @@
+/* dm_driver.h - the controllers behind DrivMan's VelControl, Stop and Driver forms and the
+ * Sinus steering form (docs/MODELS-driver.md, man cmsim-testrun.5).
+ *
+ * Speed: a PI controller on the speed error with a rate-limited reference and the
+ * reference's slope as feed-forward; its acceleration demand becomes DM.Gas (> 0) or
+ * DM.Brake (< 0), never both. Gears of a manual box by engine speed thresholds, the clutch
+ * pressed during a shift and slipping at start-up.
+ * Steering: pure pursuit on a preview point of the road centerline (plus the lane offset)
+ * or, without a road, of the straight start line.
+ * Everything here is plain arithmetic on its arguments: no dictionary, no allocation. */
+#ifndef CMSIM_DM_DRIVER_H
+#define CMSIM_DM_DRIVER_H
+
+#include "drivman/dm_inputs.h"
+#include "road/road.h"
+
+/* the parameters; cm_dmDrvDefaults gives values for a passenger car */
+typedef struct cmDmDrvPrm {
+  double kp;                  /* [1/s] acceleration demand per speed error */
+  double ki;                  /* [1/s^2] ... per integrated speed error */
+  double aGas, aBrake;        /* [m/s^2] acceleration assumed at full gas / full brake */
+  double aUp, aDown;          /* [m/s^2] slope limit of the speed reference */
+  double vLead;               /* [m/s] the reference stays within +-vLead of the speed */
+  double vStand;              /* [m/s] below: standing (Stop holds) */
+  double holdBrake;           /* brake pedal while holding after Stop */
+  double vCruise;             /* [m/s] Driver without a speed starting below vStand */
+  int maxGear;                /* highest forward gear; 0: no gear choice */
+  double rotvUp, rotvDown;    /* [rad/s] engine speed for an up / down shift */
+  double tShift;              /* [s] clutch pressed and gas off during a shift */
+  double tShiftMin;           /* [s] at least this long between shifts */
+  double vClutch;             /* [m/s] start-up in gear 1 below this speed: the clutch slips */
+  double clutchStart;         /* clutch pedal at standstill in gear 1 (falls to 0 at vClutch) */
+  double tPreview;            /* [s] preview time */
+  double lPreviewMin;         /* [m] shortest preview distance */
+  double wheelbase;           /* [m] of the pure pursuit geometry */
+  double steerRatio;          /* steering wheel rad per road wheel rad */
+  double steerMax;            /* [rad] steering wheel angle limit */
+} cmDmDrvPrm;
+
+void cm_dmDrvDefaults(cmDmDrvPrm* p);
+
+typedef enum cmtDmSpd { CM_DM_SPD_TRACK = 0, CM_DM_SPD_STOP } cmtDmSpd;
+
+/* the controllers' state (one per Driving Manager) */
+typedef struct cmDmDrv {
+  cmDmDrvPrm prm;
+  const cmRoad* road;         /* NULL: the start line */
+  int roadHint;
+  int refSet;                 /* 0: the next speed step starts the reference at the speed */
+  double vref, integ;
+  int holding;                /* Stop reached the standstill */
+  double shiftLeft;           /* [s] of the running shift */
+  double sinceShift;          /* [s] since the last shift */
+  int lineSet;                /* start line without a road */
+  double x0, y0, psi0;
+} cmDmDrv;
+
+void cm_dmDrvInit(cmDmDrv* d);
+
+/* a new maneuver begins: the speed reference restarts from the car's speed */
+void cm_dmDrvRestart(cmDmDrv* d);
+
+/* one speed control cycle: mode TRACK follows vt [m/s], STOP brakes with decel [m/s^2] to
+ * standstill and holds. v: Car.vx [m/s]; rotv: PT.Engine.rotv [rad/s] or NAN (no gear
+ * choice). Writes o->gas, brake, clutch, gearNo and vTrgt. */
+void cm_dmSpeedStep(cmDmDrv* d, cmtDmSpd mode, double vt, double decel, double v, double rotv,
+                    double dt, cmDmInputs* o);
+
+/* one steering cycle: the steering wheel angle [rad] for the pose (x, y, yaw) at speed v
+ * that leads to the lane offset off [m] (left > 0) */
+double cm_dmSteerStep(cmDmDrv* d, double x, double y, double yaw, double v, double off);
+
+/* Sinus: from maneuver time t0 on, base + amp sin(2 pi (tm - t0) / period) for nper periods
+ * (nper <= 0: no end), then the value reached holds; base is 0 (abs) or the angle at the
+ * maneuver start (offset), which also holds before t0 */
+typedef struct cmDmSinus {
+  int offset;
+  double amp;                 /* [rad] */
+  double period;              /* [s] > 0 */
+  double t0;                  /* [s] */
+  double nper;                /* periods */
+} cmDmSinus;
+
+double cm_dmSinusAt(const cmDmSinus* s, double steer0, double tm);
+
+#endif
