@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli_diff.h"
+#include "cli_kc.h"
 #include "cli_sweep.h"
 #include "cli_util.h"
 
@@ -19,6 +20,8 @@ static const char usage[] =
     "                  [--strict] [-v] [--quiet] A B\n"
     "       cmsim sweep [-D [CLASS:]KEY=V1,V2|FROM:TO:N]... [--zip] [-j N] [--dry-run]\n"
     "                   [--list] [--index I] [--collect] [RUN OPTIONS] TESTRUN\n"
+    "       cmsim kc [--susp F|R] [--side left|right] [--q0 A:B:N] [--q1 A:B:N]\n"
+    "                [--load Fx,Fy,Fz,Mx,My,Mz] [-o FILE] [-p DIR] [-D KEY=VALUE] VEHICLE\n"
     "       cmsim check [-p DIR] [-D [CLASS:]KEY=VALUE] TESTRUN|FILE...\n"
     "       cmsim ifile keys [-v] FILE...\n"
     "       cmsim ifile get [--raw] [-D '$Name=VALUE'] FILE KEY...\n"
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
   if (strcmp(cmd, "quantities") == 0) return cli_quantities(argc - 2, argv + 2);
   if (strcmp(cmd, "params") == 0) return cli_params(argc - 2, argv + 2);
   if (strcmp(cmd, "diff") == 0) return cli_diff(argc - 2, argv + 2);
+  if (strcmp(cmd, "kc") == 0) return cli_kc(argc - 2, argv + 2);
   if (strcmp(cmd, "sweep") == 0) return cli_sweep(argc - 2, argv + 2);
   if (strcmp(cmd, "run") == 0) return cli_run(argc - 2, argv + 2);
   if (cmd[0] != '-') return cli_run(argc - 1, argv + 1);

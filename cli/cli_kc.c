@@ -1,0 +1,307 @@
+/* cli_kc.c - cmsim kc [OPTIONS] VEHICLE: sweep each suspension's K&C chain over wheel
+ * compression q0 (and rack travel q1 at the front) and write the curves as CSV */
+#include "cli_kc.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_util.h"
+#include "read_kc.h"
+#include "read_susp.h"
+#include "susp/forces.h"
+#include "susp/kc.h"
+
+static const char usage[] =
+    "usage: cmsim kc [OPTIONS] VEHICLE   kinematic curves of the suspensions as CSV\n"
+    "  --susp F|R             only the front (SuspF) or rear (SuspR) suspension\n"
+    "  --side left|right      only this wheel\n"
+    "  --q0 FROM:TO:N         wheel compression sweep [m] (default -0.08:0.08:17)\n"
+    "  --q1 FROM:TO:N         front rack travel sweep [m] (default 0:0:1)\n"
+    "  --load Fx,Fy,Fz,Mx,My,Mz  wheel load for the compliance models [N, Nm]\n"
+    "  -o FILE                write the CSV to FILE (default stdout)\n"
+    "  -p DIR                 project folder (Data/Chassis for FName references)\n"
+    "  -D [Vehicle:]KEY=VALUE override a vehicle key (repeatable)\n"
+    "exit status: 0 written, 2 bad usage or bad input\n";
+
+#define KC_MAXN 100000
+
+typedef struct kcRange {
+  double from, to;
+  int n;
+} kcRange;
+
+typedef struct kcArgs {
+  cliCommon c;
+  const char* vehicle;
+  const char* out;
+  int susp;                   /* bit 0 front, bit 1 rear */
+  int side;                   /* bit 0 left, bit 1 right */
+  kcRange q0, q1;
+  int hasQ1;
+  int hasLoad;
+  cmKcLoad load;
+} kcArgs;
+
+static int parseRange(const char* opt, const char* s, kcRange* r) {
+  char* end;
+  errno = 0;
+  r->from = strtod(s, &end);
+  if (end == s || *end != ':') goto bad;
+  s = end + 1;
+  r->to = strtod(s, &end);
+  if (end == s || *end != ':') goto bad;
+  s = end + 1;
+  long n = strtol(s, &end, 10);
+  if (end == s || *end || errno || !isfinite(r->from) || !isfinite(r->to)) goto bad;
+  if (n < 1 || n > KC_MAXN) {
+    cli_error("%s: N must be 1..%d, not '%s'", opt, KC_MAXN, s);
+    return -1;
+  }
+  r->n = (int)n;
+  return 0;
+bad:
+  cli_error("%s: expected FROM:TO:N, not '%s'", opt, s);
+  return -1;
+}
+
+static int parseLoad(const char* s, cmKcLoad* l) {
+  double v[6];
+  const char* p = s;
+  for (int i = 0; i < 6; i++) {
+    char* end;
+    v[i] = strtod(p, &end);
+    if (end == p || !isfinite(v[i]) || (i < 5 ? *end != ',' : *end != '\0')) {
+      cli_error("--load: expected six numbers Fx,Fy,Fz,Mx,My,Mz, not '%s'", s);
+      return -1;
+    }
+    p = end + 1;
+  }
+  memset(l, 0, sizeof *l);
+  for (int i = 0; i < 3; i++) l->f[i] = v[i], l->m[i] = v[3 + i];
+  return 0;
+}
+
+static int parseArgs(int argc, char** argv, kcArgs* a) {
+  char err[512];
+  for (int i = 0; i < argc; i++) {
+    const char* o = argv[i];
+    if (strcmp(o, "-h") == 0 || strcmp(o, "--help") == 0) {
+      fputs(usage, stdout);
+      return 1;
+    }
+    if (o[0] != '-' || o[1] == '\0') {
+      if (a->vehicle) {
+        cli_error("kc: one VEHICLE only ('%s' and '%s')", a->vehicle, o);
+        return -1;
+      }
+      a->vehicle = o;
+      continue;
+    }
+    int known = strcmp(o, "--susp") == 0 || strcmp(o, "--side") == 0 ||
+                strcmp(o, "--q0") == 0 || strcmp(o, "--q1") == 0 ||
+                strcmp(o, "--load") == 0 || strcmp(o, "-o") == 0 || strcmp(o, "-p") == 0 ||
+                strcmp(o, "-D") == 0;
+    if (!known) {
+      cli_error("kc: unknown option '%s'", o);
+      return -1;
+    }
+    if (i + 1 >= argc) {
+      cli_error("kc: %s needs a value", o);
+      return -1;
+    }
+    const char* v = argv[++i];
+    if (strcmp(o, "--susp") == 0) {
+      if (strcmp(v, "F") == 0 || strcmp(v, "SuspF") == 0) a->susp = 1;
+      else if (strcmp(v, "R") == 0 || strcmp(v, "SuspR") == 0) a->susp = 2;
+      else { cli_error("--susp: expected F or R, not '%s'", v); return -1; }
+    } else if (strcmp(o, "--side") == 0) {
+      if (strcmp(v, "left") == 0) a->side = 1;
+      else if (strcmp(v, "right") == 0) a->side = 2;
+      else { cli_error("--side: expected left or right, not '%s'", v); return -1; }
+    } else if (strcmp(o, "--q0") == 0) {
+      if (parseRange(o, v, &a->q0) < 0) return -1;
+    } else if (strcmp(o, "--q1") == 0) {
+      if (parseRange(o, v, &a->q1) < 0) return -1;
+      a->hasQ1 = 1;
+    } else if (strcmp(o, "--load") == 0) {
+      if (parseLoad(v, &a->load) < 0) return -1;
+      a->hasLoad = 1;
+    } else if (strcmp(o, "-o") == 0) {
+      a->out = v;
+    } else if (strcmp(o, "-p") == 0) {
+      a->c.project = v;
+    } else if (cmi_ovrAdd(&a->c.ovr, v, err, sizeof err) < 0) {
+      cli_error("%s", err);
+      return -1;
+    }
+  }
+  if (!a->vehicle) {
+    cli_error("kc: no VEHICLE given");
+    fputs(usage, stderr);
+    return -1;
+  }
+  /* q1 is rack travel only at the front; at the rear it would be the opposite wheel */
+  if (a->hasQ1 && a->susp == 2) {
+    cli_error("--q1: rack travel applies to SuspF only");
+    return -1;
+  }
+  /* the vehicle file is the only file: no other class can take an override */
+  for (int k = 0; k < a->c.ovr.n; k++) {
+    const cmiOverride* ov = &a->c.ovr.o[k];
+    if (ov->key && ov->cls[0] && strcmp(ov->cls, "Vehicle") != 0) {
+      cli_error("-D %s:%s: kc reads only the vehicle file", ov->cls, ov->key);
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static double at(const kcRange* r, int i) {
+  if (r->n == 1) return r->from;
+  return r->from + (r->to - r->from) * (double)i / (double)(r->n - 1);
+}
+
+static void num(FILE* out, double v) { fprintf(out, ",%.12g", v); }
+
+/* one wheel: chain + optional spring -> rows */
+static int sweep(FILE* out, const kcArgs* a, const cmKcChain* ch, const cmSpring* spring,
+                 const char* susp, const char* side, int front) {
+  const cmKcLoad* load = a->hasLoad ? &a->load : NULL;
+  kcRange q1 = front && a->hasQ1 ? a->q1 : (kcRange){0, 0, 1};
+  /* step for the curvature of lSpring: small against the sweep, large against rounding */
+  const double h = 1e-5;
+  for (int j = 0; j < q1.n; j++) {
+    for (int i = 0; i < a->q0.n; i++) {
+      double q0 = at(&a->q0, i), q1v = at(&q1, j);
+      cmKcOut o, op, om;
+      if (cm_kcEval(ch, q0, q1v, load, &o) < 0 || cm_kcEval(ch, q0 + h, q1v, load, &op) < 0 ||
+          cm_kcEval(ch, q0 - h, q1v, load, &om) < 0) {
+        cli_error("%s %s: the K&C chain fails at q0 = %g, q1 = %g", susp, side, q0, q1v);
+        return -1;
+      }
+      fprintf(out, "%s,%s", susp, side);
+      num(out, q0);
+      num(out, q1v);
+      for (int k = 0; k < 3; k++) num(out, o.t[k]);
+      for (int k = 0; k < 3; k++) num(out, o.r[k]);
+      for (int k = 0; k < CM_KC_NLEN; k++) num(out, o.l[k]);
+      for (int k = 0; k < CM_KC_NLEN; k++) num(out, o.dl[0][k]);
+      if (spring) {
+        /* Q = F dl/dq0, so the wheel rate is -(dF/dl dl'^2 + F l'') */
+        double dFdl, F = cm_springForce(spring, o.l[CM_KC_LSPRING], &dFdl);
+        double d1 = o.dl[0][CM_KC_LSPRING];
+        double d2 = (op.dl[0][CM_KC_LSPRING] - om.dl[0][CM_KC_LSPRING]) / (2 * h);
+        num(out, F);
+        num(out, -F * d1);
+        num(out, -(dFdl * d1 * d1 + F * d2));
+      } else {
+        fputs(",,,", out);
+      }
+      fputc('\n', out);
+    }
+  }
+  return 0;
+}
+
+static int readVehicle(kcArgs* a, cmiProject* proj, cmiFile** veh, cmiDiag* dg) {
+  char path[CMI_PATHMAX], tried[8192];
+  int isFile = cmi_isFile(a->vehicle);
+  if (cli_project(&a->c, isFile ? a->vehicle : NULL, proj) < 0) return -1;
+  if (isFile) {
+    snprintf(path, sizeof path, "%s", a->vehicle);
+  } else if (cmi_resolve(proj, "Vehicle", a->vehicle, path, sizeof path, tried, sizeof tried) < 0) {
+    cli_error("cannot find Vehicle '%s' (tried: %s)", a->vehicle, tried);
+    return -1;
+  }
+  /* a bare KEY and Vehicle:KEY both name the vehicle file */
+  if (cmi_readFile(path, dg, veh) < 0 || cmi_ovrApply(&a->c.ovr, "", *veh, dg) < 0 ||
+      cmi_ovrApply(&a->c.ovr, "Vehicle", *veh, dg) < 0) {
+    cli_printDiag(dg);
+    return -1;
+  }
+  return 0;
+}
+
+static int run(kcArgs* a) {
+  cmiProject proj;
+  cmiDiag dg;
+  cmiFile* veh = NULL;
+  cmi_diagInit(&dg);
+  if (readVehicle(a, &proj, &veh, &dg) < 0) {
+    cmi_free(veh);
+    cmi_diagFree(&dg);
+    return EXIT_INPUT;
+  }
+  static const char* const suspName[2] = {"SuspF", "SuspR"};
+  static const char* const sideName[2] = {"left", "right"};
+  cmKcChain ch[4];
+  cmiSuspForces sf[2];
+  int bad = 0;
+  memset(ch, 0, sizeof ch);
+  memset(sf, 0, sizeof sf);
+  /* read everything first: a bad chain leaves no half-written file */
+  for (int s = 0; s < 2; s++) {
+    if (!(a->susp & (1 << s))) continue;
+    for (int w = 0; w < 2; w++) {
+      if (!(a->side & (1 << w)) || bad) continue;      /* one message is enough */
+      if (cmi_kcRead(veh, &proj, suspName[s], w + 1, &ch[2 * s + w], &dg) < 0) bad = 1;
+    }
+    /* the spring only adds the wheel rate: a problem with it is a warning, not a stop */
+    cmiDiag sd;
+    cmi_diagInit(&sd);
+    if (cmi_readSuspForces(veh, suspName[s], &sf[s], &sd) < 0) {
+      fprintf(stderr, "cmsim: warning: %s forces not read, no spring columns:\n", suspName[s]);
+      cli_printDiag(&sd);
+      cm_springFree(sf[s].spring);
+      sf[s].spring = NULL;
+    }
+    cmi_diagFree(&sd);
+  }
+  FILE* out = stdout;
+  if (bad) {
+    cli_printDiag(&dg);
+  } else if (a->out && !(out = fopen(a->out, "w"))) {
+    cli_error("cannot write '%s': %s", a->out, strerror(errno));
+    bad = 1;
+  }
+  if (!bad) {
+    fputs("susp,side,q0,q1,tx,ty,tz,rx,ry,rz,lSpring,lDamp,lBuf,lStabi,"
+          "dlSpring_dq0,dlDamp_dq0,dlBuf_dq0,dlStabi_dq0,FSpring,FzSpring,cWheel\n", out);
+    for (int k = 0; k < 4 && !bad; k++) {
+      int s = k / 2, w = k % 2;
+      if (!(a->susp & (1 << s)) || !(a->side & (1 << w))) continue;
+      if (sweep(out, a, &ch[k], sf[s].spring, suspName[s], sideName[w], s == 0) < 0) bad = 1;
+    }
+    if (fflush(out) != 0 || ferror(out)) {
+      cli_error("cannot write '%s'", a->out ? a->out : "stdout");
+      bad = 1;
+    }
+    if (out != stdout && fclose(out) != 0) bad = 1;
+  }
+  for (int k = 0; k < 4; k++) cm_kcFree(&ch[k]);
+  for (int s = 0; s < 2; s++) cmi_suspForcesFree(&sf[s]);
+  cmi_free(veh);
+  cmi_diagFree(&dg);
+  return bad ? EXIT_INPUT : EXIT_OK;
+}
+
+int cli_kc(int argc, char** argv) {
+  kcArgs* a = calloc(1, sizeof *a);       /* the overrides are large: not on the stack */
+  if (!a) {
+    cli_error("out of memory");
+    return EXIT_INPUT;
+  }
+  cmi_ovrInit(&a->c.ovr);
+  a->susp = 3;
+  a->side = 3;
+  a->q0 = (kcRange){-0.08, 0.08, 17};
+  a->q1 = (kcRange){0, 0, 1};
+  int rc = parseArgs(argc, argv, a);
+  int status = rc < 0 ? EXIT_INPUT : rc > 0 ? EXIT_OK : run(a);
+  cmi_ovrFree(&a->c.ovr);
+  free(a);
+  return status;
+}
