@@ -14,6 +14,7 @@
 #include "read_steer.h"
 #include "read_susp.h"
 #include "tir.h"
+#include "tire_rt_read.h"
 
 static const char* const WPOS[4] = {"fl", "fr", "rl", "rr"};
 
@@ -139,6 +140,21 @@ static int wheels(cmiFile* veh, cmCar* c, cmiDiag* dg) {
   return bad ? -1 : 0;
 }
 
+/* an RT-Tire infofile? (a .tir or an MF52 infofile otherwise; the reader says why not) */
+static int isRTTire(const char* path) {
+  cmiDiag quiet;
+  cmi_diagInit(&quiet);
+  cmiFile* f = NULL;
+  int rt = 0;
+  if (cmi_readFile(path, &quiet, &f) == 0) {
+    const cmiEntry* e = cmi_find(f, "FileIdent");
+    rt = e && e->type == CMI_KV && strncmp(e->val, "CarMaker-Tire-RTTire", 20) == 0;
+  }
+  cmi_free(f);
+  cmi_diagFree(&quiet);
+  return rt;
+}
+
 static int tires(cmiFile* veh, cmiFile* tr, const cmiProject* proj, cmCar* c, cmiDiag* dg) {
   int bad = 0;
   for (int k = 0; k < 4; k++) {
@@ -160,16 +176,30 @@ static int tires(cmiFile* veh, cmiFile* tr, const cmiProject* proj, cmCar* c, cm
       bad = 1;
       continue;
     }
-    cmTireMF52Cfg cfg;
-    cm_tireMF52CfgDefaults(&cfg);
-    if (cmi_tirLoad(path, &c->tcoef[k], &cfg, dg) < 0) { bad = 1; continue; }
-    cfg.side = (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT;
-    cfg.transient = 1;
-    cm_tireMF52Init(&c->tire[k], &c->tcoef[k], &cfg);
     cmVhclWheelPrm* w = &c->v.p.wheel[k];
-    w->R0 = c->tcoef[k].UNLOADED_RADIUS;
-    w->cz = c->tcoef[k].VERTICAL_STIFFNESS;
-    w->dz = c->tcoef[k].VERTICAL_DAMPING;
+    if (isRTTire(path)) {
+      /* RT-Tire from its tables (10.3); the kinematic roll radius is the rolling radius */
+      cmTireRTCfg rcfg;
+      cm_tireRTCfgDefaults(&rcfg);
+      if (cmi_tireRTLoad(path, &c->trtp[k], &rcfg, dg) < 0) { bad = 1; continue; }
+      c->tkind[k] = 1;
+      rcfg.side = (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT;
+      rcfg.transient = 1;
+      cm_tireRTInit(&c->trt[k], &c->trtp[k], &rcfg);
+      w->R0 = c->trtp[k].nomRadius > 0 ? c->trtp[k].nomRadius : c->trtp[k].kinRollRadius;
+      w->cz = c->trtp[k].radialStiffness;
+      w->dz = c->trtp[k].radialDamping;
+    } else {
+      cmTireMF52Cfg cfg;
+      cm_tireMF52CfgDefaults(&cfg);
+      if (cmi_tirLoad(path, &c->tcoef[k], &cfg, dg) < 0) { bad = 1; continue; }
+      cfg.side = (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT;
+      cfg.transient = 1;
+      cm_tireMF52Init(&c->tire[k], &c->tcoef[k], &cfg);
+      w->R0 = c->tcoef[k].UNLOADED_RADIUS;
+      w->cz = c->tcoef[k].VERTICAL_STIFFNESS;
+      w->dz = c->tcoef[k].VERTICAL_DAMPING;
+    }
     if (!(w->R0 > 0) || !(w->cz > 0)) {
       cmi_error(dg, path, 0, "VERTICAL_STIFFNESS", "the tire needs UNLOADED_RADIUS and "
                 "VERTICAL_STIFFNESS > 0");

@@ -51,7 +51,8 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
 
 static void hookTire(void* ud, int k, const cmTireIn* in, cmTireOut* out) {
   cmCar* c = ud;
-  cm_tireMF52Eval(&c->tire[k], in, out);
+  if (c->tkind[k] == 1) cm_tireRTEval(&c->trt[k], in, out);
+  else cm_tireMF52Eval(&c->tire[k], in, out);
 }
 
 /* the aero model wants the air's velocity relative to the car (wind - car) and
@@ -108,10 +109,15 @@ int cm_carAddStates(cmCar* c, cmSim* s) {
   bad |= cm_simAddState(s, "VhclStartCond.W.rot", v->rot, 4) < 0;
   for (int k = 0; k < 4; k++) {
     char n[64];
+    int rt = c->tkind[k] == 1;
     snprintf(n, sizeof n, "VhclStartCond.T%s.u", POS[k]);
-    bad |= cm_simAddState(s, n, &c->tire[k].u, 1) < 0;
+    bad |= cm_simAddState(s, n, rt ? &c->trt[k].u : &c->tire[k].u, 1) < 0;
     snprintf(n, sizeof n, "VhclStartCond.T%s.v", POS[k]);
-    bad |= cm_simAddState(s, n, &c->tire[k].v, 1) < 0;
+    bad |= cm_simAddState(s, n, rt ? &c->trt[k].v : &c->tire[k].v, 1) < 0;
+    if (rt) {
+      snprintf(n, sizeof n, "VhclStartCond.T%s.w", POS[k]);
+      bad |= cm_simAddState(s, n, &c->trt[k].w, 1) < 0;
+    }
   }
   if (c->hasPt) {
     cmPt* p = &c->pt;
@@ -141,7 +147,10 @@ void cm_carBindHooks(cmCar* c) {
 
 void cm_carFree(cmCar* c) {
   if (!c) return;
-  for (int k = 0; k < 4; k++) cm_kcFree(&c->kc[k]);
+  for (int k = 0; k < 4; k++) {
+    cm_kcFree(&c->kc[k]);
+    if (c->tkind[k] == 1) cm_tireRTFree(&c->trtp[k]);
+  }
   for (int a = 0; a < 2; a++) {
     cm_springFree(c->spring[a]);
     cm_damperFree(c->damper[a]);
@@ -284,9 +293,10 @@ static int carStart(void* self, char* err, size_t nerr) {
   if (n < 0) { snprintf(err, nerr, "the car does not settle to a static equilibrium in 20 s"); return -1; }
   c->v.s.u[0] = c->v0;
   for (int k = 0; k < 4; k++) {
-    double re = cm_tireMF52Re(&c->tcoef[k], c->v.o.fz[k]);
+    double re = c->tkind[k] == 1 ? c->trtp[k].kinRollRadius : cm_tireMF52Re(&c->tcoef[k], c->v.o.fz[k]);
     c->v.s.om[k] = re > 0 ? c->v0 / re : 0;
     c->tire[k].u = c->tire[k].v = 0;
+    c->trt[k].u = c->trt[k].v = c->trt[k].w = 0;
   }
   if (c->hasPt) cm_ptSetRolling(&c->pt, c->v.s.om, c->dmGear ? *c->dmGear : c->initGear);
   if (cm_vhclEval(&c->v) < 0) { snprintf(err, nerr, "the mass matrix is not positive definite"); return -1; }

@@ -16,6 +16,7 @@
 #include "steer/steer.h"
 #include "susp/forces.h"
 #include "tire/tire_mf52.h"
+#include "tire/tire_rt.h"
 #include "vehicle/vhcl_eom.h"
 
 typedef struct cmCar {
@@ -25,8 +26,11 @@ typedef struct cmCar {
   cmDamper* damper[2];
   cmBuffer* buffer[2];
   cmStabi* stabi[2];
+  int tkind[4];                      /* 0: MF 5.2 (tcoef, tire), 1: RT-Tire (trtp, trt) */
   cmTireMF52Coef tcoef[4];
   cmTireMF52 tire[4];
+  cmTireRTPar trtp[4];
+  cmTireRT trt[4];
   int hasAero;
   cmAero aero;
   cmAeroOut aout;

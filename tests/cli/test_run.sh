@@ -80,6 +80,20 @@ echo "$last" | awk -F, '{ v = $2; x = $3; y = $4;
   exit !(v > 60/3.6 - 0.3 && v < 60/3.6 + 0.3 && x > 399.5 && x < 400.5 && y > 1.5608 && y < 1.5808) }' &&
   ok || bad "driver: final Time,vx,tx,Yaw = $last"
 
+# an RT-Tire from Tydex measurements (tireutil import) under the demo car: the run completes
+# and the wheel loads carry the car's weight (1339 kg * 9.81 = 13135.6 N, within 1%)
+TDX=../shared/corpus/carmaker/SDS-RC-FEE-CTU-in-Prague__FormulaCarMaker/eForce_Formula/Data/Tire/FS_205_40R10_Lagg.tdx
+TIREUTIL=$(dirname "$CMSIM")/tireutil
+if [ -f "$TDX" ] && [ -x "$TIREUTIL" ]; then
+  mkdir -p "$TMP/rt/Data/Tire"
+  run rt-import 0 "$TIREUTIL" import "$TDX" -of "$TMP/rt/Data/Tire/RTLagg"
+  run rt-run 0 "$CMSIM" run -p "$TMP/rt" -o "$TMP/rt" -f csv --tend 1 --dtout 1 -q 'Car.Fz*' \
+    -D Vehicle:Tire.0=RTLagg -D Vehicle:Tire.1=RTLagg -D Vehicle:Tire.2=RTLagg \
+    -D Vehicle:Tire.3=RTLagg -D DrivMan.Init.Velocity=0 DemoRun
+  sed -n '3p' "$TMP/rt/DemoRun.csv" | awk -F, '{ s = $2 + $3 + $4 + $5; exit !(s > 13004 && s < 13267) }' &&
+    ok || bad "rt-tire: wheel loads $(sed -n '3p' "$TMP/rt/DemoRun.csv")"
+fi
+
 # quantities and params
 run quantities 0 "$CMSIM" quantities DemoRun && has_text quantities "CycleNo" "$TMP/out"
 run quantities-none 0 "$CMSIM" quantities && has_text quantities-none "Time " "$TMP/out"
