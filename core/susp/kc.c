@@ -183,16 +183,21 @@ int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cm
     }
     addSigned(m, &com, v, (const double (*)[CM_KC_NQ])dv, 1);
   }
-  for (int q = 0; q < CM_KC_NQ; q++) {
-    double x = kin.v[q] + com.v[q], d0 = kin.dv[0][q] + com.dv[0][q];
-    double d1 = kin.dv[1][q] + com.dv[1][q];
-    if (q < 3) {
-      out->t[q] = x, out->dt[0][q] = d0, out->dt[1][q] = d1;
-    } else if (q < 6) {
-      out->r[q - 3] = x, out->dr[0][q - 3] = d0, out->dr[1][q - 3] = d1;
-    } else {
-      out->l[q - 6] = x, out->dl[0][q - 6] = d0, out->dl[1][q - 6] = d1;
-    }
+  /* the sum of both chains, split into translations, rotations and lengths */
+  for (int q = 0; q < 3; q++) {
+    out->t[q] = kin.v[q] + com.v[q];
+    out->dt[0][q] = kin.dv[0][q] + com.dv[0][q];
+    out->dt[1][q] = kin.dv[1][q] + com.dv[1][q];
+  }
+  for (int q = 3; q < 6; q++) {
+    out->r[q - 3] = kin.v[q] + com.v[q];
+    out->dr[0][q - 3] = kin.dv[0][q] + com.dv[0][q];
+    out->dr[1][q - 3] = kin.dv[1][q] + com.dv[1][q];
+  }
+  for (int q = 6; q < CM_KC_NQ; q++) {
+    out->l[q - 6] = kin.v[q] + com.v[q];
+    out->dl[0][q - 6] = kin.dv[0][q] + com.dv[0][q];
+    out->dl[1][q - 6] = kin.dv[1][q] + com.dv[1][q];
   }
   return 0;
 }

@@ -65,6 +65,12 @@ static double mfCos(double b, double cc, double e, double x) {
   return cos(cc * atan(bx - e * (bx - atan(bx))));
 }
 
+/* cos(atan x) = 1/sqrt(1 + x^2) and sin(2 atan u) = 2u/(1 + u^2) = 2/(u + 1/u): the same
+ * functions without two libm calls each (sqrt and division are correctly rounded; the
+ * results differ from the composed calls by rounding only, ~1e-16 relative) */
+static double cosAtan(double x) { return 1 / sqrt(1 + x * x); }
+static double sin2Atan(double u) { return 2 / (u + 1 / u); }
+
 double cm_tireMF52Re(const cmTireMF52Coef* c, double fz) {
   double r0 = c->UNLOADED_RADIUS, cz = c->VERTICAL_STIFFNESS;
   if (!(cz > 0) || !(c->FNOMIN > 0)) return r0;
@@ -118,7 +124,7 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut*
   double dy = muy * fz;                                                   /* EQ 122, zeta2 = 1 */
   double ey = capE((c->PEY1 + c->PEY2 * dfz) *
                    (1 - (c->PEY3 + c->PEY4 * gy) * sgn(ay)) * c->LEY);    /* EQ 124 */
-  double kya = c->PKY1 * fz0 * sin(2 * atan(fz / (c->PKY2 * fz0))) *
+  double kya = c->PKY1 * fz0 * sin2Atan(fz / (c->PKY2 * fz0)) *
                (1 - c->PKY3 * fabs(gy)) * c->LKY;                         /* EQ 130 */
   double by = kya / plusEps(cy * dy);                                     /* EQ 127 */
   double svy = fz * ((c->PVY1 + c->PVY2 * dfz) * c->LVY +
@@ -145,15 +151,16 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut*
               c->QBZ10 * by * cy;                                         /* EQ 147, zeta6 = 1 */
   double dr = fz * r0 * ((c->QDZ6 + c->QDZ7 * dfz) * c->LRES +
                          (c->QDZ8 + c->QDZ9 * dfz) * gz) * lmuy;          /* EQ 153 */
-  double t0 = dtt * mfCos(bt, ct, et, at) * cos(alpha);                   /* EQ 135 */
+  double calpha = cos(alpha);                                             /* EQ 135/149/175/181 */
+  double t0 = dtt * mfCos(bt, ct, et, at) * calpha;                       /* EQ 135 */
   double mz0p = -t0 * fy0;                                                /* EQ 134 */
-  double mzr0 = dr * cos(atan(br * ar)) * cos(alpha);                     /* EQ 149 */
+  double mzr0 = dr * cosAtan(br * ar) * calpha;                           /* EQ 149 */
   double mz0 = mz0p + mzr0;                                               /* EQ 133 */
 
   /* longitudinal force, combined slip, 10.4.9 */
   double shxa = c->RHX1;                                                  /* EQ 161 */
   double as = alpha + shxa;                                               /* EQ 157 */
-  double bxa = c->RBX1 * cos(atan(c->RBX2 * kappa)) * c->LXAL;            /* EQ 158 */
+  double bxa = c->RBX1 * cosAtan(c->RBX2 * kappa) * c->LXAL;              /* EQ 158 */
   double cxa = c->RCX1;                                                   /* EQ 159 */
   double exa = capE(c->REX1 + c->REX2 * dfz);                             /* EQ 160 */
   double gxa0 = mfCos(bxa, cxa, exa, shxa);                               /* EQ 156 */
@@ -164,14 +171,14 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut*
   /* lateral force, combined slip, 10.4.10 */
   double shyk = c->RHY1 + c->RHY2 * dfz;                                  /* EQ 169 */
   double ks = kappa + shyk;                                               /* EQ 165 */
-  double byk = c->RBY1 * cos(atan(c->RBY2 * (alpha - c->RBY3))) * c->LYKA; /* EQ 166 */
+  double byk = c->RBY1 * cosAtan(c->RBY2 * (alpha - c->RBY3)) * c->LYKA;  /* EQ 166 */
   double cyk = c->RCY1;                                                   /* EQ 167 */
   double eyk = capE(c->REY1 + c->REY2 * dfz);                             /* EQ 168 */
   double gyk0 = mfCos(byk, cyk, eyk, shyk);                               /* EQ 164 */
   double gyk = fabs(gyk0) > MF_EPS ? mfCos(byk, cyk, eyk, ks) / gyk0 : 1; /* EQ 163 */
   if (gyk < 0) gyk = 0;
   double dvyk = muy * fz * (c->RVY1 + c->RVY2 * dfz + c->RVY3 * gz) *
-                cos(atan(c->RVY4 * alpha));                               /* EQ 171, zeta2 = 1 */
+                cosAtan(c->RVY4 * alpha);                                 /* EQ 171, zeta2 = 1 */
   double svyk = dvyk * sin(c->RVY5 * atan(c->RVY6 * kappa)) * c->LVYKA;   /* EQ 172 */
   double fy = gyk * fy0 + svyk;                                           /* EQ 162 */
 
@@ -183,10 +190,10 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut*
   double s = r0 * (c->SSZ1 + c->SSZ2 * (fy / fz0) + (c->SSZ3 + c->SSZ4 * dfz) * gz) *
              c->LS;                                                       /* EQ 178 */
   double fyp = fy - svyk;                                                 /* EQ 176 */
-  double t = dtt * mfCos(bt, ct, et, ateq) * cos(alpha);                  /* EQ 175 */
+  double t = dtt * mfCos(bt, ct, et, ateq) * calpha;                      /* EQ 175 */
   double mzp = -t * fyp;                                                  /* EQ 174 */
-  *cosBr = cos(atan(br * areq));
-  double mzr = dr * *cosBr * cos(alpha);                                  /* EQ 181 */
+  *cosBr = cosAtan(br * areq);
+  double mzr = dr * *cosBr * calpha;                                      /* EQ 181 */
   double mz = mzp + mzr + s * fx;                                         /* EQ 173 */
 
   /* overturning couple, 10.4.12 */
@@ -257,7 +264,7 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
     double dfz = (fz - fz0) / fz0;                                        /* EQ 95 */
     double sk = fz * (c->PTX1 + c->PTX2 * dfz) * exp(-c->PTX3 * dfz) * (r0 / fz0) *
                 c->LSGKP;                                                 /* EQ 192 */
-    double sa = c->PTY1 * sin(2 * atan(fz / (c->PTY2 * fz0))) *
+    double sa = c->PTY1 * sin2Atan(fz / (c->PTY2 * fz0)) *
                 (1 - c->PKY3 * fabs(gamma)) * r0 * c->LFZO * c->LSGAL;    /* EQ 193 */
     double h = in->dt;
     if (sk > MF_EPS) {

@@ -19,12 +19,12 @@ static void axpy(double r[3], double s, const double a[3]) {
   r[1] += s * a[1];
   r[2] += s * a[2];
 }
-static void matVec(double r[3], const double M[3][3], const double a[3]) {
+static inline void matVec(double r[3], const double M[3][3], const double a[3]) {
   double t[3];
   for (int i = 0; i < 3; i++) t[i] = M[i][0] * a[0] + M[i][1] * a[1] + M[i][2] * a[2];
   memcpy(r, t, sizeof t);
 }
-static void matTVec(double r[3], const double M[3][3], const double a[3]) {
+static inline void matTVec(double r[3], const double M[3][3], const double a[3]) {
   double t[3];
   for (int i = 0; i < 3; i++) t[i] = M[0][i] * a[0] + M[1][i] * a[1] + M[2][i] * a[2];
   memcpy(r, t, sizeof t);
@@ -44,10 +44,24 @@ void cm_quatToMat(const double q[4], double R[3][3]) {
   R[2][2] = 1 - 2 * (x * x + y * y);
 }
 
+/* sines and cosines of a carrier's cardan angles, computed once per carrier and step
+ * (cardanZXY and the two cardanRate calls use the same angles) */
+typedef struct cardanSC {
+  double cx, sx, cy, sy, cz, sz;
+} cardanSC;
+
+static void cardanSinCos(cardanSC* t, const double r[3]) {
+  t->cx = cos(r[0]);
+  t->sx = sin(r[0]);
+  t->cy = cos(r[1]);
+  t->sy = sin(r[1]);
+  t->cz = cos(r[2]);
+  t->sz = sin(r[2]);
+}
+
 /* carrier rotation relative to Fr1 from cardan angles, sequence Z-X-Y (spec 5.2) */
-static void cardanZXY(double Rc[3][3], const double r[3]) {
-  double cx = cos(r[0]), sx = sin(r[0]), cy = cos(r[1]), sy = sin(r[1]), cz = cos(r[2]),
-         sz = sin(r[2]);
+static void cardanZXY(double Rc[3][3], const cardanSC* t) {
+  double cx = t->cx, sx = t->sx, cy = t->cy, sy = t->sy, cz = t->cz, sz = t->sz;
   /* Rz * Rx * Ry */
   Rc[0][0] = cz * cy - sz * sx * sy;
   Rc[0][1] = -sz * cx;
@@ -61,8 +75,8 @@ static void cardanZXY(double Rc[3][3], const double r[3]) {
 }
 
 /* angular velocity (Fr1) of Z-X-Y cardan angle rates d: dz e_z + dx Rz e_x + dy Rz Rx e_y */
-static void cardanRate(double om[3], const double r[3], const double d[3]) {
-  double cx = cos(r[0]), sx = sin(r[0]), cz = cos(r[2]), sz = sin(r[2]);
+static void cardanRate(double om[3], const cardanSC* t, const double d[3]) {
+  double cx = t->cx, sx = t->sx, cz = t->cz, sz = t->sz;
   om[0] = cz * d[0] - sz * cx * d[1];
   om[1] = sz * d[0] + cz * cx * d[1];
   om[2] = sx * d[1] + d[2];
@@ -70,24 +84,34 @@ static void cardanRate(double om[3], const double r[3], const double d[3]) {
 
 /* ------------------------------------------------------------- linear algebra */
 
+/* t - a[0] b[0] - a[1] b[1] - ... - a[n-1] b[n-1], subtracted in this order (two terms
+ * per pass of the loop: the same operations as one at a time, less loop overhead) */
+static inline double subDot(double t, const double* a, const double* b, int n) {
+  int k = 0;
+  for (; k + 1 < n; k += 2) {
+    t -= a[k] * b[k];
+    t -= a[k + 1] * b[k + 1];
+  }
+  if (k < n) t -= a[k] * b[k];
+  return t;
+}
+
 /* solve M x = f for symmetric positive definite M (n x n, row-major) in place; -1 if not SPD */
 static int cholSolve(double* M, double* f, int n) {
   for (int j = 0; j < n; j++) {
-    double s = M[j * n + j];
-    for (int k = 0; k < j; k++) s -= M[j * n + k] * M[j * n + k];
+    double* Mj = M + j * n;
+    double s = subDot(Mj[j], Mj, Mj, j);
     if (!(s > 0)) return -1;
     double d = sqrt(s);
-    M[j * n + j] = d;
+    Mj[j] = d;
     for (int i = j + 1; i < n; i++) {
-      double t = M[i * n + j];
-      for (int k = 0; k < j; k++) t -= M[i * n + k] * M[j * n + k];
-      M[i * n + j] = t / d;
+      double* Mi = M + i * n;
+      Mi[j] = subDot(Mi[j], Mi, Mj, j) / d;
     }
   }
   for (int i = 0; i < n; i++) {                /* L y = f */
-    double t = f[i];
-    for (int k = 0; k < i; k++) t -= M[i * n + k] * f[k];
-    f[i] = t / M[i * n + i];
+    const double* Mi = M + i * n;
+    f[i] = subDot(f[i], Mi, f, i) / Mi[i];
   }
   for (int i = n - 1; i >= 0; i--) {           /* L' x = y */
     double t = f[i];
@@ -114,14 +138,17 @@ static void addBody(double M[CM_VHCL_NU][CM_VHCL_NU], double f[CM_VHCL_NU], doub
   }
   /* mass matrix: m [I, -[c]x ; [c]x, -[c]x[c]x] + [0 0; 0 I] */
   double C[3][3] = {{0, -c[2], c[1]}, {c[2], 0, -c[0]}, {-c[1], c[0], 0}};
+  /* [c]x' [c]x written out: the sum over k of C[k][i] C[k][j] without its products with
+   * the zero diagonal of [c]x (the same value: only exact zeros are left out) */
+  double c00 = c[0] * c[0], c11 = c[1] * c[1], c22 = c[2] * c[2];
+  double c01 = -(c[1] * c[0]), c02 = -(c[2] * c[0]), c12 = -(c[2] * c[1]);
+  double K[3][3] = {{c22 + c11, c01, c02}, {c01, c22 + c00, c12}, {c02, c12, c11 + c00}};
   for (int i = 0; i < 3; i++) {
     M[i][i] += m;
     for (int j = 0; j < 3; j++) {
       M[i][3 + j] -= m * C[i][j];
       M[3 + i][j] += m * C[i][j];
-      double cc = 0;
-      for (int k = 0; k < 3; k++) cc += C[k][i] * C[k][j];   /* [c]x' [c]x */
-      M[3 + i][3 + j] += m * cc + I[i][j];
+      M[3 + i][3 + j] += m * K[i][j] + I[i][j];
     }
   }
   if (slot < 0) return;
@@ -221,10 +248,12 @@ int cm_vhclEval(cmVhcl* c) {
     const cmKcOut* kc = &o->kc[k];
     double cpos[3], Rc[3][3], a[3], b[3], b1[3], cdot[3], omr[3];
     for (int i = 0; i < 3; i++) cpos[i] = wp->pos0[i] + kc->t[i];
-    cardanZXY(Rc, kc->r);
+    cardanSC sc;
+    cardanSinCos(&sc, kc->r);
+    cardanZXY(Rc, &sc);
     memcpy(a, kc->dt[0], sizeof a);
-    cardanRate(b, kc->r, kc->dr[0]);
-    cardanRate(b1, kc->r, kc->dr[1]);
+    cardanRate(b, &sc, kc->dr[0]);
+    cardanRate(b1, &sc, kc->dr[1]);
     for (int i = 0; i < 3; i++) {
       cdot[i] = a[i] * qd0[k] + kc->dt[1][i] * in->qd1[k];
       omr[i] = b[i] * qd0[k] + b1[i] * in->qd1[k];
