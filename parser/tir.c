@@ -145,6 +145,12 @@ static int tirFinish(const char* path, cmTireMF52Coef* c, const Seen* seen, cmiD
   /* spec 10.4.2 Range.FZMAX: "If this parameter is missing the value from
    * 2*Vertical.FNOMIN is used" */
   if (!seen->k[findKey("FZMAX", 5)]) c->FZMAX = 2 * c->FNOMIN;
+  /* MF 6.1/6.2 coefficient sets have other equations (pressure, turn slip): not 5.2 */
+  if (c->FITTYP >= 61) {
+    cmi_error(dg, path, 0, "FITTYP", "FITTYP = %g (Magic Formula 6.x) is not supported: cmsim "
+              "implements the MF 5.2 equations of spec 10.4 (FITTYP 5, 6 or none)", c->FITTYP);
+    return -1;
+  }
   const char* why = cm_tireMF52Check(c);
   if (why) {
     cmi_error(dg, path, 0, NULL, "%s", why);

@@ -134,7 +134,7 @@ static const char* envOr(const char* name, const char* def) {
 }
 
 typedef struct TirWalk {
-  int ntir, ninfo, nfail;
+  int ntir, ninfo, nfail, nmf6;
 } TirWalk;
 
 static int endsWithTir(const char* name) {
@@ -159,7 +159,24 @@ static void loadOne(TirWalk* w, const char* path, int tir) {
   cmi_diagInit(&dg);
   cmTireMF52Coef c;
   cmTireMF52Cfg cfg;
-  if (cmi_tirLoad(path, &c, &cfg, &dg) != 0 || dg.nerr) {
+  /* an MF 6.x file (FITTYP 61/62, found by a plain text scan) must be refused by name */
+  int mf6 = 0;
+  FILE* fp = fopen(path, "r");
+  char ln[512];
+  while (fp && fgets(ln, sizeof ln, fp)) {
+    const char* k = strstr(ln, "FITTYP");
+    if (!k || ln[0] == '$' || ln[0] == '!') continue;
+    const char* eq = strchr(k, '=');
+    if (eq && atoi(eq + 1) >= 61) mf6 = 1;
+  }
+  if (fp) fclose(fp);
+  if (mf6) {
+    if (cmi_tirLoad(path, &c, &cfg, &dg) != -1 || !strstr(cmi_diagText(&dg), "is not supported")) {
+      fprintf(stderr, "  %s: an MF 6.x file was not refused:\n%s", path, cmi_diagText(&dg));
+      w->nfail++;
+    }
+    w->nmf6++;
+  } else if (cmi_tirLoad(path, &c, &cfg, &dg) != 0 || dg.nerr) {
     fprintf(stderr, "  %s:\n%s", path, cmi_diagText(&dg));
     w->nfail++;
   } else if (!(c.FNOMIN > 0) || !(c.UNLOADED_RADIUS > 0) || c.PDY1 == 0) {
@@ -200,7 +217,7 @@ static void walk(TirWalk* w, const char* dir) {
 }
 
 static void tir_corpus(void) {
-  TirWalk w = {0, 0, 0};
+  TirWalk w = {0, 0, 0, 0};
   walk(&w, envOr("CMSIM_CORPUS", "../shared/corpus/carmaker"));
   int ncorpus = w.ntir;
   walk(&w, envOr("CMSIM_TIRES", "../shared/tires"));
@@ -208,6 +225,7 @@ static void tir_corpus(void) {
   ENSURE(ncorpus >= 9);            /* 9 .tir files in the corpus, one an infofile */
   ENSURE(w.ntir >= ncorpus + 2);   /* MF 5.2 and MF 6.1 examples */
   ENSURE(w.ninfo >= 3);            /* MF52 infofiles: two linked, one embedded */
+  ENSURE(w.nmf6 == 3);             /* two FITTYP 62 corpus files, the shared MF 6.1 example */
 }
 
 static void tir_values(void) {
