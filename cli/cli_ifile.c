@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include "build_car.h"
+#include "drivman/drivman.h"
+#include "read_drivman.h"
 #include "cli_util.h"
 
 /* ------------------------------------------------------------------ ifile */
@@ -272,6 +274,11 @@ static void checkModels(Checker* k, const char* path) {
   const char* vname = "";
   cmi_ovrApply(&k->c->ovr, "", tr, &k->dg);
   cmi_getStr(tr, "Vehicle", "", &vname, &k->dg);
+  /* the maneuvers: forms read but not simulated yet are warnings */
+  if (fi && strncmp(fi->val, "CarMaker-TestRun", 16) == 0) {
+    cmDrivMan* dm = NULL;
+    if (cmi_buildDrivMan(tr, &dm, &k->dg) == 0) cm_dmFree(dm);
+  }
   char vp[CMI_PATHMAX], tried[8192];
   if (fi && strncmp(fi->val, "CarMaker-TestRun", 16) == 0 && vname[0] &&
       cmi_resolve(&k->proj, "Vehicle", vname, vp, sizeof vp, tried, sizeof tried) == 0 &&
