@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "expr.h"
 #include "strutil.h"
 
 #define DEG2RAD 0.017453292519943295
@@ -265,10 +266,38 @@ static void readSteerMode(Rd* r, const char* key) {
   else cmi_entryError(r->f, e, r->dg, "unknown steer mode '%s' (known: Angle, Torque)", v);
 }
 
-static void readCond(Rd* r, const char* key, const char* what) {
+/* text[0..n) compiled into a new condition (names bound later by cm_dmResolve); NULL and
+ * the compiler's message in msg, or NULL with r->oom */
+static cmDmCond* compileCond(Rd* r, const char* text, size_t n, const char* what, char* msg,
+                             size_t nmsg) {
+  cmDmCond* c = calloc(1, sizeof *c);
+  if (!c) {
+    r->oom = 1;
+    snprintf(msg, nmsg, "out of memory");
+    return NULL;
+  }
+  if (cmi_exprCompileN(text, n, NULL, NULL, &c->ex, msg, nmsg) < 0) {
+    free(c);
+    return NULL;
+  }
+  snprintf(c->what, sizeof c->what, "%s", what);
+  return c;
+}
+
+/* EndCondition (old) / EndCond (new): the maneuver also ends when it becomes true */
+static void readCond(Rd* r, const char* key, const char* what, cmDmMan* m, int slot) {
   const cmiEntry* e;
   const char* v = val(r, key, &e);
-  if (v && v[0]) unsupported(r, e, "%s (needs expressions)", what);
+  if (!v || !v[0] || namedLeft(r, e, v)) return;
+  char msg[200];
+  cmDmCond* c = compileCond(r, v, strlen(v), what, msg, sizeof msg);
+  if (!c) {
+    if (!r->oom) cmi_entryError(r->f, e, r->dg, "%s", msg);
+    return;
+  }
+  snprintf(c->where, sizeof c->where, "%s:%d: %s", r->f->path, e->line, e->key);
+  free(m->endc[slot]);
+  m->endc[slot] = c;
 }
 
 static cmDmCmd* newCmd(Rd* r) {
@@ -290,15 +319,47 @@ static cmDmCmd* newCmd(Rd* r) {
 static const char* const cmdKnown =
     "DVAwr, DVArel, Log, LogWrnS, LogErrS, Label, DMjmp, DMjmpn";
 
-/* one command line (A.1): [Time=t] [Dist=s] Cmd args; returns 0, or -1 after an error */
+static int parseCmdRest(Rd* r, const cmiEntry* e, int ln, const char* p, cmDmMan* m,
+                        cmDmCond* cond);
+
+/* one command line (A.1): [[cond]] [Time=t] [Dist=s] Cmd args; returns 0, or -1 after an
+ * error */
 static int parseCmd(Rd* r, const cmiEntry* e, int ln, const char* line, cmDmMan* m) {
   const char* p = line;
   while (cmu_isBlank(*p)) p++;
   if (!*p || *p == '#') return 0;
+  cmDmCond* cond = NULL;
   if (*p == '[') {
-    unsupported(r, e, "line %d: condition prefix '[...]' (needs expressions)", ln);
-    return 0;
+    /* [expr] command: at each rising edge of expr */
+    const char* q = strchr(p, ']');
+    char msg[200];
+    if (!q) {
+      cmi_entryError(r->f, e, r->dg, "line %d: condition: no closing ']'", ln);
+      return -1;
+    }
+    cond = compileCond(r, p + 1, (size_t)(q - p - 1), "condition", msg, sizeof msg);
+    if (!cond) {
+      if (!r->oom) cmi_entryError(r->f, e, r->dg, "line %d: condition: %s", ln, msg);
+      return -1;
+    }
+    snprintf(cond->where, sizeof cond->where, "%s:%d: %s: line %d", r->f->path, e->line,
+             e->key, ln);
+    p = q + 1;
+    while (cmu_isBlank(*p)) p++;
+    if (!*p) {
+      cmi_entryError(r->f, e, r->dg, "line %d: a condition without a command", ln);
+      free(cond);
+      return -1;
+    }
   }
+  int rc = parseCmdRest(r, e, ln, p, m, cond);
+  if (rc != 1) free(cond);
+  return rc < 0 ? -1 : 0;
+}
+
+/* the command after the optional [cond] (owned by the command once it is stored: 1) */
+static int parseCmdRest(Rd* r, const cmiEntry* e, int ln, const char* p, cmDmMan* m,
+                        cmDmCond* cond) {
   Toks tk;
   if (tokenize(p, &tk) < 0) {
     cmi_entryError(r->f, e, r->dg, "line %d: too long or too many words", ln);
@@ -433,8 +494,9 @@ static int parseCmd(Rd* r, const cmiEntry* e, int ln, const char* line, cmDmMan*
   if (name && !(c.name = strdup(name))) { r->oom = 1; return -1; }
   cmDmCmd* slot = newCmd(r);
   if (!slot) { free(c.name); return -1; }
+  c.cond = cond;
   *slot = c;
-  return 0;
+  return 1;
 }
 
 /* a Cmds: block; skip = the same text was already read (new structure Lat = Long copy) */
@@ -506,7 +568,7 @@ static void readOld(Rd* r, int nfile) {
     const char* lab = val(r, K("Label"), &e);
     if (lab) snprintf(m->label, sizeof m->label, "%s", lab);
     markUsed(r, K("Info"));
-    readCond(r, K("EndCondition"), "EndCondition");
+    readCond(r, K("EndCondition"), "EndCondition", m, 0);
     readLong(r, K("LongDyn"), m);
     readLat(r, K("LatDyn"), m);
     readSteerMode(r, K("SteerMode"));
@@ -556,7 +618,7 @@ static void readNew(Rd* r, int nfile) {
         readLimit(r, K(p, "TimeLimit"), &m->tlimit);
         readLimit(r, K(p, "DistLimit"), &m->dlimit);
         markUsed(r, K(p, "Info"));
-        readCond(r, K(p, "EndCond"), "EndCond");
+        readCond(r, K(p, "EndCond"), "EndCond", m, side);
         if (side) {
           readLat(r, K(p, "Dyn"), m);
           readSteerMode(r, K(p, "SteerMode"));
@@ -593,6 +655,10 @@ static void linkJumps(Rd* r) {
     } else {
       for (int k = 0; k < dm->nman; k++)
         if (strcmp(dm->man[k].label, c->name) == 0) { c->target = k; break; }
+      /* no such label but a number: the maneuver number (A.2, as DMjmpn) */
+      double v;
+      if (c->target < 0 && num(c->name, &v) && v >= 0 && v == floor(v) && v < r->nfile)
+        c->target = r->manfirst[(int)v];
       if (c->target < 0)
         cmi_error(r->dg, NULL, 0, NULL, "%s: DMjmp: no maneuver has the label '%s'", c->where,
                   c->name);

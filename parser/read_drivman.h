@@ -4,8 +4,9 @@
  * Both maneuver structures: old DrivMan.nDMan / DrivMan.N.* and new DrivMan.nMan /
  * DrivMan.Man.N.LongStep.M.* + LatStep.M.* (each step pair is one maneuver of the engine).
  * Reads and compiles everything, registers nothing; quantity names are resolved later by
- * cm_dmResolve. Forms that are understood but not simulated yet (Backward, VelExtInput,
- * SinusSweep, SteerControl, EndCondition, Eval, [cond] prefixes, ...) are warnings "not supported
+ * cm_dmResolve (EndCondition, EndCond and [cond] prefixes are compiled here, parser/expr.h,
+ * and bound there). Forms that are understood but not simulated yet (Backward, VelExtInput,
+ * SinusSweep, SteerControl, Eval, ...) are warnings "not supported
  * yet" (the part holds its values), or errors with CMI_DM_STRICT. Anything else that does
  * not parse is an error "path:line: key: message". */
 #ifndef CMSIM_READ_DRIVMAN_H

@@ -18,7 +18,7 @@ typedef struct Rig {
   cmDrivMan* dm;
   cmDict* dict;
   cmDva* dva;
-  double dist, q;
+  double dist, q, v;
   int end;
   char err[400], endmsg[200];
   char log[400];
@@ -42,6 +42,7 @@ static int rigNew(Rig* r, const char* text) {
   if (cm_kindDrivMan.reg(r->dm, r->dict, "", r->err, sizeof r->err) < 0) return -2;
   cm_dictAdd(r->dict, "Car.Distance", "m", CM_QDOUBLE, &r->dist);
   cm_dictAdd(r->dict, "Test.q", "", CM_QDOUBLE, &r->q);
+  cm_dictAdd(r->dict, "Car.v", "m/s", CM_QDOUBLE, &r->v);
   if (cm_dmResolve(r->dm, r->dict, r->dva, r->err, sizeof r->err) != 0) return -2;
   cm_dmSetLog(r->dm, onLog, r);
   if (cm_kindDrivMan.start(r->dm, r->err, sizeof r->err) < 0) return -2;
@@ -276,6 +277,86 @@ static void t_unsupported_warns(void) {
   cmi_diagFree(&dg);
 }
 
+/* a point mass: a = 3 m/s^2 * DM.Gas, after DrivMan in each cycle; the cycle at which
+ * maneuver 0 gives way to 1 (-1: never) */
+static long switchCycle(Rig* r, long maxc) {
+  for (long k = 0; k < maxc && !r->end; k++) {
+    int before = r->dm->manNo;
+    rigStep(r);
+    if (before == 0 && r->dm->manNo == 1) return k;
+    r->v += 3.0 * r->dm->out.gas * DT;
+  }
+  return -1;
+}
+
+static void t_end_condition(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 2\nDrivMan.0.TimeLimit = 100\nDrivMan.0.LongDyn = Manual\n"
+                    "DrivMan.0.Gas = 1 0 0 abs\nDrivMan.0.EndCondition = Car.v >=80/3.6\n"
+                    "DrivMan.1.TimeLimit = 1\n") == 0 && r.dg.nwarn == 0);
+  /* v = 0.03 k m/s at cycle k: 80/3.6 = 22.22 is first reached at k = 741 */
+  ENSURE(switchCycle(&r, 2000) == 741);
+  ENSURE_NEAR(r.v, 741 * 0.03, 1e-9);
+  ENSURE(r.dm->manTime == 0.0);
+  rigFree(&r);
+  /* new structure: EndCond of a long step; the lat step's condition ends it as well */
+  ENSURE(rigNew(&r, "DrivMan.nMan = 1\nDrivMan.Man.0.nLongSteps = 2\n"
+                    "DrivMan.Man.0.nLatSteps = 1\n"
+                    "DrivMan.Man.0.LongStep.0.Dyn = Manual\n"
+                    "DrivMan.Man.0.LongStep.0.Gas = 1 0 0 abs\n"
+                    "DrivMan.Man.0.LongStep.0.EndCond = Car.v > 100\n"
+                    "DrivMan.Man.0.LatStep.0.EndCond = Car.v >= 2.995 && DM.ManTime > 0\n"
+                    "DrivMan.Man.0.LongStep.1.TimeLimit = 1\n") == 0 && r.dg.nwarn == 0);
+  ENSURE(switchCycle(&r, 2000) == 100);
+  rigFree(&r);
+  /* a condition that never holds leaves the time limit in charge; NAN is not true */
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 2\nDrivMan.0.TimeLimit = 0.5\n"
+                    "DrivMan.0.EndCondition = sqrt(-1 - Car.v)\nDrivMan.1.TimeLimit = 1\n") == 0);
+  ENSURE(switchCycle(&r, 2000) == 50);
+  rigFree(&r);
+}
+
+static void t_end_condition_errors(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 1\nDrivMan.0.EndCondition = Car.w > 1\n") == -2);
+  ENSURE_STR(r.err, "tr:2: DrivMan.0.EndCondition: EndCondition: unknown quantity 'Car.w'");
+  rigFree(&r);
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\t[Car.x > 1] Log \"x\"\n") == -2);
+  ENSURE_STR(r.err, "tr:2: DrivMan.0.Cmds: line 1: condition: unknown quantity 'Car.x'");
+  rigFree(&r);
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.EndCondition = Car.v >= \n",
+                "tr:2: DrivMan.0.EndCondition: position 9: expected a number, a name or '(', "
+                "got the end of the expression\n"));
+  ENSURE(badMsg("DrivMan.nMan = 1\nDrivMan.Man.0.nLongSteps = 1\n"
+                "DrivMan.Man.0.LongStep.0.EndCond = (Car.v > 1\n",
+                "tr:3: DrivMan.Man.0.LongStep.0.EndCond: position 11: expected ')', got the end "
+                "of the expression\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\t[Car.v >> 1] Log \"x\"\n",
+                "tr:2: DrivMan.0.Cmds: line 1: condition: position 8: expected a number, a name "
+                "or '(', got '>'\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\t[Car.v > 1 Log \"x\"\n",
+                "tr:2: DrivMan.0.Cmds: line 1: condition: no closing ']'\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\t[Car.v > 1]\n",
+                "tr:2: DrivMan.0.Cmds: line 1: a condition without a command\n"));
+}
+
+/* [cond] Cmd: once per rising edge of cond */
+static void t_cond_prefix(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 1\nDrivMan.0.TimeLimit = 1\nDrivMan.0.Cmds:\n"
+                    "\t[Test.q > 0.5 && Car.v == 0] Log \"up\"\n"
+                    "\t[Test.q] DVAwr Car.v Abs 1 7\n") == 0 && r.dg.nwarn == 0);
+  for (int k = 0; k < 40; k++) {
+    r.q = (k >= 5 && k < 10) || k >= 15 ? 1.0 : 0.0;
+    rigStep(&r);
+    if (k == 7) ENSURE(r.v == 7.0);   /* written at k = 5 */
+    if (k == 12) r.v = 0.0;
+  }
+  ENSURE_STR(r.log, "0@0.05:up;0@0.15:up;");
+  ENSURE(r.v == 7.0);
+  rigFree(&r);
+}
+
 /* every corpus TestRun's DrivMan section builds, or fails with "path:line: key: ..." */
 typedef struct Walk { int built, warned, failed, badmsg; } Walk;
 
@@ -329,9 +410,13 @@ static void t_corpus(void) {
     walkDir(p, &w, 0);
   }
   closedir(d);
+  if (getenv("CMSIM_CORPUS_COUNTS"))
+    fprintf(stderr, "drivman corpus: %d clean, %d with warnings, %d failed\n", w.built, w.warned,
+            w.failed);
   ENSURE(w.badmsg == 0);
   ENSURE(w.built + w.warned + w.failed >= 40);         /* 44 in the corpus of 2026 */
   ENSURE(w.failed <= 1);                               /* Lenkwinkelsprung: $steerStepAmp */
+  ENSURE(w.built >= 25);                               /* 20 before EndCondition and [cond] */
 }
 
 const cmtTest test_drivman[] = {
@@ -344,6 +429,9 @@ const cmtTest test_drivman[] = {
     {"jumps", t_jumps},
     {"bad forms", t_bad_forms},
     {"unsupported warns", t_unsupported_warns},
+    {"end condition", t_end_condition},
+    {"end condition errors", t_end_condition_errors},
+    {"cond prefix", t_cond_prefix},
     {"corpus", t_corpus},
     {NULL, NULL},
 };

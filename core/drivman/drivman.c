@@ -25,7 +25,14 @@ cmDrivMan* cm_dmNew(double initSteer, int initGear) {
 void cm_dmFree(void* p) {
   cmDrivMan* dm = p;
   if (!dm) return;
-  for (int i = 0; i < dm->ncmd; i++) free(dm->cmd[i].name);
+  for (int i = 0; i < dm->ncmd; i++) {
+    free(dm->cmd[i].name);
+    free(dm->cmd[i].cond);
+  }
+  for (int i = 0; i < dm->nman; i++) {
+    free(dm->man[i].endc[0]);
+    free(dm->man[i].endc[1]);
+  }
   free(dm->cmd);
   free(dm->man);
   free(dm->done);
@@ -66,6 +73,14 @@ void cm_dmSetRoad(cmDrivMan* dm, const cmRoad* road) {
 
 cmDmDrvPrm* cm_dmDriverPrm(cmDrivMan* dm) { return &dm->drv.prm; }
 
+/* names of a condition -> indices; -1 with "where: what: unknown quantity 'X'" */
+static int bindCond(cmDmCond* c, const cmDict* dict, char* err, size_t nerr) {
+  char msg[200];
+  if (!c || cm_exprBind(&c->ex, dict, NULL, msg, sizeof msg) == 0) return 0;
+  snprintf(err, nerr, "%s: %s: %s", c->where, c->what, msg);
+  return -1;
+}
+
 int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_t nerr) {
   if (!dm || !dict) {
     snprintf(err, nerr, "DrivMan: no dictionary to resolve against");
@@ -73,8 +88,13 @@ int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_
   }
   dm->dict = dict;
   dm->dva = dva;
+  for (int i = 0; i < dm->nman; i++)
+    if (bindCond(dm->man[i].endc[0], dict, err, nerr) < 0 ||
+        bindCond(dm->man[i].endc[1], dict, err, nerr) < 0)
+      return -1;
   for (int i = 0; i < dm->ncmd; i++) {
     cmDmCmd* c = &dm->cmd[i];
+    if (bindCond(c->cond, dict, err, nerr) < 0) return -1;
     if (c->op != CM_DM_DVAWR && c->op != CM_DM_DVAREL) continue;
     if (!dva) {
       snprintf(err, nerr, "%s: %s: no DVA table in this run", c->where,
@@ -196,12 +216,21 @@ static void startMan(cmDrivMan* dm, int k, double t, double s) {
   cm_dmDrvRestart(&dm->drv);
   const cmDmMan* m = &dm->man[k];
   if (dm->done) memset(dm->done + m->cmd0, 0, (size_t)m->ncmd);
+  for (int i = m->cmd0; i < m->cmd0 + m->ncmd; i++) dm->cmd[i].condLast = 0;
+}
+
+/* a condition holds: non-zero and not NAN */
+static int condTrue(const cmDrivMan* dm, const cmDmCond* c) {
+  double v = cm_exprEval(&c->ex, dm->dict);
+  return v != 0.0 && !isnan(v);
 }
 
 static int manOver(const cmDrivMan* dm, double tm, double sm) {
   const cmDmMan* m = &dm->man[dm->cur];
   if (m->tlimit > 0.0 && tm >= m->tlimit - DM_TEPS) return 1;
   if (m->dlimit > 0.0 && dm->distIdx >= 0 && sm >= m->dlimit) return 1;
+  for (int k = 0; k < 2; k++)
+    if (m->endc[k] && dm->dict && condTrue(dm, m->endc[k])) return 1;
   return 0;
 }
 
@@ -210,8 +239,16 @@ static int runCmds(cmDrivMan* dm, int c0, int n, double tm, double sm, const cmS
                    int* warn) {
   if (!dm->done) return -1;   /* not started: nothing has been allocated to track them */
   for (int i = c0; i < c0 + n; i++) {
+    cmDmCmd* c = &dm->cmd[i];
+    if (c->cond) {
+      /* [expr]: at each rising edge */
+      int now = dm->dict && condTrue(dm, c->cond);
+      int rise = now && !c->condLast;
+      c->condLast = now;
+      if (!rise) continue;
+      dm->done[i] = 0;
+    }
     if (dm->done[i]) continue;
-    const cmDmCmd* c = &dm->cmd[i];
     /* A.1: either condition triggers; none means at the maneuver start */
     if ((c->hast || c->hasd) && !(c->hast && tm >= c->tcond - DM_TEPS) &&
         !(c->hasd && dm->distIdx >= 0 && sm >= c->dcond))

@@ -6,7 +6,8 @@
  * flat list of cmDmMan. Each has a time limit, a distance limit (on Car.Distance), a
  * longitudinal part (Manual pedals, VelControl/Driver speed control, Stop or hold), a
  * lateral part (Step, Sinus, Driver path following or hold) and commands.
- * A maneuver ends when one of its limits is reached; the run ends after the last one.
+ * A maneuver ends when one of its limits is reached or one of its end conditions (EndCondition,
+ * EndCond: compiled expressions) becomes non-zero; the run ends after the last one.
  *
  * Build: reader -> cm_dmResolve (names -> dictionary indices, after every model has
  * registered) -> the step loop. calc allocates nothing and looks up no strings. */
@@ -20,6 +21,7 @@
 #include "drivman/dm_inputs.h"
 #include "dva.h"
 #include "model.h"
+#include "util/expr_eval.h"
 
 /* the actuations of Manual, in this order in cmDmMan.ped */
 enum { CM_DM_GAS = 0, CM_DM_BRAKE, CM_DM_CLUTCH, CM_DM_BRAKEPARK, CM_DM_GEAR, CM_DM_NPED };
@@ -50,7 +52,15 @@ typedef enum cmtDmOp {
   CM_DM_JUMP                  /* DMjmp, DMjmpn */
 } cmtDmOp;
 
-/* one command line; conditions Time=/Dist= are relative to the maneuver start (A.1) */
+/* a compiled condition (EndCondition, EndCond, a "[cond]" prefix) and where it was written */
+typedef struct cmDmCond {
+  cmExpr ex;                  /* names unbound until cm_dmResolve */
+  char what[16];              /* "EndCondition", "EndCond", "condition": for messages */
+  char where[200];            /* "path:line: key" (Cmds: "...: line N") */
+} cmDmCond;
+
+/* one command line; conditions Time=/Dist= are relative to the maneuver start (A.1); a
+ * "[expr]" prefix runs it at each rising edge of expr (false -> true) instead of once */
 typedef struct cmDmCmd {
   cmtDmOp op;
   int hast, hasd;
@@ -64,6 +74,8 @@ typedef struct cmDmCmd {
   int level;                  /* Log 0, LogWrnS 1, LogErrS 2 */
   int target;                 /* jump: index into cmDrivMan.man */
   char where[200];            /* "path:line: key: line N" for messages after the read */
+  cmDmCond* cond;             /* the "[expr]" prefix (owned), NULL: none */
+  int condLast;               /* run state: cond was true in the previous cycle */
 } cmDmCmd;
 
 typedef struct cmDmMan {
@@ -78,6 +90,7 @@ typedef struct cmDmMan {
   cmDmSinus sinus;
   double laneOff;             /* DRIVER [m], left > 0 */
   int cmd0, ncmd;             /* its commands: cmd[cmd0 .. cmd0+ncmd) */
+  cmDmCond* endc[2];          /* end conditions (owned; new structure: Long and Lat step) */
 } cmDmMan;
 
 /* where Log commands go: level 0 info, 1 warning, 2 error; t = simulation time */
@@ -116,11 +129,13 @@ typedef struct cmDrivMan {
 cmDrivMan* cm_dmNew(double initSteer, int initGear);
 void cm_dmFree(void* dm);
 
-/* after all models registered: quantity names of DVAwr/DVArel -> indices, Car.Distance
+/* after all models registered: quantity names of DVAwr/DVArel and of the conditions
+ * (EndCondition, EndCond, [cond]) -> indices, Car.Distance
  * for DistLimit and Dist= conditions, Car.vx (speed control), Car.tx/ty/Yaw (steering
  * Driver), PT.Engine.rotv (gear choice, optional), the DVA table that commands write into.
  * 0 OK; 1 usable with a warning in err (no Car.Distance but distances are used: they
- * never trigger; no Car.vx or pose for a controller: it holds its outputs); -1 error in err ("path:line: key: line N: DVAwr: unknown quantity 'X'") */
+ * never trigger; no Car.vx or pose for a controller: it holds its outputs); -1 error in err ("path:line: key: line N: DVAwr: unknown quantity 'X'",
+ * "path:line: DrivMan.1.EndCondition: EndCondition: unknown quantity 'X'") */
 int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_t nerr);
 
 /* the road the lateral Driver follows (the car's; NULL: the straight line through the
