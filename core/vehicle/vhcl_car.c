@@ -187,6 +187,12 @@ static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
       {"Vhcl.Steer.Ang", "rad", &c->steerAng}, {"Steer.L.q", "m", &c->rack},
       {"Car.Aero.Frc_1.x", "N", &c->aeroF[0]}, {"Car.Aero.Frc_1.y", "N", &c->aeroF[1]},
       {"Car.Aero.Frc_1.z", "N", &c->aeroF[2]},
+      /* the Vhcl.* names of 12.2 for the same values, and the road coordinates */
+      {"Vhcl.v", "m/s", &c->vabs},    {"Vhcl.Distance", "m", &c->distance},
+      {"Vhcl.Roll", "rad", &c->roll}, {"Vhcl.RollVel", "rad/s", &c->rollvel},
+      {"Vhcl.Yaw", "rad", &c->yaw},   {"Vhcl.YawRate", "rad/s", &c->yawrate},
+      {"Vhcl.sRoad", "m", &c->sRoad}, {"Vhcl.tRoad", "m", &c->tRoad},
+      {"Car.Road.sRoad", "m", &c->sRoad}, {"Car.Road.tRoad", "m", &c->tRoad},
   };
   for (size_t i = 0; i < sizeof q / sizeof q[0]; i++)
     if (add(d, q[i].n, q[i].u, q[i].p, err, nerr) < 0) return -1;
@@ -253,6 +259,11 @@ static void outputs(cmCar* c) {
     c->toe[k] = o->kc[k].r[2];
   }
   for (int i = 0; i < 3; i++) c->aeroF[i] = o->Faero[i];
+  if (c->road) cm_roadToST(c->road, c->tx, c->ty, &c->sRoad, &c->tRoad, &c->sHint);
+  else {
+    c->sRoad = c->tx;                 /* flat ground: the x axis of Fr0 is the road */
+    c->tRoad = c->ty;
+  }
 }
 
 /* steering by angle: rack travel from the steering wheel angle (chapter 7) */

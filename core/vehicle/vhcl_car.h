@@ -67,6 +67,8 @@ typedef struct cmCar {
   double trqB[4];
   double steerAng, rack;
   double aeroF[3];
+  double sRoad, tRoad;               /* road coordinates of the Fr1 origin */
+  int sHint;
 } cmCar;
 
 /* declare the car's state for snapshots (Appendix D): body pose and speeds, suspension,

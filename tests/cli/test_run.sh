@@ -94,6 +94,12 @@ if [ -f "$TDX" ] && [ -x "$TIREUTIL" ]; then
     ok || bad "rt-tire: wheel loads $(sed -n '3p' "$TMP/rt/DemoRun.csv")"
 fi
 
+# road coordinates: on the exit straight of DemoCurve the distance along the road is
+# 300 m + the quarter arc 100 pi / 2 + (y - 100 m)
+run sroad 0 "$CMSIM" run -o "$TMP/sr" -f csv --dtout 40 -q Vhcl.sRoad -q Car.ty DemoCurve
+tail -1 "$TMP/sr/DemoCurve.csv" | awk -F, '{ e = 300 + 100 * 3.14159265358979 / 2 + ($3 - 100);
+  d = $2 - e; exit !(d < 0.01 && d > -0.01) }' && ok || bad "sroad: $(tail -1 "$TMP/sr/DemoCurve.csv")"
+
 # quantities and params
 run quantities 0 "$CMSIM" quantities DemoRun && has_text quantities "CycleNo" "$TMP/out"
 run quantities-none 0 "$CMSIM" quantities && has_text quantities-none "Time " "$TMP/out"
