@@ -172,7 +172,8 @@ static const struct { const char* name; cmtExprOp op; int nargs; } funcs[] = {
     {"cos", CM_EX_COS, 1},   {"tan", CM_EX_TAN, 1},     {"atan", CM_EX_ATAN, 1},
     {"exp", CM_EX_EXP, 1},   {"log", CM_EX_LOG, 1},     {"floor", CM_EX_FLOOR, 1},
     {"ceil", CM_EX_CEIL, 1}, {"sign", CM_EX_SIGN, 1},   {"atan2", CM_EX_ATAN2, 2},
-    {"min", CM_EX_MIN, 2},   {"max", CM_EX_MAX, 2},
+    {"min", CM_EX_MIN, 2},   {"max", CM_EX_MAX, 2},     {"deg", CM_EX_DEG, 1},
+    {"rad", CM_EX_RAD, 1},
 };
 
 /* name '(' args ')' with the name already read */

@@ -2,9 +2,10 @@
  * (man cmsim-testrun.5 "EXPRESSIONS"): text -> a cmExpr program (core/util/expr_eval.h).
  *
  * Numbers, quantity names (Car.v, DM.ManTime), + - * / % ^, < <= > >= == !=, && || !,
- * c ? a : b, parentheses, abs sqrt sin cos tan atan atan2 exp log min max floor ceil sign and
- * pi. Precedence, loosest first: ?: (right), ||, &&, == !=, < <= > >=, + -, * / %, unary - + !,
- * ^ (right; -2^2 is -4). Compiling may look names up; evaluating is cm_exprEval. */
+ * c ? a : b, parentheses, abs sqrt sin cos tan atan atan2 exp log min max floor ceil sign
+ * deg rad (radians <-> degrees) and pi. Precedence, loosest first: ?: (right), ||, &&,
+ * == !=, < <= > >=, + -, * / %, unary - + !, ^ (right; -2^2 is -4). Compiling may look
+ * names up; evaluating is cm_exprEval. */
 #ifndef CMSIM_EXPR_H
 #define CMSIM_EXPR_H
 

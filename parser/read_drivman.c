@@ -1,6 +1,7 @@
 /* read_drivman.c - both DrivMan maneuver structures into one cmDrivMan (Appendix A) */
 #include "read_drivman.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -357,9 +358,183 @@ static int parseCmd(Rd* r, const cmiEntry* e, int ln, const char* line, cmDmMan*
   return rc < 0 ? -1 : 0;
 }
 
+/* s[0..n) without blanks at both ends */
+static const char* trim(const char* s, size_t* n) {
+  while (*n > 0 && cmu_isBlank(*s)) { s++; (*n)--; }
+  while (*n > 0 && cmu_isBlank(s[*n - 1])) (*n)--;
+  return s;
+}
+
+/* a quantity name on the left of an Eval assignment */
+static int evalName(const char* s, size_t n) {
+  if (n == 0 || n >= CM_EXPR_MAXNAME || !(isalpha((unsigned char)s[0]) || s[0] == '_')) return 0;
+  for (size_t i = 0; i < n; i++)
+    if (!(isalnum((unsigned char)s[i]) || s[i] == '_' || s[i] == '.')) return 0;
+  return 1;
+}
+
+/* s[0..n) compiled into cond for Eval (what: for messages); 0, or -1 after an error */
+static int evalExpr(Rd* r, const cmiEntry* e, int ln, const char* s, size_t n, const char* what,
+                    const char* where, cmDmCond* out) {
+  char msg[200];
+  if (cmi_exprCompileN(s, n, NULL, NULL, &out->ex, msg, sizeof msg) < 0) {
+    cmi_entryError(r->f, e, r->dg, "line %d: Eval: %s: %s", ln, what, msg);
+    return -1;
+  }
+  snprintf(out->what, sizeof out->what, "%s", what);
+  snprintf(out->where, sizeof out->where, "%s", where);
+  return 0;
+}
+
+/* a Log format: only %[flags][width][.prec](f|g|e|d) and %%, width and precision <= 64;
+ * the number of conversions, or -1 with the offending position (1-based) in *bad */
+static int checkFormat(const char* f, size_t n, size_t* bad) {
+  int nconv = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (f[i] != '%') continue;
+    size_t at = i++;
+    if (i < n && f[i] == '%') continue;
+    while (i < n && strchr("-+ 0#", f[i])) i++;
+    int w = 0, pr = 0;
+    while (i < n && isdigit((unsigned char)f[i]) && w <= 64) w = w * 10 + (f[i++] - '0');
+    if (i < n && f[i] == '.')
+      for (i++; i < n && isdigit((unsigned char)f[i]) && pr <= 64; i++) pr = pr * 10 + (f[i] - '0');
+    if (w > 64 || pr > 64 || i >= n || !strchr("fged", f[i]) || f[i] == '\0') {
+      *bad = at + 1;
+      return -1;
+    }
+    nconv++;
+  }
+  return nconv;
+}
+
+/* Log (fmt, args...) of an Eval into c; 0, -1 after an error */
+static int evalLog(Rd* r, const cmiEntry* e, int ln, const char* s, size_t n, cmDmCmd* c) {
+  s = trim(s, &n);
+  if (n >= 2 && s[0] == '(' && s[n - 1] == ')') { s++; n -= 2; s = trim(s, &n); }
+  const char* q = n > 0 && s[0] == '"' ? memchr(s + 1, '"', n - 1) : NULL;
+  if (!q) {
+    cmi_entryError(r->f, e, r->dg, "line %d: Eval: Log: expected '(\"format\", args...)'", ln);
+    return -1;
+  }
+  size_t nf = (size_t)(q - s - 1), bad = 0;
+  int nconv = checkFormat(s + 1, nf, &bad);
+  if (nconv < 0 || nconv > CM_DM_MAXARGS) {
+    if (nconv < 0)
+      cmi_entryError(r->f, e, r->dg, "line %d: Eval: Log: bad format at position %zu (only "
+                     "%%[flags][width][.prec]f|g|e|d and %%%%)", ln, bad);
+    else
+      cmi_entryError(r->f, e, r->dg, "line %d: Eval: Log: more than %d numbers", ln,
+                     CM_DM_MAXARGS);
+    return -1;
+  }
+  c->elog = 1;
+  if (!(c->name = cmu_strndup(s + 1, nf))) { r->oom = 1; return -1; }
+  if (nconv > 0 && !(c->args = calloc((size_t)nconv, sizeof *c->args))) { r->oom = 1; return -1; }
+  /* the arguments: comma separated at the top level */
+  const char* p = q + 1;
+  const char* end = s + n;
+  while (p < end && cmu_isBlank(*p)) p++;
+  int na = 0;
+  while (p < end) {
+    if (*p != ',' || na >= nconv) {
+      na = nconv + 1;
+      break;
+    }
+    const char* a = ++p;
+    int depth = 0;
+    while (p < end && (depth > 0 || *p != ',')) {
+      if (*p == '(') depth++;
+      else if (*p == ')') depth--;
+      p++;
+    }
+    if (evalExpr(r, e, ln, a, (size_t)(p - a), "Log argument", c->where, &c->args[na]) < 0)
+      return -1;
+    na++;
+  }
+  if (na != nconv) {
+    cmi_entryError(r->f, e, r->dg, "line %d: Eval: Log: the format has %d conversion%s, "
+                   "expected as many numbers", ln, nconv, nconv == 1 ? "" : "s");
+    return -1;
+  }
+  c->nargs = na;
+  return 0;
+}
+
+/* Eval <quant> = <expr>, Eval first() ? <stmt>, Eval first(<cond>) ? <stmt> (stmt: an
+ * assignment or Log); 1 stored, 0 not supported (warned), -1 after an error */
+static int parseEval(Rd* r, const cmiEntry* e, int ln, const char* line) {
+  const char* s = line + 4;
+  while (cmu_isBlank(*s)) s++;
+  cmDmCmd c;
+  memset(&c, 0, sizeof c);
+  c.op = CM_DM_EVAL;
+  c.qidx = -1;
+  c.target = -1;
+  snprintf(c.where, sizeof c.where, "%s:%d: %s: line %d", r->f->path, e->line, e->key, ln);
+  int rc = -1;
+  const char* st = s;
+  if (strncmp(s, "first", 5) == 0) {
+    const char* q = s + 5;
+    while (cmu_isBlank(*q)) q++;
+    if (*q != '(') goto unsup;
+    const char* a = ++q;
+    int depth = 1;
+    for (; *q && depth > 0; q++) depth += *q == '(' ? 1 : *q == ')' ? -1 : 0;
+    if (depth > 0) {
+      cmi_entryError(r->f, e, r->dg, "line %d: Eval: first: no closing ')'", ln);
+      goto out;
+    }
+    size_t n = (size_t)(q - 1 - a);
+    const char* in = trim(a, &n);
+    c.efirst = 1;
+    if (n > 0) {
+      c.efirst = 2;
+      if (!(c.fcond = calloc(1, sizeof *c.fcond))) { r->oom = 1; goto out; }
+      if (evalExpr(r, e, ln, in, n, "first", c.where, c.fcond) < 0) goto out;
+    }
+    while (cmu_isBlank(*q)) q++;
+    if (*q != '?') goto unsup;
+    st = q + 1;
+    while (cmu_isBlank(*st)) st++;
+  }
+  size_t n = strlen(st);
+  if (strncmp(st, "Log", 3) == 0 && (st[3] == '(' || cmu_isBlank(st[3]))) {
+    if (!c.efirst) goto unsup;          /* a Log in every cycle: not what Eval is for */
+    if (evalLog(r, e, ln, st + 3, n - 3, &c) < 0) goto out;
+  } else {
+    const char* eq = strchr(st, '=');
+    if (!eq || eq[1] == '=' || strchr(eq + 1, '=') || strstr(eq + 1, "Qu::")) goto unsup;
+    size_t nl = (size_t)(eq - st);
+    const char* lhs = trim(st, &nl);
+    if (nl > 4 && strncmp(lhs, "Qu::", 4) == 0) { c.uq = 1; lhs += 4; nl -= 4; }
+    if (!evalName(lhs, nl)) goto unsup;
+    if (!(c.name = cmu_strndup(lhs, nl)) || !(c.ev = calloc(1, sizeof *c.ev))) {
+      r->oom = 1;
+      goto out;
+    }
+    if (evalExpr(r, e, ln, eq + 1, strlen(eq + 1), "expression", c.where, c.ev) < 0) goto out;
+  }
+  cmDmCmd* slot = newCmd(r);
+  if (!slot) goto out;
+  *slot = c;
+  return 1;
+unsup:
+  unsupported(r, e, "line %d: expression '%s'", ln, line);
+  rc = 0;
+out:
+  free(c.name);
+  free(c.ev);
+  free(c.fcond);
+  free(c.args);
+  return rc;
+}
+
 /* the command after the optional [cond] (owned by the command once it is stored: 1) */
 static int parseCmdRest(Rd* r, const cmiEntry* e, int ln, const char* p, cmDmMan* m,
                         cmDmCond* cond) {
+  /* Eval before the tokenizer: its expressions have blanks and many words */
+  if (!cond && strncmp(p, "Eval", 4) == 0 && cmu_isBlank(p[4])) return parseEval(r, e, ln, p);
   Toks tk;
   if (tokenize(p, &tk) < 0) {
     cmi_entryError(r->f, e, r->dg, "line %d: too long or too many words", ln);

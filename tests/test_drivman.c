@@ -262,7 +262,7 @@ static void t_bad_forms(void) {
 
 static void t_unsupported_warns(void) {
   const char* txt = "DrivMan.nDMan = 1\nDrivMan.0.LongDyn = Backward 3.0 20\n"
-                    "DrivMan.0.Cmds:\n\tEval first() ? Qu::x = 0\n";
+                    "DrivMan.0.Cmds:\n\tEval mfirst() ? Qu::x = 0\n";
   cmiDiag dg;
   cmi_diagInit(&dg);
   cmiFile* f = NULL;
@@ -357,6 +357,97 @@ static void t_cond_prefix(void) {
   rigFree(&r);
 }
 
+/* Eval q = expr: each cycle, after the maneuver's outputs */
+static void t_eval_assign(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 1\nDrivMan.0.TimeLimit = 1\nDrivMan.0.LongDyn = Manual\n"
+                    "DrivMan.0.Gas = 1 0 0 abs\nDrivMan.0.Cmds:\n"
+                    "\tEval DM.Gas = 0.5\n\tEval Test.q = DM.ManTime * 2 + 1\n"
+                    "\tEval Qu::n = n + 1\n\tEval Qu::kmh = Car.v * 3.6\n") == 0 &&
+         r.dg.nwarn == 0 && r.dg.nerr == 0);
+  int n = cm_dictFind(r.dict, "n"), kmh = cm_dictFind(r.dict, "kmh");
+  ENSURE(n >= 0 && kmh >= 0 && cm_dictType(r.dict, n) == CM_QDOUBLE);
+  ENSURE(cm_qGet(r.dict, n) == 0.0);
+  for (int k = 0; k < 10; k++) {
+    r.v = 10.0;
+    rigStep(&r);
+    ENSURE(r.dm->out.gas == 0.5);
+    ENSURE_NEAR(r.q, k * DT * 2 + 1, 1e-12);
+  }
+  ENSURE(cm_qGet(r.dict, n) == 10.0);
+  ENSURE_NEAR(cm_qGet(r.dict, kmh), 36.0, 1e-12);
+  rigFree(&r);
+  /* a quantity that does not exist is an error at resolve (only Qu:: creates one) */
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval No.Such = 1\n") == -2);
+  ENSURE_STR(r.err, "tr:2: DrivMan.0.Cmds: line 1: Eval: unknown quantity 'No.Such'");
+  rigFree(&r);
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval Test.q = Car.w\n") == -2);
+  ENSURE_STR(r.err, "tr:2: DrivMan.0.Cmds: line 1: expression: unknown quantity 'Car.w'");
+  rigFree(&r);
+  /* Qu:: of a name that is no quantity name */
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval Qu::Test.q = 2\n") == 0);
+  rigStep(&r);
+  ENSURE(r.q == 2.0);
+  rigFree(&r);
+}
+
+/* first() once per maneuver in its first cycle; first(cond) when cond first holds */
+static void t_eval_first(void) {
+  Rig r;
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 2\nDrivMan.0.TimeLimit = 100\nDrivMan.0.LongDyn = Manual\n"
+                    "DrivMan.0.Gas = 1 0 0 abs\nDrivMan.0.EndCondition = Car.v >= 2.995\n"
+                    "DrivMan.0.Cmds:\n\tEval first() ? Qu::cnt = cnt + 1\n"
+                    "\tEval first (Car.v >= 1.495) ? Qu::t1 = DM.ManTime\n"
+                    "\tEval first(Car.v>=1.495) ? Log (\"v=%.3f at %g s, %d%% %+6.2e|\", "
+                    "Car.v, DM.ManTime, 42.4, -1234.5)\n"
+                    "DrivMan.1.TimeLimit = 1\nDrivMan.1.Cmds:\n"
+                    "\tEval first() ? Qu::cnt = cnt + 10\n")
+         == 0 && r.dg.nwarn == 0);
+  int cnt = cm_dictFind(r.dict, "cnt"), t1 = cm_dictFind(r.dict, "t1");
+  ENSURE(cnt >= 0 && t1 >= 0);
+  /* v = 0.03 k at cycle k: 1.5 first at k = 50, 3 at k = 100 (maneuver 1 starts there) */
+  ENSURE(switchCycle(&r, 2000) == 100);
+  ENSURE(cm_qGet(r.dict, cnt) == 11.0);
+  ENSURE_NEAR(cm_qGet(r.dict, t1), 0.5, 1e-12);
+  ENSURE_STR(r.log, "0@0.50:v=1.500 at 0.5 s, 42% -1.23e+03|;");
+  for (int k = 0; k < 50; k++) rigStep(&r);
+  ENSURE(cm_qGet(r.dict, cnt) == 11.0);
+  rigFree(&r);
+  /* the global block: once per run */
+  ENSURE(rigNew(&r, "DrivMan.nDMan = 1\nDrivMan.0.TimeLimit = 1\n"
+                    "DrivMan.Cmds:\n"
+                    "\tEval first() ? Log(\"%05.1f|%-4d|% d\", -2.25, 6.5, 3)\n") == 0);
+  for (int k = 0; k < 5; k++) rigStep(&r);
+  ENSURE_STR(r.log, "0@0.00:-02.2|7   | 3;");
+  rigFree(&r);
+}
+
+static void t_eval_bad(void) {
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tLog x\n"
+                "\tEval first() ? Log (\"%s\", 1)\n",
+                "tr:2: DrivMan.0.Cmds: line 2: Eval: Log: bad format at position 1 (only "
+                "%[flags][width][.prec]f|g|e|d and %%)\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval first() ? Log (\"a %n\", 1)\n",
+                "tr:2: DrivMan.0.Cmds: line 1: Eval: Log: bad format at position 3 (only "
+                "%[flags][width][.prec]f|g|e|d and %%)\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval first() ? Log (\"%999f\", 1)\n",
+                "tr:2: DrivMan.0.Cmds: line 1: Eval: Log: bad format at position 1 (only "
+                "%[flags][width][.prec]f|g|e|d and %%)\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval first() ? Log (\"%f %f\", 1)\n",
+                "tr:2: DrivMan.0.Cmds: line 1: Eval: Log: the format has 2 conversions, "
+                "expected as many numbers\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval first() ? Log (\"%f\")\n",
+                "tr:2: DrivMan.0.Cmds: line 1: Eval: Log: the format has 1 conversion, "
+                "expected as many numbers\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval first() ? Log x\n",
+                "tr:2: DrivMan.0.Cmds: line 1: Eval: Log: expected '(\"format\", args...)'\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval DM.Gas = 1 +\n",
+                "tr:2: DrivMan.0.Cmds: line 1: Eval: expression: position 5: expected a number, "
+                "a name or '(', got the end of the expression\n"));
+  ENSURE(badMsg("DrivMan.nDMan = 1\nDrivMan.0.Cmds:\n\tEval first(Car.v > ? DM.Gas = 1\n",
+                "tr:2: DrivMan.0.Cmds: line 1: Eval: first: no closing ')'\n"));
+}
+
 /* every corpus TestRun's DrivMan section builds, or fails with "path:line: key: ..." */
 typedef struct Walk { int built, warned, failed, badmsg; } Walk;
 
@@ -384,6 +475,7 @@ static void walkDir(const char* dir, Walk* w, int depth) {
         w->failed++;
         size_t n = strlen(p);
         const char* t = cmi_diagText(&dg);
+        if (getenv("CMSIM_CORPUS_COUNTS")) fprintf(stderr, "%s", t);
         if (strncmp(t, p, n) != 0 || t[n] != ':') w->badmsg++;
       }
       cm_dmFree(dm);
@@ -416,7 +508,7 @@ static void t_corpus(void) {
   ENSURE(w.badmsg == 0);
   ENSURE(w.built + w.warned + w.failed >= 40);         /* 44 in the corpus of 2026 */
   ENSURE(w.failed <= 1);                               /* Lenkwinkelsprung: $steerStepAmp */
-  ENSURE(w.built >= 25);                               /* 20 before EndCondition and [cond] */
+  ENSURE(w.built >= 30);                               /* 20 before [cond], 25 before Eval */
 }
 
 const cmtTest test_drivman[] = {
@@ -432,6 +524,9 @@ const cmtTest test_drivman[] = {
     {"end condition", t_end_condition},
     {"end condition errors", t_end_condition_errors},
     {"cond prefix", t_cond_prefix},
+    {"eval assign", t_eval_assign},
+    {"eval first", t_eval_first},
+    {"eval bad", t_eval_bad},
     {"corpus", t_corpus},
     {NULL, NULL},
 };

@@ -69,6 +69,9 @@ static void t_functions(void) {
   ENSURE(ev("min(3, -1)") == -1.0 && ev("max(3, -1)") == 3.0);
   ENSURE(ev("floor(-1.5)") == -2.0 && ev("ceil(1.2)") == 2.0);
   ENSURE(ev("sign(-7)") == -1.0 && ev("sign(0)") == 0.0 && ev("sign(2)") == 1.0);
+  ENSURE_NEAR(ev("deg(pi/2)"), 90.0, 1e-12);
+  ENSURE_NEAR(ev("rad(180)"), 3.14159265358979323846, 1e-15);
+  ENSURE_NEAR(ev("deg(rad(37.5))"), 37.5, 1e-12);
   ENSURE(ev("max(min(1,2), abs(-5)) * 2") == 10.0);
 }
 

@@ -28,6 +28,9 @@ void cm_dmFree(void* p) {
   for (int i = 0; i < dm->ncmd; i++) {
     free(dm->cmd[i].name);
     free(dm->cmd[i].cond);
+    free(dm->cmd[i].ev);
+    free(dm->cmd[i].fcond);
+    free(dm->cmd[i].args);
   }
   for (int i = 0; i < dm->nman; i++) {
     free(dm->man[i].endc[0]);
@@ -36,6 +39,7 @@ void cm_dmFree(void* p) {
   free(dm->cmd);
   free(dm->man);
   free(dm->done);
+  free(dm->uq);
   free(dm);
 }
 
@@ -81,13 +85,59 @@ static int bindCond(cmDmCond* c, const cmDict* dict, char* err, size_t nerr) {
   return -1;
 }
 
-int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_t nerr) {
+/* Eval Qu::name: a new double quantity unless the name exists; before any binding so that
+ * every expression can read it */
+static int addUserQuants(cmDrivMan* dm, cmDict* dict, char* err, size_t nerr) {
+  int n = 0;
+  for (int i = 0; i < dm->ncmd; i++)
+    if (dm->cmd[i].op == CM_DM_EVAL && dm->cmd[i].uq) n++;
+  if (n == 0) return 0;
+  if (!dm->uq) {
+    /* one block for all: the dictionary keeps pointers into it */
+    dm->uq = calloc((size_t)n, sizeof *dm->uq);
+    if (!dm->uq) {
+      snprintf(err, nerr, "DrivMan: out of memory");
+      return -1;
+    }
+    dm->nuq = n;
+  }
+  int k = 0;
+  for (int i = 0; i < dm->ncmd; i++) {
+    cmDmCmd* c = &dm->cmd[i];
+    if (c->op != CM_DM_EVAL || !c->uq || cm_dictFind(dict, c->name) >= 0) continue;
+    int rc = k < dm->nuq ? cm_dictAdd(dict, c->name, "", CM_QDOUBLE, &dm->uq[k]) : CM_DICT_ENOMEM;
+    if (rc < 0) {
+      snprintf(err, nerr, "%s: Eval: cannot create the user quantity '%s': %s", c->where,
+               c->name, cm_dictStrError(rc));
+      return -1;
+    }
+    k++;
+  }
+  return 0;
+}
+
+static int bindEval(cmDmCmd* c, const cmDict* dict, char* err, size_t nerr) {
+  if (bindCond(c->ev, dict, err, nerr) < 0 || bindCond(c->fcond, dict, err, nerr) < 0)
+    return -1;
+  for (int k = 0; k < c->nargs; k++)
+    if (bindCond(&c->args[k], dict, err, nerr) < 0) return -1;
+  if (c->elog) return 0;
+  c->qidx = cm_dictFind(dict, c->name);
+  if (c->qidx < 0) {
+    snprintf(err, nerr, "%s: Eval: unknown quantity '%s'", c->where, c->name);
+    return -1;
+  }
+  return 0;
+}
+
+int cm_dmResolve(cmDrivMan* dm, cmDict* dict, cmDva* dva, char* err, size_t nerr) {
   if (!dm || !dict) {
     snprintf(err, nerr, "DrivMan: no dictionary to resolve against");
     return -1;
   }
   dm->dict = dict;
   dm->dva = dva;
+  if (addUserQuants(dm, dict, err, nerr) < 0) return -1;
   for (int i = 0; i < dm->nman; i++)
     if (bindCond(dm->man[i].endc[0], dict, err, nerr) < 0 ||
         bindCond(dm->man[i].endc[1], dict, err, nerr) < 0)
@@ -95,6 +145,7 @@ int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_
   for (int i = 0; i < dm->ncmd; i++) {
     cmDmCmd* c = &dm->cmd[i];
     if (bindCond(c->cond, dict, err, nerr) < 0) return -1;
+    if (c->op == CM_DM_EVAL && bindEval(c, dict, err, nerr) < 0) return -1;
     if (c->op != CM_DM_DVAWR && c->op != CM_DM_DVAREL) continue;
     if (!dva) {
       snprintf(err, nerr, "%s: %s: no DVA table in this run", c->where,
@@ -240,6 +291,7 @@ static int runCmds(cmDrivMan* dm, int c0, int n, double tm, double sm, const cmS
   if (!dm->done) return -1;   /* not started: nothing has been allocated to track them */
   for (int i = c0; i < c0 + n; i++) {
     cmDmCmd* c = &dm->cmd[i];
+    if (c->op == CM_DM_EVAL) continue;          /* after the outputs: runEvals */
     if (c->cond) {
       /* [expr]: at each rising edge */
       int now = dm->dict && condTrue(dm, c->cond);
@@ -272,6 +324,7 @@ static int runCmds(cmDrivMan* dm, int c0, int n, double tm, double sm, const cmS
     case CM_DM_JUMP:
       return c->target;
     case CM_DM_NOP:
+    case CM_DM_EVAL:
       break;
     }
     if (rc < 0) {
@@ -280,6 +333,122 @@ static int runCmds(cmDrivMan* dm, int c0, int n, double tm, double sm, const cmS
     }
   }
   return -1;
+}
+
+/* append to buf[*n..cap) what snprintf gave (truncated at cap) */
+static void put(char* buf, size_t cap, size_t* n, const char* s, size_t len) {
+  if (*n + 1 >= cap) return;
+  if (len > cap - 1 - *n) len = cap - 1 - *n;
+  memcpy(buf + *n, s, len);
+  *n += len;
+  buf[*n] = '\0';
+}
+
+/* one conversion %[flags][width][.prec](f|g|e|d) of v, the format checked by the reader */
+static void putConv(char* buf, size_t cap, size_t* n, const char** pp, double v) {
+  const char* p = *pp;
+  int left = 0, plus = 0, space = 0, zero = 0, alt = 0, width = 0, prec = -1;
+  for (;; p++) {
+    if (*p == '-') left = 1;
+    else if (*p == '+') plus = 1;
+    else if (*p == ' ') space = 1;
+    else if (*p == '0') zero = 1;
+    else if (*p == '#') alt = 1;
+    else break;
+  }
+  while (*p >= '0' && *p <= '9') width = width * 10 + (*p++ - '0');
+  if (*p == '.') {
+    prec = 0;
+    for (p++; *p >= '0' && *p <= '9'; p++) prec = prec * 10 + (*p - '0');
+  }
+  char conv = *p;
+  *pp = p + 1;
+  char t[96];
+  int len;
+  if (conv == 'd' && !(fabs(v) < 9e18)) {
+    /* no integer: nan, inf or beyond long long */
+    len = isfinite(v) ? snprintf(t, sizeof t, "%.0f", v)
+                      : snprintf(t, sizeof t, "%s", isnan(v) ? "nan" : v < 0 ? "-inf" : "inf");
+  } else if (conv == 'd') {
+    len = snprintf(t, sizeof t, "%.*lld", prec < 0 ? 1 : prec, llround(v));
+  } else {
+    if (prec < 0) prec = 6;
+    if (conv == 'f')
+      len = alt ? snprintf(t, sizeof t, "%#.*f", prec, v) : snprintf(t, sizeof t, "%.*f", prec, v);
+    else if (conv == 'e')
+      len = alt ? snprintf(t, sizeof t, "%#.*e", prec, v) : snprintf(t, sizeof t, "%.*e", prec, v);
+    else
+      len = alt ? snprintf(t, sizeof t, "%#.*g", prec, v) : snprintf(t, sizeof t, "%.*g", prec, v);
+  }
+  if (len < 0) return;
+  size_t tl = (size_t)len < sizeof t ? (size_t)len : sizeof t - 1;
+  /* sign flags, then padding to width */
+  char sign[1];
+  size_t ns = 0;
+  const char* body = t;
+  if (t[0] == '-') { sign[0] = '-'; ns = 1; body++; tl--; }
+  else if (plus) { sign[0] = '+'; ns = 1; }
+  else if (space) { sign[0] = ' '; ns = 1; }
+  size_t w = (size_t)width, used = ns + tl;
+  size_t pad = w > used ? w - used : 0;
+  int zeros = zero && !left && isfinite(v) && !(conv == 'd' && prec >= 0);
+  static const char spaces[] = "                                                                ";
+  static const char zerostr[] = "0000000000000000000000000000000000000000000000000000000000000000";
+  if (!left && !zeros) put(buf, cap, n, spaces, pad);
+  put(buf, cap, n, sign, ns);
+  if (zeros) put(buf, cap, n, zerostr, pad);
+  put(buf, cap, n, body, tl);
+  if (left) put(buf, cap, n, spaces, pad);
+}
+
+/* the text of an Eval Log: fmt with its conversions filled from v (checked by the reader:
+ * width and precision at most 64) */
+static void evalFormat(char* buf, size_t cap, const char* fmt, const double* v, int nv) {
+  size_t n = 0;
+  int k = 0;
+  buf[0] = '\0';
+  for (const char* p = fmt; *p;) {
+    if (*p != '%') {
+      size_t l = strcspn(p, "%");
+      put(buf, cap, &n, p, l);
+      p += l;
+    } else if (p[1] == '%') {
+      put(buf, cap, &n, "%", 1);
+      p += 2;
+    } else {
+      p++;
+      putConv(buf, cap, &n, &p, k < nv ? v[k] : NAN);
+      k++;
+    }
+  }
+}
+
+/* the statement of an Eval command */
+static void evalStmt(cmDrivMan* dm, const cmDmCmd* c, double t) {
+  if (!c->elog) {
+    (void)cm_qSet(dm->dict, c->qidx, cm_exprEval(&c->ev->ex, dm->dict));
+    return;
+  }
+  if (!dm->logfn) return;
+  double v[CM_DM_MAXARGS];
+  for (int k = 0; k < c->nargs; k++) v[k] = cm_exprEval(&c->args[k].ex, dm->dict);
+  char msg[512];
+  evalFormat(msg, sizeof msg, c->name, v, c->nargs);
+  dm->logfn(dm->loguser, t, 0, msg);
+}
+
+/* the Eval commands of cmd[c0..c0+n): each cycle, or once per maneuver (first) */
+static void runEvals(cmDrivMan* dm, int c0, int n, double t) {
+  if (!dm->done || !dm->dict) return;
+  for (int i = c0; i < c0 + n; i++) {
+    const cmDmCmd* c = &dm->cmd[i];
+    if (c->op != CM_DM_EVAL) continue;
+    if (c->efirst) {
+      if (dm->done[i] || (c->efirst == 2 && !condTrue(dm, c->fcond))) continue;
+      dm->done[i] = 1;
+    }
+    evalStmt(dm, c, t);
+  }
 }
 
 static double clamp01(double v) { return v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v; }
@@ -326,8 +495,10 @@ static int dmCalc(void* self, const cmStepCtx* ctx) {
     if (dm->nman > 0) startMan(dm, 0, t, s);
   }
   if (dm->ended || dm->nman == 0) {
-    if (dm->ngcmd > 0)
+    if (dm->ngcmd > 0) {
       (void)runCmds(dm, dm->gcmd0, dm->ngcmd, t - dm->tglob0, s - dm->dglob0, ctx, &warn);
+      runEvals(dm, dm->gcmd0, dm->ngcmd, t);
+    }
     return warn;
   }
   if (manOver(dm, t - dm->tman0, s - dm->dman0)) {
@@ -355,6 +526,10 @@ static int dmCalc(void* self, const cmStepCtx* ctx) {
   dm->manTime = t - dm->tman0;
   dm->manDist = s - dm->dman0;
   outputs(dm, dm->manTime, ctx->dt);
+  /* Eval last: its writes win over the maneuver's outputs */
+  runEvals(dm, dm->gcmd0, dm->ngcmd, t);
+  const cmDmMan* m = &dm->man[dm->cur];
+  runEvals(dm, m->cmd0, m->ncmd, t);
   return warn;
 }
 

@@ -49,8 +49,11 @@ typedef enum cmtDmOp {
   CM_DM_DVAREL,
   CM_DM_DVARELALL,            /* DVArel * */
   CM_DM_LOG,                  /* Log, LogWrnS, LogErrS */
-  CM_DM_JUMP                  /* DMjmp, DMjmpn */
+  CM_DM_JUMP,                 /* DMjmp, DMjmpn */
+  CM_DM_EVAL                  /* Eval: an assignment or Log, each cycle or first()/first(c) */
 } cmtDmOp;
+
+#define CM_DM_MAXARGS 4       /* Eval ... Log (fmt, args): at most this many numbers */
 
 /* a compiled condition (EndCondition, EndCond, a "[cond]" prefix) and where it was written */
 typedef struct cmDmCond {
@@ -76,6 +79,13 @@ typedef struct cmDmCmd {
   char where[200];            /* "path:line: key: line N" for messages after the read */
   cmDmCond* cond;             /* the "[expr]" prefix (owned), NULL: none */
   int condLast;               /* run state: cond was true in the previous cycle */
+  /* Eval: "<quant> = <expr>" (name = quant, ev = expr) or "Log (fmt, args)" (name = the
+   * checked format, args[nargs]); efirst 0: each cycle, 1: first(), 2: first(fcond) */
+  int efirst, elog, uq;       /* uq: the Qu::name form (a user quantity) */
+  cmDmCond* ev;               /* owned */
+  cmDmCond* fcond;            /* owned */
+  cmDmCond* args;             /* owned, nargs of them */
+  int nargs;
 } cmDmCmd;
 
 typedef struct cmDmMan {
@@ -113,7 +123,9 @@ typedef struct cmDrivMan {
   double tman0, dman0, tglob0, dglob0;
   double v0[CM_DM_NPED], steer0;
   /* resolved by cm_dmResolve */
-  const cmDict* dict;
+  cmDict* dict;
+  double* uq;                 /* storage of the Qu:: user quantities (nuq) */
+  int nuq;
   cmDva* dva;
   int distIdx;                /* Car.Distance, -1 if the run has none */
   int vxIdx, txIdx, tyIdx, yawIdx, rotvIdx;   /* Car.*, PT.Engine.rotv; -1: none */
@@ -129,14 +141,15 @@ typedef struct cmDrivMan {
 cmDrivMan* cm_dmNew(double initSteer, int initGear);
 void cm_dmFree(void* dm);
 
-/* after all models registered: quantity names of DVAwr/DVArel and of the conditions
- * (EndCondition, EndCond, [cond]) -> indices, Car.Distance
+/* after all models registered and before the run: quantity names of DVAwr/DVArel, Eval and
+ * of the conditions (EndCondition, EndCond, [cond]) -> indices; each "Eval Qu::name = ..."
+ * first registers name as a new double (0 at the start) unless it exists. Car.Distance
  * for DistLimit and Dist= conditions, Car.vx (speed control), Car.tx/ty/Yaw (steering
  * Driver), PT.Engine.rotv (gear choice, optional), the DVA table that commands write into.
  * 0 OK; 1 usable with a warning in err (no Car.Distance but distances are used: they
  * never trigger; no Car.vx or pose for a controller: it holds its outputs); -1 error in err ("path:line: key: line N: DVAwr: unknown quantity 'X'",
  * "path:line: DrivMan.1.EndCondition: EndCondition: unknown quantity 'X'") */
-int cm_dmResolve(cmDrivMan* dm, const cmDict* dict, cmDva* dva, char* err, size_t nerr);
+int cm_dmResolve(cmDrivMan* dm, cmDict* dict, cmDva* dva, char* err, size_t nerr);
 
 /* the road the lateral Driver follows (the car's; NULL: the straight line through the
  * position and heading of the first Driver cycle). Not owned; call before the run. */

@@ -53,6 +53,8 @@ double cm_exprEval(const cmExpr* e, const cmDict* dict) {
     case CM_EX_FLOOR: *x = floor(*x); continue;
     case CM_EX_CEIL: *x = ceil(*x); continue;
     case CM_EX_SIGN: *x = sgn(*x); continue;
+    case CM_EX_DEG: *x = *x * (180.0 / 3.14159265358979323846); continue;
+    case CM_EX_RAD: *x = *x * (3.14159265358979323846 / 180.0); continue;
     default: break;
     }
     if (!a) return NAN;

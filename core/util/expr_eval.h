@@ -26,7 +26,8 @@ typedef enum cmtExprOp {
   CM_EX_SEL,                  /* c a b -> c != 0 ? a : b */
   CM_EX_ABS, CM_EX_SQRT, CM_EX_SIN, CM_EX_COS, CM_EX_TAN, CM_EX_ATAN, CM_EX_EXP, CM_EX_LOG,
   CM_EX_FLOOR, CM_EX_CEIL, CM_EX_SIGN,
-  CM_EX_ATAN2, CM_EX_MIN, CM_EX_MAX
+  CM_EX_ATAN2, CM_EX_MIN, CM_EX_MAX,
+  CM_EX_DEG, CM_EX_RAD         /* rad -> deg, deg -> rad */
 } cmtExprOp;
 
 typedef struct cmExprIns {
