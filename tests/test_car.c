@@ -46,11 +46,14 @@ static void static_loads(void) {
   ENSURE_NEAR(c->Fz[0] + c->Fz[1], ffront, 5e-3 * ffront);
   ENSURE_NEAR(c->Fz[0], c->Fz[1], 1e-4 * ffront);
   ENSURE_NEAR(c->Fz[2], c->Fz[3], 1e-4 * ffront);
-  /* it stays put: one second later nothing has moved */
+  /* parked (the park brake on the rear wheels) it stays put: one second later nothing has
+   * moved (free wheels would let the MF force offsets SHx/SVx roll it slowly) */
+  static double park = 1.0;
+  c->dmBrakePark = &park;
   double z0 = c->tz;
   for (int i = 0; i < 1000; i++) ENSURE(cm_simStep(r.sim) == CM_SIM_RUNNING);
   ENSURE_NEAR(c->tz, z0, 1e-4);               /* 0.1 mm: the tires settle their own states */
-  ENSURE(fabs(c->vx) < 1e-3);
+  ENSURE(fabs(c->vx) < 1e-4);
   rigFree(&r);
 }
 

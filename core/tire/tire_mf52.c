@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#define MF_TAULOW 0.05    /* low-speed damping time of the tread deformation [s] */
 #define MF_PI 3.14159265358979323846
 #define MF_EPS 1e-6          /* epsilon_x, epsilon_y, epsilon_K of EQ 114/127/141 */
 #define MF_VFLOOR 1e-3       /* smallest |Vcx| floor accepted from the options [m/s] */
@@ -268,9 +269,16 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
                 (1 - c->PKY3 * fabs(gamma)) * r0 * c->LFZO * c->LSGAL;    /* EQ 193 */
     double h = in->dt;
     if (sk > MF_EPS) {
+      double u0 = t->u;
       /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
       t->u = clampAbs((t->u - h * vsx) / (1 + h * ax / sk), MF_MAXSLIP * sk);
       kappaT = t->u / sk;                                                 /* EQ 194 */
+      /* low-speed damping (cmsim, not in the spec): EQ 190 damps the deformation with
+       * |Vcx|/sigma only, which vanishes at rest, so a braked car would oscillate on its
+       * tires forever. Below VXLOW the deformation rate adds MF_TAULOW du/dt to the
+       * deflection (a damper parallel to the tread spring), fading out linearly at VXLOW */
+      double vlow = c->VXLOW > 0 ? c->VXLOW : 1.0;
+      if (ax < vlow) kappaT += MF_TAULOW * (1 - ax / vlow) * (t->u - u0) / h / sk;
     }
     if (sa > MF_EPS) {
       double v0 = t->v;

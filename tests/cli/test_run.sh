@@ -100,6 +100,11 @@ run sroad 0 "$CMSIM" run -o "$TMP/sr" -f csv --dtout 40 -q Vhcl.sRoad -q Car.ty 
 tail -1 "$TMP/sr/DemoCurve.csv" | awk -F, '{ e = 300 + 100 * 3.14159265358979 / 2 + ($3 - 100);
   d = $2 - e; exit !(d < 0.01 && d > -0.01) }' && ok || bad "sroad: $(tail -1 "$TMP/sr/DemoCurve.csv")"
 
+# a car braked to a stop stops: DemoRun stands still from about 15.5 s; at 19 s |vx| < 1e-4
+run stops 0 "$CMSIM" run -o "$TMP/st" -f csv --dtout 1 -q Car.vx DemoRun
+sed -n '/^19,/p' "$TMP/st/DemoRun.csv" | awk -F, '{ exit !($2 < 1e-4 && $2 > -1e-4) }' && ok ||
+  bad "stops: $(sed -n '/^19,/p' "$TMP/st/DemoRun.csv")"
+
 # quantities and params
 run quantities 0 "$CMSIM" quantities DemoRun && has_text quantities "CycleNo" "$TMP/out"
 run quantities-none 0 "$CMSIM" quantities && has_text quantities-none "Time " "$TMP/out"
