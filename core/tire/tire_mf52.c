@@ -1,7 +1,9 @@
 /* tire_mf52.c - Magic Formula 5.2, spec 10.4, with the ADAMS-conformity changes
- * the spec lists. Each line cites its equation; docs/MODELS-tire.md says how the
+ * the spec lists. Each line cites its equation; docs/MODELS.md (tire section) says how the
  * flattened equations of the spec text were read. */
 #include "tire/tire_mf52.h"
+
+#include "tire/tire_slip.h"
 
 #include <math.h>
 #include <string.h>
@@ -9,8 +11,6 @@
 #define MF_TAULOW 0.05    /* low-speed damping time of the tread deformation [s] */
 #define MF_PI 3.14159265358979323846
 #define MF_EPS 1e-6          /* epsilon_x, epsilon_y, epsilon_K of EQ 114/127/141 */
-#define MF_VFLOOR 1e-3       /* smallest |Vcx| floor accepted from the options [m/s] */
-#define MF_MAXSLIP 10.0      /* relaxation states are held within |kappa'|, |tan alpha'| <= this */
 
 static const cmTireMF52Key keys[] = {
 #define CM_MF52_ROW(sect, name, def) {#name, CM_MF52_##sect, offsetof(cmTireMF52Coef, name), def},
@@ -211,7 +211,7 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut*
   else
     my = -fz * r0 * (c->QSY1 + c->QSY2 * fx / fz0 + c->QSY3 * fabs(vq) +
                      c->QSY4 * vq * vq * vq * vq) * c->LMY;               /* EQ 188 */
-  double vlow = c->VXLOW > MF_VFLOOR ? c->VXLOW : MF_VFLOOR;
+  double vlow = c->VXLOW > CM_TIRE_VFLOOR ? c->VXLOW : CM_TIRE_VFLOOR;
   double ramp = p->vr / vlow;
   my *= ramp > 1 ? 1 : ramp < -1 ? -1 : ramp;
 
@@ -237,28 +237,21 @@ void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg
   t->u = t->v = 0;
 }
 
-static double clampAbs(double x, double lim) { return x > lim ? lim : x < -lim ? -lim : x; }
-
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
   const cmTireMF52Coef* c = t->c;
   memset(out, 0, sizeof *out);
   /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
   double m = t->cfg.side != c->TYRESIDE ? -1.0 : 1.0;
-  double vx = in->vP[0], vy = m * in->vP[1], gamma = m * in->camber;
+  double gamma = m * in->camber;
   double fz = in->fz > 0 ? in->fz : 0;
   double r0 = c->UNLOADED_RADIUS;
   double fz0 = c->LFZO * c->FNOMIN;
 
   double re = cm_tireMF52Re(c, fz);
-  double vr = re * in->omega;                                             /* EQ 106 */
-  double vsx = vx - vr;                                                   /* EQ 101 */
-  double vsy = vy;                                                        /* EQ 103 */
-  /* |Vcx| with a floor: no division by zero at rest, sign-correct when reversing */
-  double ax = fabs(vx);
-  double vmk = t->cfg.vMinSlip > MF_VFLOOR ? t->cfg.vMinSlip : MF_VFLOOR;
-  double vma = t->cfg.vMinAlpha > MF_VFLOOR ? t->cfg.vMinAlpha : MF_VFLOOR;
-  double kappa = -vsx / (ax > vmk ? ax : vmk);                            /* EQ 102 */
-  double alpha = atan(vsy / (ax > vma ? ax : vma));                       /* EQ 104, EQ 105 */
+  cmTireSlip sl;
+  cm_tireSlip(in, m, re, t->cfg.vMinSlip, t->cfg.vMinAlpha, &sl);
+  double vx = sl.vx, vr = sl.vr, vsx = sl.vsx, vsy = sl.vsy, ax = sl.ax;
+  double kappa = sl.kappa, alpha = sl.alpha;
   double kappaT = kappa, alphaT = alpha, dvdt = 0;
 
   if (t->cfg.transient && in->dt > 0 && fz > 0 && fz0 > 0) {
@@ -271,7 +264,7 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
     if (sk > MF_EPS) {
       double u0 = t->u;
       /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
-      t->u = clampAbs((t->u - h * vsx) / (1 + h * ax / sk), MF_MAXSLIP * sk);
+      t->u = cm_tireLagLong(t->u, vsx, ax, sk, h);
       kappaT = t->u / sk;                                                 /* EQ 194 */
       /* low-speed damping (cmsim, not in the spec): EQ 190 damps the deformation with
        * |Vcx|/sigma only, which vanishes at rest, so a braked car would oscillate on its
@@ -283,7 +276,7 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
     if (sa > MF_EPS) {
       double v0 = t->v;
       /* EQ 191 sigma dv/dt + |Vcx| v = sigma Vsy */
-      t->v = clampAbs((t->v + h * vsy) / (1 + h * ax / sa), MF_MAXSLIP * sa);
+      t->v = cm_tireLagLat(t->v, vsy, ax, sa, h);
       alphaT = atan(t->v / sa);                                           /* EQ 195 */
       dvdt = (t->v - v0) / h;
     }
@@ -297,19 +290,6 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
     out->mzGyr = mzg;
     out->T[2] += mzg;                                                     /* EQ 201 */
   }
-  out->slipSS = kappa;
-  out->alphaSS = m * alpha;
-  out->alpha = m * out->alpha;
-  out->vsx = vsx;
-  out->vsy = m * vsy;
-  out->vBelt = vr;
-  out->re = re;
-  out->u = t->u;
-  out->v = m * t->v;
-  out->F[1] *= m;
-  out->fy0 *= m;
-  out->T[0] *= m;
-  out->T[2] *= m;
-  out->mz0 *= m;
+  cm_tireSlipOut(&sl, m, re, t->u, t->v, out);
   out->mzGyr *= m;
 }

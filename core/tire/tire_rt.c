@@ -1,14 +1,14 @@
 /* tire_rt.c - RT-Tire, spec 10.3, from the readable tables of tireutil import.
- * Slip, floors, mirroring and relaxation as in tire_mf52.c (EQ 101-106, 190-195);
- * the combined-slip rule is written out at rtCombined and in docs/MODELS-tire-rt.md. */
+ * Slip, floors, mirroring and relaxation are shared with MF 5.2 (tire_slip.c);
+ * the combined-slip rule is written out at rtCombined and in docs/MODELS.md (RT-Tire section). */
 #include "tire/tire_rt.h"
+
+#include "tire/tire_slip.h"
 
 #include <math.h>
 #include <string.h>
 
 #define RT_EPS 1e-6          /* smallest relaxation length that counts [m] */
-#define RT_VFLOOR 1e-3       /* smallest |Vcx| floor accepted from the options [m/s] */
-#define RT_MAXSLIP 10.0      /* relaxation states held within |kappa'|, |tan alpha'| <= this */
 
 void cm_tireRTDefaults(cmTireRTPar* p) {
   memset(p, 0, sizeof *p);
@@ -111,30 +111,20 @@ void cm_tireRTInit(cmTireRT* t, const cmTireRTPar* p, const cmTireRTCfg* cfg) {
   else cm_tireRTCfgDefaults(&t->cfg);
 }
 
-/* first-order lag of a lateral deformation: sigma dv/dt + |Vcx| v = sigma Vsy
- * (EQ 191), implicit Euler so that it is stable at any speed */
-static double lagLat(double v, double vsy, double ax, double sigma, double h) {
-  return clampAbs((v + h * vsy) / (1 + h * ax / sigma), RT_MAXSLIP * sigma);
-}
 
 void cm_tireRTEval(cmTireRT* t, const cmTireIn* in, cmTireOut* out) {
   const cmTireRTPar* p = t->p;
   memset(out, 0, sizeof *out);
   /* mirror tables measured for the other side: lateral inputs in, lateral outputs out */
   double m = t->cfg.side != p->side ? -1.0 : 1.0;
-  double vx = in->vP[0], vy = m * in->vP[1], gamma = m * in->camber;
+  double gamma = m * in->camber;
   double fz = in->fz > 0 ? in->fz : 0;
 
   double re = p->kinRollRadius;                       /* effective radius = KinRollRadius */
-  double vr = re * in->omega;                                             /* EQ 106 */
-  double vsx = vx - vr;                                                   /* EQ 101 */
-  double vsy = vy;                                                        /* EQ 103 */
-  /* |Vcx| with a floor: no division by zero at rest, sign-correct when reversing */
-  double ax = fabs(vx);
-  double vmk = t->cfg.vMinSlip > RT_VFLOOR ? t->cfg.vMinSlip : RT_VFLOOR;
-  double vma = t->cfg.vMinAlpha > RT_VFLOOR ? t->cfg.vMinAlpha : RT_VFLOOR;
-  double kappa = -vsx / (ax > vmk ? ax : vmk);                            /* EQ 102 */
-  double alpha = atan(vsy / (ax > vma ? ax : vma));                       /* EQ 104, EQ 105 */
+  cmTireSlip sl;
+  cm_tireSlip(in, m, re, t->cfg.vMinSlip, t->cfg.vMinAlpha, &sl);
+  double vx = sl.vx, vr = sl.vr, vsx = sl.vsx, vsy = sl.vsy, ax = sl.ax, vmk = sl.vmk;
+  double kappa = sl.kappa, alpha = sl.alpha;
   double kappaT = kappa, alphaT = alpha, alphaM = alpha;
 
   if (t->cfg.transient && in->dt > 0 && fz > 0) {
@@ -142,16 +132,16 @@ void cm_tireRTEval(cmTireRT* t, const cmTireIn* in, cmTireOut* out) {
     if (p->lenLong > RT_EPS) {
       /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx */
       double sk = p->lenLong;
-      t->u = clampAbs((t->u - h * vsx) / (1 + h * ax / sk), RT_MAXSLIP * sk);
+      t->u = cm_tireLagLong(t->u, vsx, ax, sk, h);
       kappaT = t->u / sk;                                                 /* EQ 194 */
     }
     if (p->lenSide > RT_EPS) {
-      t->v = lagLat(t->v, vsy, ax, p->lenSide, h);
+      t->v = cm_tireLagLat(t->v, vsy, ax, p->lenSide, h);
       alphaT = atan(t->v / p->lenSide);                                   /* EQ 195 */
     }
     /* Mz lags with its own length (AlignTrq.Length); same equation as EQ 191 */
     if (p->lenAlign > RT_EPS) {
-      t->w = lagLat(t->w, vsy, ax, p->lenAlign, h);
+      t->w = cm_tireLagLat(t->w, vsy, ax, p->lenAlign, h);
       alphaM = atan(t->w / p->lenAlign);
     } else {
       alphaM = alphaT;
@@ -186,18 +176,5 @@ void cm_tireRTEval(cmTireRT* t, const cmTireIn* in, cmTireOut* out) {
   }
   if (!(fz > 0)) out->T[1] = out->F[0] = 0;
 
-  out->slipSS = kappa;
-  out->alphaSS = m * alpha;
-  out->alpha = m * out->alpha;
-  out->vsx = vsx;
-  out->vsy = m * vsy;
-  out->vBelt = vr;
-  out->re = re;
-  out->u = t->u;
-  out->v = m * t->v;
-  out->F[1] *= m;
-  out->fy0 *= m;
-  out->T[0] *= m;
-  out->T[2] *= m;
-  out->mz0 *= m;
+  cm_tireSlipOut(&sl, m, re, t->u, t->v, out);
 }

@@ -1,0 +1,47 @@
+/* tire_slip.c - slip, relaxation and mirroring shared by the tire kinds */
+#include "tire/tire_slip.h"
+
+#include <math.h>
+
+static double clampAbs(double x, double lim) { return x > lim ? lim : x < -lim ? -lim : x; }
+
+void cm_tireSlip(const cmTireIn* in, double m, double re, double vMinSlip, double vMinAlpha,
+                 cmTireSlip* s) {
+  s->vx = in->vP[0];
+  s->vy = m * in->vP[1];
+  s->vr = re * in->omega;                                                 /* EQ 106 */
+  s->vsx = s->vx - s->vr;                                                 /* EQ 101 */
+  s->vsy = s->vy;                                                         /* EQ 103 */
+  /* |Vcx| with a floor: no division by zero at rest, sign-correct when reversing */
+  s->ax = fabs(s->vx);
+  s->vmk = vMinSlip > CM_TIRE_VFLOOR ? vMinSlip : CM_TIRE_VFLOOR;
+  s->vma = vMinAlpha > CM_TIRE_VFLOOR ? vMinAlpha : CM_TIRE_VFLOOR;
+  s->kappa = -s->vsx / (s->ax > s->vmk ? s->ax : s->vmk);                 /* EQ 102 */
+  s->alpha = atan(s->vsy / (s->ax > s->vma ? s->ax : s->vma));           /* EQ 104, EQ 105 */
+}
+
+/* implicit Euler, so that the lags are stable at any speed */
+double cm_tireLagLong(double u, double vsx, double ax, double sigma, double h) {
+  return clampAbs((u - h * vsx) / (1 + h * ax / sigma), CM_TIRE_MAXSLIP * sigma);
+}
+
+double cm_tireLagLat(double v, double vsy, double ax, double sigma, double h) {
+  return clampAbs((v + h * vsy) / (1 + h * ax / sigma), CM_TIRE_MAXSLIP * sigma);
+}
+
+void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v, cmTireOut* out) {
+  out->slipSS = s->kappa;
+  out->alphaSS = m * s->alpha;
+  out->alpha = m * out->alpha;
+  out->vsx = s->vsx;
+  out->vsy = m * s->vsy;
+  out->vBelt = s->vr;
+  out->re = re;
+  out->u = u;
+  out->v = m * v;
+  out->F[1] *= m;
+  out->fy0 *= m;
+  out->T[0] *= m;
+  out->T[2] *= m;
+  out->mz0 *= m;
+}

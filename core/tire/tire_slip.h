@@ -1,0 +1,34 @@
+/* tire_slip.h - what every tire kind computes the same way: slip from the contact-point
+ * velocity (spec 10.4.5, EQ 101-106, with the low-speed floors), the first-order
+ * relaxation of the tread deformations (EQ 190/191, implicit Euler), and the mirroring of
+ * the outputs of a tire fitted for the other side. Used by tire_mf52.c and tire_rt.c. */
+#ifndef CMSIM_TIRE_SLIP_H
+#define CMSIM_TIRE_SLIP_H
+
+#include "tire/tire.h"
+
+#define CM_TIRE_VFLOOR 1e-3   /* smallest |Vcx| floor accepted from the options [m/s] */
+#define CM_TIRE_MAXSLIP 10.0  /* relaxation states are held within |kappa'|, |tan alpha'| <= this */
+
+typedef struct cmTireSlip {
+  double vx, vy;              /* contact-point velocity, lateral mirrored by m [m/s] */
+  double ax;                  /* |Vcx| [m/s] */
+  double vmk, vma;            /* the floors in force for kappa and alpha [m/s] */
+  double vr;                  /* rolling speed Re * omega, EQ 106 [m/s] */
+  double vsx, vsy;            /* slip velocities, EQ 101 / EQ 103 [m/s] */
+  double kappa, alpha;        /* steady-state slips, EQ 102 / EQ 104-105 */
+} cmTireSlip;
+
+/* m = -1 mirrors a tire fitted for the other side, re the effective rolling radius */
+void cm_tireSlip(const cmTireIn* in, double m, double re, double vMinSlip, double vMinAlpha,
+                 cmTireSlip* s);
+
+/* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx: the new u after a step h */
+double cm_tireLagLong(double u, double vsx, double ax, double sigma, double h);
+/* EQ 191 sigma dv/dt + |Vcx| v = sigma Vsy: the new v after a step h */
+double cm_tireLagLat(double v, double vsy, double ax, double sigma, double h);
+
+/* the interface outputs of the slip, and the lateral outputs mirrored back by m */
+void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v, cmTireOut* out);
+
+#endif
