@@ -3,7 +3,7 @@
  * Keys "<Susp>.Kin.N", "<Susp>.Kin.<i>.{Kind|FName|ValidSide|InputSide}" and the
  * model parameters "<Susp>.Kin.<i>.L.<param>" / ".R.<param>", the same for Com.
  * Models whose ValidSide excludes the wheel are skipped; parameters of InputSide
- * are projected onto the wheel (docs/MODELS-kc.md). An FName is looked up in
+ * are projected onto the wheel (docs/MODELS.md). An FName is looked up in
  * Data/Chassis of the project and read as an infofile with the same keys.
  * Problems go to dg as "path:line: key: message". Nothing here prints or exits. */
 #ifndef CMSIM_READ_KC_H

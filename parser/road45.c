@@ -1,6 +1,6 @@
 /* road45.c - IPGRoad 4.5 "Road.Definition:" lines -> road segment descriptors.
  *
- * Field meanings are inferred from the corpus (see docs/MODELS-road.md):
+ * Field meanings are inferred from the corpus (see docs/MODELS.md):
  * the FS skidpad TestRun has "TurnRight 9.125 360" (the skidpad centerline
  * radius, a full circle) and "Default 1.5 1.5 1.5 2.0 1 1" (a 3 m track), the
  * low-mu TestRun "Default 1000 1000 1000 1000 0.66 0.66", FS_Braking overrides

@@ -8,7 +8,7 @@
  *   TurnLeft  <radius> <angle deg> <wl> <wr> <ml> <mr> <3 numbers> [more]
  *   TurnRight (as TurnLeft)
  * '-' stands for "the Default value". The format is not documented in the
- * manual; every reading is an inference from the corpus (docs/MODELS-road.md).
+ * manual; every reading is an inference from the corpus (docs/MODELS.md).
  * Elements that are read but not modelled (DigRoad, "+Marker ..." and other
  * '+' attachments, unknown keywords, non-zero values in fields whose meaning is
  * unknown) give a warning and are skipped. Malformed lines are errors

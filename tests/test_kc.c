@@ -1,7 +1,7 @@
 /* test_kc.c - suspension kinematics and compliance (spec chapter 5) and its reader.
  *
  * Expected numbers are worked out by hand from EQ 17-22 and written as literals;
- * the right-wheel numbers use the mirroring rule of docs/MODELS-kc.md (Fig. 5.2-5.5:
+ * the right-wheel numbers use the mirroring rule of docs/MODELS.md (Fig. 5.2-5.5:
  * ty, rx, rz change sign; q1 = rack travel changes sign). Derivatives are checked
  * against central differences. The corpus walk reads ../shared/corpus/carmaker
  * (CMSIM_CORPUS overrides). */

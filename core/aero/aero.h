@@ -1,6 +1,6 @@
 /* aero.h - aerodynamic wind loads, spec chapter 6, model "Coeff6x1" (EQ 24-25).
  *
- * Frames (docs/MODELS-aero-steer.md has the figure):
+ * Frames (docs/MODELS.md has the figure):
  *   SAE J1594 (spec 6.1): X forward, Y right, Z down, origin at Aero.pos.
  *   Fr1 / FrD (cmsim):    x forward, y left,  z up (Aero.pos is given in FrD,
  *                         whose axes are parallel to Fr1 in design position).

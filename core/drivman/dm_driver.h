@@ -1,5 +1,5 @@
 /* dm_driver.h - the controllers behind DrivMan's VelControl, Stop and Driver forms and the
- * Sinus steering form (docs/MODELS-driver.md, man cmsim-testrun.5).
+ * Sinus steering form (docs/MODELS.md, man cmsim-testrun.5).
  *
  * Speed: a PI controller on the speed error with a rate-limited reference and the
  * reference's slope as feed-forward; its acceleration demand becomes DM.Gas (> 0) or

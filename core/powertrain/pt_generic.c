@@ -1,6 +1,6 @@
 /* pt_generic.c - powertrain "Generic" GenFront / GenRear (spec 8.2): the degrees of freedom
  * engine, clutch output, four wheels with an open differential, one implicit step per call.
- * docs/MODELS-pt.md derives the system solved here. */
+ * docs/MODELS.md derives the system solved here. */
 #include "pt.h"
 
 #include <math.h>

@@ -1,6 +1,6 @@
 /* road.h - the road model: a centerline of segments and the queries a wheel needs.
  *
- * Pure geometry (no parser, no I/O). Frames (docs/MODELS-road.md): the inertial
+ * Pure geometry (no parser, no I/O). Frames (docs/MODELS.md): the inertial
  * frame has x and y in the ground plane, z up; a heading is measured from the x
  * axis counter-clockwise [rad]; t (lateral) is positive to the left of the
  * direction of travel; curvature is positive for a left turn.

@@ -60,7 +60,7 @@ typedef struct cmSteerPar {
   const double* mapAng;       /* table: steering wheel angle [deg], increasing (nmap) */
   const double* mapQ;         /* table: rack travel [m] (nmap) */
   int nmap;                   /* 0 = scalar ratio, else >= 2 rows */
-  /* torque model (corpus GenTorque keys; see docs/MODELS-aero-steer.md) */
+  /* torque model (corpus GenTorque keys; see docs/MODELS.md) */
   double wheelI;              /* Steering.Wheel.I: steering wheel inertia [kg m^2] */
   double wheelD;              /* Steering.Wheel.d: steering wheel damping [Nm s/rad] */
   double rackMass;            /* Steering.Rack.mass [kg] */

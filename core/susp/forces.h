@@ -13,7 +13,7 @@
  * Lengths: "if no ... length is parametrized, minus wheel compression tz is
  * used" (spec 4.2-4.5): cm_suspDefaultLength. Evaluation allocates nothing and
  * accepts a NULL element (no element: zero force, zero derivative).
- * docs/MODELS-susp.md has the readings of the flattened equations. */
+ * docs/MODELS.md has the readings of the flattened equations. */
 #ifndef CMSIM_FORCES_H
 #define CMSIM_FORCES_H
 

@@ -11,7 +11,7 @@
  * with their derivatives. Evaluation allocates nothing.
  *
  * A chain holds the models valid for its wheel only, with parameters already
- * projected onto that wheel (InputSide -> wheel side, docs/MODELS-kc.md). */
+ * projected onto that wheel (InputSide -> wheel side, docs/MODELS.md). */
 #ifndef CMSIM_KC_H
 #define CMSIM_KC_H
 

@@ -8,7 +8,7 @@
  * blocks of equal Fz (cmuMapSec). Same interface as MF 5.2 (tire/tire.h), same
  * slip definitions (EQ 101-106), low-speed floors, side mirroring and first-order
  * relaxation. The combined-slip rule and every reading of the spec are in
- * docs/MODELS-tire-rt.md. Evaluation never allocates. */
+ * docs/MODELS.md. Evaluation never allocates. */
 #ifndef CMSIM_TIRE_RT_H
 #define CMSIM_TIRE_RT_H
 

@@ -8,7 +8,7 @@
  * Motion (B.1.1): a list of mini maneuvers, each with a limitation, a nominal longitudinal
  * and lateral motion and superimposed longitudinal and lateral offsets. The longitudinal
  * motion is piecewise constant acceleration, integrated event by event (step ends, speed
- * limits), so the state is exact at any time T. docs/MODELS-traffic.md gives every
+ * limits), so the state is exact at any time T. docs/MODELS.md gives every
  * interpretation made where the spec is silent.
  *
  * Pure maths: no parser, no I/O, no globals. Obsts_iGetObstcl (the infofile reader) lives
