@@ -140,23 +140,64 @@ static int wheels(cmiFile* veh, cmCar* c, cmiDiag* dg) {
   return bad ? -1 : 0;
 }
 
-/* an RT-Tire infofile? (a .tir or an MF52 infofile otherwise; the reader says why not) */
-static int isRTTire(const char* path) {
+/* the tire file as an infofile, read quietly: NULL for a .tir (or a file with errors, which
+ * cmi_tirLoad then reads again and reports) */
+static cmiFile* readTireInfo(const char* path) {
   cmiDiag quiet;
   cmi_diagInit(&quiet);
   cmiFile* f = NULL;
-  int rt = 0;
-  if (cmi_readFile(path, &quiet, &f) == 0) {
-    const cmiEntry* e = cmi_find(f, "FileIdent");
-    rt = e && e->type == CMI_KV && strncmp(e->val, "CarMaker-Tire-RTTire", 20) == 0;
+  cmi_readFile(path, &quiet, &f);
+  cmi_diagFree(&quiet);
+  return f;
+}
+
+/* wheel k's tire from its file: MF 5.2 (.tir or MF52 infofile) or RT-Tire (10.3) */
+static int loadTire(cmCar* c, int k, const char* path, cmiDiag* dg) {
+  cmiFile* f = readTireInfo(path);
+  const cmiEntry* e = f ? cmi_find(f, "FileIdent") : NULL;
+  int rc;
+  if (e && e->type == CMI_KV && strncmp(e->val, "CarMaker-Tire-RTTire", 20) == 0) {
+    cmTireRTCfg rcfg;
+    rc = cmi_tireRTFromInfo(f, &c->trtp[k], &rcfg, dg);
+    if (rc == 0) {
+      c->tkind[k] = 1;
+      rcfg.transient = 1;
+      cm_tireRTInit(&c->trt[k], &c->trtp[k], &rcfg);
+    }
+  } else {
+    cmTireMF52Cfg cfg;
+    if (f) {
+      cm_tireMF52Defaults(&c->tcoef[k]);
+      cm_tireMF52CfgDefaults(&cfg);
+      rc = cmi_tirFromInfo(f, &c->tcoef[k], &cfg, dg);
+    } else {
+      rc = cmi_tirLoad(path, &c->tcoef[k], &cfg, dg);
+    }
+    if (rc == 0) {
+      cfg.transient = 1;
+      cm_tireMF52Init(&c->tire[k], &c->tcoef[k], &cfg);
+    }
   }
   cmi_free(f);
-  cmi_diagFree(&quiet);
-  return rt;
+  return rc;
+}
+
+/* wheel k takes the tire already read for wheel j (the same file): MF coefficients are
+ * copied, RT-Tire tables are shared (wheel j owns them) */
+static void shareTire(cmCar* c, int k, int j) {
+  c->tkind[k] = c->tkind[j];
+  if (c->tkind[j] == 1) {
+    cm_tireRTInit(&c->trt[k], &c->trtp[j], &c->trt[j].cfg);
+    c->tkind[k] = 2;
+  } else {
+    c->tcoef[k] = c->tcoef[j];
+    cm_tireMF52Init(&c->tire[k], &c->tcoef[k], &c->tire[j].cfg);
+  }
 }
 
 static int tires(cmiFile* veh, cmiFile* tr, const cmiProject* proj, cmCar* c, cmiDiag* dg) {
-  int bad = 0;
+  int bad = 0, loaded[4] = {0, 0, 0, 0};
+  char paths[4][CMI_PATHMAX];
   for (int k = 0; k < 4; k++) {
     char key[32];
     snprintf(key, sizeof key, "Tire.%d", k);
@@ -177,25 +218,23 @@ static int tires(cmiFile* veh, cmiFile* tr, const cmiProject* proj, cmCar* c, cm
       continue;
     }
     cmVhclWheelPrm* w = &c->v.p.wheel[k];
-    if (isRTTire(path)) {
-      /* RT-Tire from its tables (10.3); the kinematic roll radius is the rolling radius */
-      cmTireRTCfg rcfg;
-      cm_tireRTCfgDefaults(&rcfg);
-      if (cmi_tireRTLoad(path, &c->trtp[k], &rcfg, dg) < 0) { bad = 1; continue; }
-      c->tkind[k] = 1;
-      rcfg.side = (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT;
-      rcfg.transient = 1;
-      cm_tireRTInit(&c->trt[k], &c->trtp[k], &rcfg);
-      w->R0 = c->trtp[k].nomRadius > 0 ? c->trtp[k].nomRadius : c->trtp[k].kinRollRadius;
-      w->cz = c->trtp[k].radialStiffness;
-      w->dz = c->trtp[k].radialDamping;
+    /* four wheels usually name one file: read it once */
+    snprintf(paths[k], sizeof paths[k], "%s", path);
+    int j = 0;
+    while (j < k && !(loaded[j] && strcmp(paths[j], path) == 0)) j++;
+    if (j < k) shareTire(c, k, j);
+    else if (loadTire(c, k, path, dg) < 0) { bad = 1; continue; }
+    loaded[k] = 1;
+    /* mounted on this side (the model mirrors a tire fitted for the other one) */
+    int side = (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT;
+    if (c->tkind[k] != 0) {
+      const cmTireRTPar* rp = c->trt[k].p;
+      c->trt[k].cfg.side = side;
+      w->R0 = rp->nomRadius > 0 ? rp->nomRadius : rp->kinRollRadius;
+      w->cz = rp->radialStiffness;
+      w->dz = rp->radialDamping;
     } else {
-      cmTireMF52Cfg cfg;
-      cm_tireMF52CfgDefaults(&cfg);
-      if (cmi_tirLoad(path, &c->tcoef[k], &cfg, dg) < 0) { bad = 1; continue; }
-      cfg.side = (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT;
-      cfg.transient = 1;
-      cm_tireMF52Init(&c->tire[k], &c->tcoef[k], &cfg);
+      c->tire[k].cfg.side = side;
       w->R0 = c->tcoef[k].UNLOADED_RADIUS;
       w->cz = c->tcoef[k].VERTICAL_STIFFNESS;
       w->dz = c->tcoef[k].VERTICAL_DAMPING;

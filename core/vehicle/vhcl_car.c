@@ -51,7 +51,7 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
 
 static void hookTire(void* ud, int k, const cmTireIn* in, cmTireOut* out) {
   cmCar* c = ud;
-  if (c->tkind[k] == 1) cm_tireRTEval(&c->trt[k], in, out);
+  if (c->tkind[k] != 0) cm_tireRTEval(&c->trt[k], in, out);
   else cm_tireMF52Eval(&c->tire[k], in, out);
 }
 
@@ -109,7 +109,7 @@ int cm_carAddStates(cmCar* c, cmSim* s) {
   bad |= cm_simAddState(s, "VhclStartCond.W.rot", v->rot, 4) < 0;
   for (int k = 0; k < 4; k++) {
     char n[64];
-    int rt = c->tkind[k] == 1;
+    int rt = c->tkind[k] != 0;
     snprintf(n, sizeof n, "VhclStartCond.T%s.u", POS[k]);
     bad |= cm_simAddState(s, n, rt ? &c->trt[k].u : &c->tire[k].u, 1) < 0;
     snprintf(n, sizeof n, "VhclStartCond.T%s.v", POS[k]);
@@ -304,7 +304,8 @@ static int carStart(void* self, char* err, size_t nerr) {
   if (n < 0) { snprintf(err, nerr, "the car does not settle to a static equilibrium in 20 s"); return -1; }
   c->v.s.u[0] = c->v0;
   for (int k = 0; k < 4; k++) {
-    double re = c->tkind[k] == 1 ? c->trtp[k].kinRollRadius : cm_tireMF52Re(&c->tcoef[k], c->v.o.fz[k]);
+    double re = c->tkind[k] != 0 ? c->trt[k].p->kinRollRadius
+                                 : cm_tireMF52Re(&c->tcoef[k], c->v.o.fz[k]);
     c->v.s.om[k] = re > 0 ? c->v0 / re : 0;
     c->tire[k].u = c->tire[k].v = 0;
     c->trt[k].u = c->trt[k].v = c->trt[k].w = 0;

@@ -26,7 +26,8 @@ typedef struct cmCar {
   cmDamper* damper[2];
   cmBuffer* buffer[2];
   cmStabi* stabi[2];
-  int tkind[4];                      /* 0: MF 5.2 (tcoef, tire), 1: RT-Tire (trtp, trt) */
+  int tkind[4];                      /* 0: MF 5.2 (tcoef, tire); 1: RT-Tire owning its tables
+                                      * (trtp, trt); 2: RT-Tire sharing another wheel's */
   cmTireMF52Coef tcoef[4];
   cmTireMF52 tire[4];
   cmTireRTPar trtp[4];
