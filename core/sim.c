@@ -161,12 +161,22 @@ static int calcSlot(cmSim* s, int* k, cmtSlot slot, const cmStepCtx* ctx) {
 
 /* the state after the cycle: every double quantity finite */
 static int healthy(cmSim* s) {
-  /* a sum is finite only if every term is: one test per cycle, the search only on failure */
-  double sum = 0.0;
-  for (int i = 0; i < s->ncheck; i++) sum += *s->checkptr[i] * 0.0;
-  for (int i = 0; i < s->nfloat; i++) sum += cm_qGet(s->dict, s->checkidx[s->ncheck + i]) * 0.0;
-  if (sum == 0.0) return 1;
-  for (int i = 0; i < s->ncheck + s->nfloat; i++) {
+  /* a sum is finite only if every term is: one test per cycle, the search only on failure
+   * (x * 0 is 0 for finite x, NaN for NaN and Inf). Four partial sums: one chain of ~400
+   * dependent additions would cost its latency, ~4 cycles each, every step. */
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  const double* const* p = s->checkptr;
+  int n = s->ncheck, i = 0;
+  for (; i + 3 < n; i += 4) {
+    s0 += *p[i] * 0.0;
+    s1 += *p[i + 1] * 0.0;
+    s2 += *p[i + 2] * 0.0;
+    s3 += *p[i + 3] * 0.0;
+  }
+  for (; i < n; i++) s0 += *p[i] * 0.0;
+  for (i = 0; i < s->nfloat; i++) s1 += cm_qGet(s->dict, s->checkidx[s->ncheck + i]) * 0.0;
+  if ((s0 + s1) + (s2 + s3) == 0.0) return 1;
+  for (i = 0; i < s->ncheck + s->nfloat; i++) {
     double v = cm_qGet(s->dict, s->checkidx[i]);
     if (!isfinite(v)) {
       snprintf(s->err, sizeof s->err, "t = %.6g s: %s became %s", s->time,

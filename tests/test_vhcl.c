@@ -5,6 +5,7 @@
 
 #include "vehicle/vhcl_eom.h"
 #include "vehicle/vhcl_static.h"
+#include "lib_car.h"
 #include "test.h"
 
 typedef struct TestCar {
@@ -229,7 +230,44 @@ static void rolls_forward(void) {
   ENSURE_NEAR(decel, 9.81, 0.03 * 9.81);
 }
 
+/* the mass matrix the block solve uses, checked two ways on the demo car (real K&C: the
+ * carriers turn with their compression, so B and D have every term) at arbitrary speeds:
+ * M udot = f for the assembled matrix (the block elimination against the plain product),
+ * and 1/2 u'M u = the kinetic energy summed from the bodies' velocities (an independent
+ * computation; spin and steering speeds zero, so the velocities are linear in u) */
+static void mass_matrix_blocks(void) {
+  Rig r;
+  ENSURE(rig(&r, NULL, NULL) == 0);
+  cmVhcl* c = &r.car->v;
+  const double u[CM_VHCL_NU] = {12.0, -0.7, 0.2, 0.05, -0.11, 0.3, 0.4, -0.25, 0.15, -0.6};
+  memcpy(c->s.u, u, sizeof u);
+  memset(c->s.om, 0, sizeof c->s.om);
+  memset(c->in.qd1, 0, sizeof c->in.qd1);
+  memset(c->in.qdd1, 0, sizeof c->in.qdd1);
+  c->s.q0[0] += 0.02;                    /* off the design position: turned carriers */
+  c->s.q0[3] -= 0.03;
+  ENSURE(cm_vhclEval(c) == 0);
+  double M[CM_VHCL_NU][CM_VHCL_NU];
+  cm_vhclMassMatrix(c, M);
+  double e2 = 0, fmax = 0;
+  for (int i = 0; i < CM_VHCL_NU; i++) {
+    double Mu = 0, Ma = 0;
+    for (int j = 0; j < CM_VHCL_NU; j++) {
+      ENSURE_NEAR(M[i][j], M[j][i], 1e-12);
+      Mu += M[i][j] * u[j];
+      Ma += M[i][j] * c->o.udot[j];
+    }
+    e2 += u[i] * Mu;
+    if (fabs(c->o.f[i]) > fmax) fmax = fabs(c->o.f[i]);
+    ENSURE_NEAR(Ma, c->o.f[i], 1e-11 * fmax + 1e-9);
+  }
+  ENSURE_NEAR(0.5 * e2, c->o.ekin, 1e-12 * c->o.ekin);
+  ENSURE(c->o.Mqq[0] > 0 && c->o.Mcol[0][3] != 0);   /* a carrier that turns: I b terms */
+  rigFree(&r);
+}
+
 const cmtTest test_vhcl[] = {
+    {"vhcl.mass_matrix_blocks", mass_matrix_blocks},
     {"vhcl.statics", statics},
     {"vhcl.statics_newton", statics_newton},
     {"vhcl.quarter_car_frequencies", quarter_car_frequencies},

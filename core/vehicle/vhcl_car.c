@@ -301,7 +301,7 @@ static void carrierOutputs(cmCar* c, int k) {
   }
   for (int j = 0; j < 6; j++) c->ccom[k][j] = c->cpose[k][j] - c->ckin[k][j];
   c->genFrc0[k] = o->Qsusp[k];
-  c->genInert0[k] = o->M[6 + k][6 + k];
+  c->genInert0[k] = o->Mqq[k];
   c->dampL[k] = kc->l[CM_KC_LDAMP];
   c->bufL[k] = kc->l[CM_KC_LBUF];
   c->stabiL[k] = kc->l[CM_KC_LSTABI];

@@ -82,53 +82,23 @@ static void cardanRate(double om[3], const cardanSC* t, const double d[3]) {
   om[2] = sx * d[1] + d[2];
 }
 
-/* ------------------------------------------------------------- linear algebra */
+/* ------------------------------------------------- the mass matrix by blocks */
 
-/* t - a[0] b[0] - a[1] b[1] - ... - a[n-1] b[n-1], subtracted in this order (two terms
- * per pass of the loop: the same operations as one at a time, less loop overhead) */
-static inline double subDot(double t, const double* a, const double* b, int n) {
-  int k = 0;
-  for (; k + 1 < n; k += 2) {
-    t -= a[k] * b[k];
-    t -= a[k + 1] * b[k + 1];
-  }
-  if (k < n) t -= a[k] * b[k];
-  return t;
-}
-
-/* solve M x = f for symmetric positive definite M (n x n, row-major) in place; -1 if not SPD */
-static int cholSolve(double* M, double* f, int n) {
-  for (int j = 0; j < n; j++) {
-    double* Mj = M + j * n;
-    double s = subDot(Mj[j], Mj, Mj, j);
-    if (!(s > 0)) return -1;
-    double d = sqrt(s);
-    Mj[j] = d;
-    for (int i = j + 1; i < n; i++) {
-      double* Mi = M + i * n;
-      Mi[j] = subDot(Mi[j], Mi, Mj, j) / d;
-    }
-  }
-  for (int i = 0; i < n; i++) {                /* L y = f */
-    const double* Mi = M + i * n;
-    f[i] = subDot(f[i], Mi, f, i) / Mi[i];
-  }
-  for (int i = n - 1; i >= 0; i--) {           /* L' x = y */
-    double t = f[i];
-    for (int k = i + 1; k < n; k++) t -= M[k * n + i] * f[k];
-    f[i] = t / M[i * n + i];
-  }
-  return 0;
-}
+/* M = [A B; B' D]: A (6 x 6) couples the body speeds v, w; column k of B couples them with
+ * compression speed k, and D is diagonal (a carrier moves only with its own compression,
+ * and the carriers meet only through the body). A = [m_tot 1, -[mc]x; [mc]x, J] is summed
+ * from the total mass m_tot, the first moment mc = sum m c and J = sum m [c]x'[c]x + I, so a
+ * body adds 1 + 3 + 6 numbers instead of 36. */
+typedef cmVhclMassSum massSum;
 
 /* --------------------------------------------------- one body's Kane terms */
 
 /* a body whose velocity is v + w x c + a*qd (a = 0 for the vehicle body) and whose
- * angular velocity is w + b*qd: add m V'V + W'IW to M and V'(F) + W'(T) to f.
- * slot: index of its compression speed (-1 for the body). */
-static void addBody(double M[CM_VHCL_NU][CM_VHCL_NU], double f[CM_VHCL_NU], double m,
-                    const double I[3][3], const double c[3], const double a[3], const double b[3],
-                    int slot, const double F[3], const double T[3]) {
+ * angular velocity is w + b*qd: add its share of m V'V + W'IW to the blocks of M and
+ * V'(F) + W'(T) to f. slot: index of its compression speed (-1 for the body). */
+static void addBody(massSum* ms, cmVhclOut* o, double f[CM_VHCL_NU], double m, const double I[3][3],
+                    const double c[3], const double a[3], const double b[3], int slot,
+                    const double F[3], const double T[3]) {
   /* generalized force: V'F = [F ; c x F ; a.F], W'T = [0 ; T ; b.T] */
   double cF[3];
   cross(cF, c, F);
@@ -136,34 +106,106 @@ static void addBody(double M[CM_VHCL_NU][CM_VHCL_NU], double f[CM_VHCL_NU], doub
     f[i] += F[i];
     f[3 + i] += cF[i] + T[i];
   }
-  /* mass matrix: m [I, -[c]x ; [c]x, -[c]x[c]x] + [0 0; 0 I] */
-  double C[3][3] = {{0, -c[2], c[1]}, {c[2], 0, -c[0]}, {-c[1], c[0], 0}};
-  /* [c]x' [c]x written out: the sum over k of C[k][i] C[k][j] without its products with
-   * the zero diagonal of [c]x (the same value: only exact zeros are left out) */
-  double c00 = c[0] * c[0], c11 = c[1] * c[1], c22 = c[2] * c[2];
-  double c01 = -(c[1] * c[0]), c02 = -(c[2] * c[0]), c12 = -(c[2] * c[1]);
-  double K[3][3] = {{c22 + c11, c01, c02}, {c01, c22 + c00, c12}, {c02, c12, c11 + c00}};
-  for (int i = 0; i < 3; i++) {
-    M[i][i] += m;
-    for (int j = 0; j < 3; j++) {
-      M[i][3 + j] -= m * C[i][j];
-      M[3 + i][j] += m * C[i][j];
-      M[3 + i][3 + j] += m * K[i][j] + I[i][j];
-    }
-  }
+  /* m [c]x'[c]x + I = m ((c.c) 1 - c c') + I */
+  double cc = dot(c, c);
+  ms->m += m;
+  axpy(ms->mc, m, c);
+  ms->J[0] += m * (cc - c[0] * c[0]) + I[0][0];
+  ms->J[1] += I[1][0] - m * c[1] * c[0];
+  ms->J[2] += m * (cc - c[1] * c[1]) + I[1][1];
+  ms->J[3] += I[2][0] - m * c[2] * c[0];
+  ms->J[4] += I[2][1] - m * c[2] * c[1];
+  ms->J[5] += m * (cc - c[2] * c[2]) + I[2][2];
   if (slot < 0) return;
-  int q = 6 + slot;
+  /* column of compression speed q: [m a ; m c x a + I b], diagonal m a.a + b.I b */
   double ca[3], Ib[3];
   cross(ca, c, a);
   matVec(Ib, I, b);
-  f[q] += dot(a, F) + dot(b, T);
+  f[6 + slot] += dot(a, F) + dot(b, T);
+  double* Bk = o->Mcol[slot];
   for (int i = 0; i < 3; i++) {
-    M[i][q] += m * a[i];
-    M[q][i] += m * a[i];
-    M[3 + i][q] += m * ca[i] + Ib[i];
-    M[q][3 + i] += m * ca[i] + Ib[i];
+    Bk[i] = m * a[i];
+    Bk[3 + i] = m * ca[i] + Ib[i];
   }
-  M[q][q] += m * dot(a, a) + dot(b, Ib);
+  o->Mqq[slot] = m * dot(a, a) + dot(b, Ib);
+}
+
+/* the body block A of M from the sums (full, symmetric) */
+static void bodyBlock(double A[6][6], const massSum* ms) {
+  const double* x = ms->mc;
+  const double C[3][3] = {{0, -x[2], x[1]}, {x[2], 0, -x[0]}, {-x[1], x[0], 0}};
+  const double J[3][3] = {{ms->J[0], ms->J[1], ms->J[3]},
+                          {ms->J[1], ms->J[2], ms->J[4]},
+                          {ms->J[3], ms->J[4], ms->J[5]}};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      A[i][j] = i == j ? ms->m : 0.0;
+      A[i][3 + j] = -C[i][j];
+      A[3 + i][j] = C[i][j];
+      A[3 + i][3 + j] = J[i][j];
+    }
+}
+
+/* solve M udot = f by the blocks: the compression speeds are eliminated first (D is
+ * diagonal), which leaves the 6 x 6 Schur complement S = A - B D^-1 B' for the body speeds
+ * (positive definite when M is), solved by Cholesky; then udot_q = (f_q - B_q' udot_b) / D_q.
+ * -1 if S is not positive definite. */
+static int blockSolve(const cmVhclOut* o, const massSum* ms, const double f[CM_VHCL_NU],
+                      double x[CM_VHCL_NU]) {
+  double S[6][6], r[6];
+  bodyBlock(S, ms);
+  for (int i = 0; i < 6; i++) r[i] = f[i];
+  for (int k = 0; k < 4; k++) {
+    const double* Bk = o->Mcol[k];
+    double id = 1.0 / o->Mqq[k];
+    for (int i = 0; i < 6; i++) {
+      double bi = Bk[i] * id;
+      r[i] -= bi * f[6 + k];
+      for (int j = 0; j <= i; j++) S[i][j] -= bi * Bk[j];
+    }
+  }
+  /* Cholesky S = L L' in the lower triangle */
+  for (int j = 0; j < 6; j++) {
+    double s = S[j][j];
+    for (int k = 0; k < j; k++) s -= S[j][k] * S[j][k];
+    if (!(s > 0)) return -1;
+    double d = sqrt(s), id = 1.0 / d;
+    S[j][j] = d;
+    for (int i = j + 1; i < 6; i++) {
+      double t = S[i][j];
+      for (int k = 0; k < j; k++) t -= S[i][k] * S[j][k];
+      S[i][j] = t * id;
+    }
+  }
+  for (int i = 0; i < 6; i++) {                /* L y = r */
+    double t = r[i];
+    for (int k = 0; k < i; k++) t -= S[i][k] * r[k];
+    r[i] = t / S[i][i];
+  }
+  for (int i = 5; i >= 0; i--) {               /* L' x = y */
+    double t = r[i];
+    for (int k = i + 1; k < 6; k++) t -= S[k][i] * r[k];
+    r[i] = t / S[i][i];
+  }
+  for (int i = 0; i < 6; i++) x[i] = r[i];
+  for (int k = 0; k < 4; k++) {
+    double t = f[6 + k];
+    for (int i = 0; i < 6; i++) t -= o->Mcol[k][i] * r[i];
+    x[6 + k] = t / o->Mqq[k];
+  }
+  return 0;
+}
+
+void cm_vhclMassMatrix(const cmVhcl* c, double M[CM_VHCL_NU][CM_VHCL_NU]) {
+  double A[6][6];
+  bodyBlock(A, &c->o.msum);
+  memset(M, 0, sizeof(double) * CM_VHCL_NU * CM_VHCL_NU);
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++) M[i][j] = A[i][j];
+  for (int k = 0; k < 4; k++) {
+    for (int i = 0; i < 6; i++) M[i][6 + k] = M[6 + k][i] = c->o.Mcol[k][i];
+    M[6 + k][6 + k] = c->o.Mqq[k];
+  }
 }
 
 /* ------------------------------------------------------------------- public */
@@ -206,13 +248,15 @@ int cm_vhclEval(cmVhcl* c) {
   const double* v = s->u;
   const double* w = s->u + 3;
   const double* qd0 = s->u + 6;
-  double M[CM_VHCL_NU][CM_VHCL_NU];
-  double f[CM_VHCL_NU];
-  memset(M, 0, sizeof M);
-  memset(f, 0, sizeof f);
+  massSum ms = {0, {0, 0, 0}, {0, 0, 0, 0, 0, 0}};
+  double* f = o->f;
+  memset(f, 0, sizeof o->f);
   const int nw = p->nwheel ? p->nwheel : 4;
   /* the compression speeds of absent wheels: a unit mass with no force (udot = 0) */
-  for (int k = nw; k < 4; k++) M[6 + k][6 + k] = 1.0;
+  for (int k = nw; k < 4; k++) {
+    memset(o->Mcol[k], 0, sizeof o->Mcol[k]);
+    o->Mqq[k] = 1.0;
+  }
 
   /* gravity in Fr1 */
   double g0[3] = {0, 0, -p->g}, g1[3];
@@ -234,7 +278,7 @@ int cm_vhclEval(cmVhcl* c) {
   cross(Tb, w, Iw);
   for (int i = 0; i < 3; i++) Tb[i] = -Tb[i];
   static const double zero[3] = {0, 0, 0};
-  addBody(M, f, p->mass, p->I, p->com, zero, zero, -1, Fb, Tb);
+  addBody(&ms, o, f, p->mass, p->I, p->com, zero, zero, -1, Fb, Tb);
   memset(o->Faero, 0, sizeof o->Faero);
   memset(o->Maero, 0, sizeof o->Maero);
   if (c->h.aero) {
@@ -380,20 +424,18 @@ int cm_vhclEval(cmVhcl* c) {
       Fc[i] = wp->mass * (g1[i] - arem[i]) + Fk1[i];
       Tc[i] = Tk1[i] - Ial[i] - gyr[i];
     }
-    addBody(M, f, wp->mass, Ik, cpos, a, b, k, Fc, Tc);
+    addBody(&ms, o, f, wp->mass, Ik, cpos, a, b, k, Fc, Tc);
     o->ekin += 0.5 * (wp->mass * dot(vk, vk) + dot(omk, Iom)) + 0.5 * wp->Ispin * s->om[k] * s->om[k];
     o->epot += wp->mass * p->g * wc0[2];
   }
   /* body kinetic energy */
   o->ekin += 0.5 * (p->mass * dot(vb, vb) + dot(w, Iw));
 
-  memcpy(o->M, M, sizeof M);
-  memcpy(o->f, f, sizeof f);
-  if (cholSolve(&M[0][0], f, CM_VHCL_NU) < 0) return -1;
-  memcpy(o->udot, f, sizeof f);
+  o->msum = ms;
+  if (blockSolve(o, &ms, f, o->udot) < 0) return -1;
   double wv[3];
   cross(wv, w, v);
-  for (int i = 0; i < 3; i++) o->a1[i] = f[i] + wv[i];
+  for (int i = 0; i < 3; i++) o->a1[i] = o->udot[i] + wv[i];
   return 0;
 }
 

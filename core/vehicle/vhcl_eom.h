@@ -10,8 +10,8 @@
  * Formulation: Kane's method with the partial velocities of each body from the
  * kinematics (vel = V u + v_t, angvel = W u + w_t); M = sum m V'V + W'IW, the
  * generalized forces collect gravity, tires, aerodynamics and the force elements
- * (through their lengths: Q_q0 += F dl/dq0). M udot = f is solved by Cholesky
- * (10 x 10); the step is semi-implicit (symplectic) Euler. See docs/MODELS.md.
+ * (through their lengths: Q_q0 += F dl/dq0). M udot = f is solved by blocks (the
+ * compression speeds eliminated, then a 6 x 6 Cholesky); the step is semi-implicit (symplectic) Euler. See docs/MODELS.md.
  *
  * The model's parts come in through hooks so that this file knows nothing of
  * files or of a particular kinematics, spring or tire model. */
@@ -89,11 +89,20 @@ typedef struct cmVhclState {
   double om[4], rot[4];       /* wheel spin rate [rad/s] and angle [rad] */
 } cmVhclState;
 
+/* the body-speed block of the mass matrix as sums over the bodies (vhcl_eom.c) */
+typedef struct cmVhclMassSum {
+  double m, mc[3];            /* total mass, first moment sum m c about the Fr1 origin */
+  double J[6];                /* sum m [c]x'[c]x + I: J00 J10 J11 J20 J21 J22 */
+} cmVhclMassSum;
+
 /* everything computed in one evaluation, kept for the quantities */
 typedef struct cmVhclOut {
   double R[3][3];             /* Fr1 -> Fr0 */
   double udot[CM_VHCL_NU];
-  double M[CM_VHCL_NU][CM_VHCL_NU];  /* mass matrix (before factorization) */
+  /* the mass matrix M = [A B; B' D] by blocks (cm_vhclMassMatrix assembles it) */
+  cmVhclMassSum msum;         /* A, the body speeds' block */
+  double Mcol[4][6];          /* B: column of each compression speed in the body rows */
+  double Mqq[4];              /* D: diagonal, the generalized inertia of each compression */
   double f[CM_VHCL_NU];       /* generalized forces incl. velocity terms */
   double a1[3];               /* acceleration of the Fr1 origin, Fr1 components [m/s^2] */
   cmKcOut kc[4];
@@ -133,6 +142,9 @@ int cm_vhclStep(cmVhcl* c);
 /* settle to static equilibrium: heavily damped steps, then all speeds zero;
  * returns the number of steps, or -1 if it did not settle in maxsteps */
 int cm_vhclSettle(cmVhcl* c, int maxsteps, double tol);
+
+/* the full mass matrix of the last evaluation (for tests and diagnostics) */
+void cm_vhclMassMatrix(const cmVhcl* c, double M[CM_VHCL_NU][CM_VHCL_NU]);
 
 /* small helpers shared with the tests */
 void cm_quatToMat(const double q[4], double R[3][3]);
