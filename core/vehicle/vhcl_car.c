@@ -23,7 +23,7 @@ static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, 
 
 /* the loads the compliance models respond to (spec 5.4: forces and torques at the wheel
  * centre, Fr1): the tire's force on the wheel, and its torque about the wheel centre - the
- * contact force's lever r x F plus the tire torques Mx My Mz (vhcl_eom's Mtire0). The
+ * contact force's lever r x F plus the tire torques Mx My Mz (vhcl_eom's Mtire1). The
  * spin-axis part is included: it is what a K&C rig applies with the wheel held. Opposite
  * wheel: the same, and the damper forces of both. */
 static void carLoads(cmCar* c) {
@@ -31,9 +31,8 @@ static void carLoads(cmCar* c) {
   const cmVhclOut* o = &c->v.o;
   for (int k = 0; k < 4; k++) {
     cmKcLoad* L = &c->kcLoad[k];
-    const double* M0 = o->Mtire0[k];
     memcpy(L->f, o->Ftire1[k], sizeof L->f);
-    for (int i = 0; i < 3; i++) L->m[i] = o->R[0][i] * M0[0] + o->R[1][i] * M0[1] + o->R[2][i] * M0[2];
+    memcpy(L->m, o->Mtire1[k], sizeof L->m);
     L->fDamp = c->dampF[k];
   }
   for (int k = 0; k < 4; k++) {

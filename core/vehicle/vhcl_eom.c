@@ -336,78 +336,74 @@ int cm_vhclEval(cmVhcl* c) {
                    Rc[i][2] * wp->I[2] * Rc[j][2];
 
     /* tire contact: the point of the wheel plane closest to the road plane under the
-     * wheel centre (flat ground z = 0 without a road) */
-    double wc0[3], yw0[3], ey[3] = {Rc[0][1], Rc[1][1], Rc[2][1]};
+     * wheel centre (flat ground z = 0 without a road). The road answers in Fr0; the
+     * contact geometry is done in Fr1 (the normal turned once), where the carrier's
+     * velocities and the Kane terms are. */
+    double wc0[3], ey[3] = {Rc[0][1], Rc[1][1], Rc[2][1]};
     matVec(wc0, R, cpos);
     axpy(wc0, 1, s->r);
-    matVec(yw0, R, ey);
-    double n[3] = {0, 0, 1}, d[3], zr = 0, mu = in->mu;
-    if (c->h.surface) c->h.surface(c->h.ud, k, wc0[0], wc0[1], &zr, n, &mu);
-    double ny = dot(n, yw0);
-    for (int i = 0; i < 3; i++) d[i] = -(n[i] - ny * yw0[i]);
+    double n0[3] = {0, 0, 1}, n[3], d[3], zr = 0, mu = in->mu;
+    if (c->h.surface) c->h.surface(c->h.ud, k, wc0[0], wc0[1], &zr, n0, &mu);
+    matTVec(n, R, n0);
+    double ny = dot(n, ey);
+    for (int i = 0; i < 3; i++) d[i] = -(n[i] - ny * ey[i]);
     double dn = norm(d);
     for (int i = 0; i < 3; i++) d[i] /= dn;
     /* centre to the road plane along d: n.(W + s d - (x, y, zr)) = 0 */
-    double nd = dot(n, d), hw = n[2] * (wc0[2] - zr);
+    double nd = dot(n, d), hw = n0[2] * (wc0[2] - zr);
     double dist = nd < -1e-9 ? -hw / nd : 1e9;
     double defl = wp->R0 - dist;
-    double P0[3];
-    for (int i = 0; i < 3; i++) P0[i] = wc0[i] + (defl > 0 ? dist : wp->R0) * d[i];
+    double rel1[3], rel0[3], P0[3];         /* wheel centre to contact point, Fr1 and Fr0 */
+    for (int i = 0; i < 3; i++) rel1[i] = (defl > 0 ? dist : wp->R0) * d[i];
+    matVec(rel0, R, rel1);
+    for (int i = 0; i < 3; i++) P0[i] = wc0[i] + rel0[i];
     memcpy(o->wc0[k], wc0, sizeof wc0);
     memcpy(o->P0[k], P0, sizeof P0);
     double xH[3], yH[3];
-    cross(xH, yw0, n);
+    cross(xH, ey, n);
     double nx = norm(xH);
     for (int i = 0; i < 3; i++) xH[i] /= nx;
     cross(yH, n, xH);
     /* velocity of the contact point */
-    double P1[3], rel0[3], rel1[3], vP1[3], vP0[3], wxr[3];
-    for (int i = 0; i < 3; i++) rel0[i] = P0[i] - s->r[i];
-    matTVec(P1, R, rel0);
-    for (int i = 0; i < 3; i++) rel1[i] = P1[i] - cpos[i];
+    double vP[3], wxr[3];
     cross(wxr, omk, rel1);
-    for (int i = 0; i < 3; i++) vP1[i] = vk[i] + wxr[i];
-    matVec(vP0, R, vP1);
+    for (int i = 0; i < 3; i++) vP[i] = vk[i] + wxr[i];
     double fz = 0;
     if (defl > 0) {
-      fz = wp->cz * defl - wp->dz * dot(vP0, n);
+      fz = wp->cz * defl - wp->dz * dot(vP, n);
       if (fz < 0) fz = 0;
       o->etire += 0.5 * wp->cz * defl * defl;
     }
     o->fz[k] = fz;
     cmTireIn* ti = &o->tin[k];
-    ti->vP[0] = dot(vP0, xH);
-    ti->vP[1] = dot(vP0, yH);
+    ti->vP[0] = dot(vP, xH);
+    ti->vP[1] = dot(vP, yH);
     ti->vP[2] = 0;
     ti->omega = s->om[k];
     ti->fz = fz;
     /* inclination (ISO 8855, as the MF tire wants it): positive for a positive rotation
-     * about FrH x, the top of the wheel to the right; the axis yw0 then points up: ny > 0 */
+     * about FrH x, the top of the wheel to the right; the axis ey then points up: ny > 0 */
     ti->camber = asin(ny);
     ti->mu = mu;
     ti->dt = c->dt;
     cmTireOut* to = &o->tout[k];
     memset(to, 0, sizeof *to);
     if (fz > 0) c->h.tire(c->h.ud, k, ti, to);
-    double F0[3], T0[3];
+    double Fk1[3], Tk1[3];
     for (int i = 0; i < 3; i++) {
-      F0[i] = to->F[0] * xH[i] + to->F[1] * yH[i] + fz * n[i];
-      T0[i] = to->T[0] * xH[i] + to->T[1] * yH[i] + to->T[2] * n[i];
+      Fk1[i] = to->F[0] * xH[i] + to->F[1] * yH[i] + fz * n[i];
+      Tk1[i] = to->T[0] * xH[i] + to->T[1] * yH[i] + to->T[2] * n[i];
     }
     /* torque about the wheel centre; its part about the axis spins the wheel */
-    double r0w[3], Tw0[3];
-    for (int i = 0; i < 3; i++) r0w[i] = P0[i] - wc0[i];
-    cross(Tw0, r0w, F0);
-    axpy(Tw0, 1, T0);
-    memcpy(o->Mtire0[k], Tw0, sizeof Tw0);
-    double tau = dot(Tw0, yw0);
+    double Tw[3];
+    cross(Tw, rel1, Fk1);
+    axpy(Tk1, 1, Tw);
+    memcpy(o->Mtire1[k], Tk1, sizeof Tk1);
+    double tau = dot(Tk1, ey);
     o->tauSpin[k] = tau;
     /* what the carrier feels: the rest of the tire torque, and the reaction of drive and
      * brake about the axis (the applied brake torque is found in cm_vhclStep) */
-    axpy(Tw0, -tau, yw0);
-    double Fk1[3], Tk1[3];
-    matTVec(Fk1, R, F0);
-    matTVec(Tk1, R, Tw0);
+    axpy(Tk1, -tau, ey);
     memcpy(o->Ftire1[k], Fk1, sizeof Fk1);
     /* Kane terms of the carrier: F - m a_rem, T - I al_rem - om x I om */
     double arem[3], alrem[3], Iom[3], gyr[3], Fc[3], Tc[3], tmp[3];

@@ -113,8 +113,8 @@ typedef struct cmVhclOut {
   cmTireIn tin[4];
   cmTireOut tout[4];
   double Ftire1[4][3];        /* tire force on the wheel in Fr1 [N] */
-  double Mtire0[4][3];        /* its torque about the wheel centre (contact force's lever and
-                               * the tire torques, the spin axis included), Fr0 [Nm] */
+  double Mtire1[4][3];        /* its torque about the wheel centre (contact force's lever and
+                               * the tire torques, the spin axis included), Fr1 [Nm] */
   double tauSpin[4];          /* tire torque about the wheel axis [Nm] */
   double Faero[3], Maero[3];  /* Fr1 */
   double ekin, epot;          /* kinetic and gravity potential energy [J] (tires' spring extra) */
