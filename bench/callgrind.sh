@@ -37,6 +37,17 @@ echo "callgrind, $RUN (dt = 1 ms): Ir(2 s) = $T2, Ir(4 s) = $T4"
 echo "  instructions per step: $(( (T4 - T2) / 2000 ))   ((Ir(4 s) - Ir(2 s)) / 2000)"
 echo "  instructions of startup + settling + 2000 steps: $T2"
 echo "  instructions from process start to the first step and exit (--tend 0.001): $T0"
+# the stepping thread alone: the background writer's share (bgwrite.c, pre-faulting and
+# zeroing buffers) depends on the timing of the two threads and moves the total by ~1,000
+main_step() {
+  callgrind_annotate --inclusive=yes --threshold=100 "$1" 2>/dev/null |
+    awk '/core\/run.c:cm_run/ { n = $1; gsub(",", "", n); print n; exit }'
+}
+M2=$(main_step "$DIR/cg.2.out")
+M4=$(main_step "$DIR/cg.4.out")
+if [ -n "$M2" ] && [ -n "$M4" ]; then
+  echo "  stepping thread (cm_run inclusive) per step: $(( (M4 - M2) / 2000 ))"
+fi
 for mode in excl incl; do
   opt=""
   [ $mode = incl ] && opt="--inclusive=yes"
