@@ -328,12 +328,12 @@ int cm_vhclEval(cmVhcl* c) {
       vk[i] += v[i] + cdot[i];
       omk[i] = w[i] + omr[i];
     }
-    /* inertia in Fr1: Rc diag(I) Rc' */
+    /* inertia in Fr1: Rc diag(I) Rc' (symmetric: the lower triangle, mirrored) */
     double Ik[3][3];
     for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++)
-        Ik[i][j] = Rc[i][0] * wp->I[0] * Rc[j][0] + Rc[i][1] * wp->I[1] * Rc[j][1] +
-                   Rc[i][2] * wp->I[2] * Rc[j][2];
+      for (int j = 0; j <= i; j++)
+        Ik[i][j] = Ik[j][i] = Rc[i][0] * wp->I[0] * Rc[j][0] + Rc[i][1] * wp->I[1] * Rc[j][1] +
+                              Rc[i][2] * wp->I[2] * Rc[j][2];
 
     /* tire contact: the point of the wheel plane closest to the road plane under the
      * wheel centre (flat ground z = 0 without a road). The road answers in Fr0; the
@@ -435,6 +435,15 @@ int cm_vhclEval(cmVhcl* c) {
   return 0;
 }
 
+/* fmod(x, 2 pi): a rotation angle after one step is within 4 pi, where the subtraction is
+ * exact (Sterbenz) and so is fmod's value, without its call */
+static double wrapTurn(double x) {
+  const double turn = 2 * M_PI;
+  if (x < turn && x > -turn) return x;
+  if (x < 2 * turn && x > -2 * turn) return x > 0 ? x - turn : x + turn;
+  return fmod(x, turn);
+}
+
 /* the brake as Coulomb friction on the spin: it stops the wheel but never reverses it */
 static double spinUpdate(double om, double dt, double I, double tau, double Tbrake) {
   double om1 = om + dt * tau / I;
@@ -465,7 +474,7 @@ int cm_vhclStep(cmVhcl* c) {
     }
     if (c->damp_settle > 0) om = 0;
     s->om[k] = om;
-    s->rot[k] = fmod(s->rot[k] + dt * om, 2 * M_PI);
+    s->rot[k] = wrapTurn(s->rot[k] + dt * om);
   }
   /* then positions with the new speeds */
   double v0[3];
