@@ -63,6 +63,7 @@ typedef struct Buf {
 
 static void put(Buf* b, const char* s, size_t n) {
   if (b->oom) return;
+  if (n > ((size_t)-1) / 4 - b->n) { b->oom = 1; return; }   /* no size can overflow below */
   if (b->n + n + 1 > b->cap) {
     size_t cap = b->cap ? b->cap : 1024;
     while (cap < b->n + n + 1) cap *= 2;

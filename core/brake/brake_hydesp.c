@@ -480,7 +480,7 @@ static int subStep(cmBrakeHyd* h, const mcState* mc, conn* cn, const int* pos, d
                    double* err) {
   enum { N = CMB_NNODE };
   double v0[N], v[N], q[NCONN], ga[NCONN], gb[NCONN], pn[N], sn[N], dv[N], qs0[2] = {0, 0};
-  double jac[N * N], r[N], gsec[NCONN], dpPrev[NCONN], dv0[N];
+  double jac[N * N], r[N], gsec[NCONN], dpPrev[NCONN], dv0[N] = {0}; /* set on the first iteration */
   unsigned char on[NCONN], sec[NCONN];
   int haveLU = 0;
   const cmBrakeHydPar* p = &h->p;
