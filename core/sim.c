@@ -2,6 +2,7 @@
 #include "sim.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,7 +41,7 @@ void cm_simFree(cmSim* s) {
   cm_dvaFree(s->dva);
   cm_dictFree(s->dict);
   free(s->checkidx);
-  free(s->checkptr);
+  free(s->checkrun);
   free(s);
 }
 
@@ -108,6 +109,11 @@ static void orderModels(cmSim* s) {
   }
 }
 
+static int cmpAddr(const void* a, const void* b) {
+  uintptr_t x = *(const uintptr_t*)a, y = *(const uintptr_t*)b;
+  return (x > y) - (x < y);
+}
+
 int cm_simStart(cmSim* s, char* err, size_t nerr) {
   orderModels(s);
   char msg[400];
@@ -119,20 +125,37 @@ int cm_simStart(cmSim* s, char* err, size_t nerr) {
       return -1;
     }
   }
-  /* every double quantity is checked for NaN/Inf after each cycle */
+  /* every double quantity is checked for NaN/Inf after each cycle: their addresses sorted
+   * and joined into runs of adjacent doubles (the models' quantities are mostly fields
+   * side by side: DM_DLC's 340 are 17 runs), read as arrays in the loop */
   int n = cm_dictCount(s->dict);
-  s->checkidx = malloc((size_t)(n > 0 ? n : 1) * sizeof *s->checkidx);
-  s->checkptr = malloc((size_t)(n > 0 ? n : 1) * sizeof *s->checkptr);
-  if (!s->checkidx || !s->checkptr) { snprintf(err, nerr, "out of memory"); return -1; }
+  size_t cap = (size_t)(n > 0 ? n : 1);
+  s->checkidx = malloc(cap * sizeof *s->checkidx);
+  s->checkrun = malloc(cap * sizeof *s->checkrun);
+  uintptr_t* addr = malloc(cap * sizeof *addr);
+  if (!s->checkidx || !s->checkrun || !addr) {
+    free(addr);
+    snprintf(err, nerr, "out of memory");
+    return -1;
+  }
   s->ncheck = 0;
   for (int i = 0; i < n; i++) {
     cmColumn col;
-    /* doubles by pointer (the loop reads them directly); floats through cm_qGet */
+    /* doubles by address (the loop reads them directly); floats through cm_qGet */
     if (cm_dictType(s->dict, i) == CM_QDOUBLE && cm_dictColumn(s->dict, i, &col) == CM_DICT_OK) {
-      s->checkptr[s->ncheck] = col.ptr;
+      addr[s->ncheck] = (uintptr_t)col.ptr;
       s->checkidx[s->ncheck++] = i;
     }
   }
+  qsort(addr, (size_t)s->ncheck, sizeof *addr, cmpAddr);
+  s->nrun = 0;
+  for (int i = 0; i < s->ncheck; i++) {
+    if (i > 0 && addr[i] == addr[i - 1]) continue;            /* an alias */
+    cmCheckRun* r = s->nrun > 0 ? &s->checkrun[s->nrun - 1] : NULL;
+    if (r && addr[i] == (uintptr_t)(r->p + r->n)) r->n++;
+    else s->checkrun[s->nrun++] = (cmCheckRun){(const double*)addr[i], 1};
+  }
+  free(addr);
   s->nfloat = 0;
   for (int i = 0; i < n; i++)
     if (cm_dictType(s->dict, i) == CM_QFLOAT) s->checkidx[s->ncheck + s->nfloat++] = i;
@@ -161,21 +184,25 @@ static int calcSlot(cmSim* s, int* k, cmtSlot slot, const cmStepCtx* ctx) {
 
 /* the state after the cycle: every double quantity finite */
 static int healthy(cmSim* s) {
-  /* a sum is finite only if every term is: one test per cycle, the search only on failure
-   * (x * 0 is 0 for finite x, NaN for NaN and Inf). Four partial sums: one chain of ~400
-   * dependent additions would cost its latency, ~4 cycles each, every step. */
+  /* a sum is finite if every term is: one test per cycle, the search only when it is not
+   * (NaN and Inf propagate; a sum of finite terms that overflows only sends the check to the
+   * search, which then finds nothing). Four partial sums: one chain of ~400 dependent
+   * additions would cost its latency, ~4 cycles each, every step. */
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  const double* const* p = s->checkptr;
-  int n = s->ncheck, i = 0;
-  for (; i + 3 < n; i += 4) {
-    s0 += *p[i] * 0.0;
-    s1 += *p[i + 1] * 0.0;
-    s2 += *p[i + 2] * 0.0;
-    s3 += *p[i + 3] * 0.0;
+  int i;
+  for (int r = 0; r < s->nrun; r++) {
+    const double* x = s->checkrun[r].p;
+    int n = s->checkrun[r].n;
+    for (i = 0; i + 3 < n; i += 4) {
+      s0 += x[i];
+      s1 += x[i + 1];
+      s2 += x[i + 2];
+      s3 += x[i + 3];
+    }
+    for (; i < n; i++) s0 += x[i];
   }
-  for (; i < n; i++) s0 += *p[i] * 0.0;
-  for (i = 0; i < s->nfloat; i++) s1 += cm_qGet(s->dict, s->checkidx[s->ncheck + i]) * 0.0;
-  if ((s0 + s1) + (s2 + s3) == 0.0) return 1;
+  for (i = 0; i < s->nfloat; i++) s1 += cm_qGet(s->dict, s->checkidx[s->ncheck + i]);
+  if (isfinite((s0 + s1) + (s2 + s3))) return 1;
   for (i = 0; i < s->ncheck + s->nfloat; i++) {
     double v = cm_qGet(s->dict, s->checkidx[i]);
     if (!isfinite(v)) {

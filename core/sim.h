@@ -23,6 +23,12 @@ typedef struct cmStateVar {
   int n;
 } cmStateVar;
 
+/* quantities that lie next to each other in memory, checked as one array */
+typedef struct cmCheckRun {
+  const double* p;
+  int n;
+} cmCheckRun;
+
 typedef struct cmSimConfig {
   double dt;                  /* fixed step [s] (default 1 ms) */
   double tend;                /* end of the run [s]; <= 0: no time limit */
@@ -62,8 +68,8 @@ typedef struct cmSim {
   char endmsg[256];           /* and why */
   char warn[512];             /* the last warning text */
   int* checkidx;              /* double quantities checked for NaN/Inf each cycle (ncheck) */
-  const double** checkptr;    /* ... their storage, read directly in the loop (ncheck) */
-  int ncheck;
+  cmCheckRun* checkrun;       /* ... their storage as runs of adjacent doubles (nrun) */
+  int ncheck, nrun;
   int nfloat;                 /* float quantities checked after the doubles in checkidx */
   cmStateVar state[CM_MAXSTATE];     /* snapshot state (nstate) */
   int nstate;

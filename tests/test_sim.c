@@ -1,5 +1,6 @@
 /* test_sim.c - the run context and step loop, exercised with model families that
  * live only in this test: a damped oscillator, a cycle-order probe, a failing model */
+#include <float.h>
 #include <stdlib.h>
 
 #include "sim.h"
@@ -87,7 +88,7 @@ static const cmFamily probeIn = {"IO_In", CM_SLOT_IO_IN, probeKinds};
 
 /* ---- a model that fails at a given cycle: by NaN or by returning an error ---- */
 typedef struct Bad {
-  double when, how, q;
+  double when, how, q, r;
 } Bad;
 static void* badCreate(const double* prm, char* err, size_t nerr) {
   (void)err;
@@ -100,17 +101,23 @@ static int badReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
   (void)prefix;
   (void)err;
   (void)nerr;
-  return cm_dictAdd(d, "Bad.q", "", CM_QDOUBLE, &((Bad*)self)->q) < 0 ? -1 : 0;
+  Bad* b = self;
+  return cm_dictAdd(d, "Bad.q", "", CM_QDOUBLE, &b->q) < 0 ||
+                 cm_dictAdd(d, "Bad.r", "", CM_QDOUBLE, &b->r) < 0
+             ? -1
+             : 0;
 }
 static int badCalc(void* self, const cmStepCtx* ctx) {
   Bad* b = self;
   if ((double)ctx->cycle < b->when) return 0;
   if (b->how == 0) { b->q = NAN; return 0; }
   if (b->how == 1) { snprintf(ctx->err, ctx->nerr, "pressure out of range"); return -1; }
+  if (b->how == 3) { b->q = b->r = DBL_MAX; return 0; }    /* finite, but the sum overflows */
+  if (b->how == 4) { b->r = -INFINITY; return 0; }
   snprintf(ctx->err, ctx->nerr, "clamped");
   return 1;
 }
-static const cmParam badParams[] = {{"when", 1, 0, 0, 1e9, "-", 1, ""}, {"how", 1, 0, 0, 2, "-", 1, ""}};
+static const cmParam badParams[] = {{"when", 1, 0, 0, 1e9, "-", 1, ""}, {"how", 1, 0, 0, 4, "-", 1, ""}};
 static const cmKind badKind = {"Bad", badParams, 2, "", badCreate, badReg, NULL, badCalc, free};
 static const cmKind* const badKinds[] = {&badKind, NULL};
 static const cmFamily badFamily = {"Test", CM_SLOT_TRAILER, badKinds};
@@ -228,6 +235,28 @@ static void nan_ends_run(void) {
   cm_simFree(s);
 }
 
+/* the check sums the quantities: huge finite values whose sum overflows are no error; an
+ * infinite one is, named as such */
+static void huge_finite_is_fine(void) {
+  for (int how = 3; how <= 4; how++) {
+    cmSim* s = newSim(0.001, 0.05);
+    ENSURE(s != NULL);
+    char err[256];
+    double prm[2] = {5, how};
+    ENSURE(cm_simAddModel(s, &badFamily, &badKind, prm, "", err, sizeof err) == 0);
+    ENSURE(cm_simStart(s, err, sizeof err) == 0);
+    int rc, n = 0;
+    while ((rc = cm_simStep(s)) == CM_SIM_RUNNING) n++;
+    if (how == 3) {
+      ENSURE(rc == CM_SIM_ENDED && n == 49);
+    } else {
+      ENSURE(rc == CM_SIM_ERROR && n == 5);
+      ENSURE_STR(cm_simError(s), "t = 0.006 s: Bad.r became infinite");
+    }
+    cm_simFree(s);
+  }
+}
+
 static void model_error_and_warning(void) {
   cmSim* s = newSim(0.001, 1.0);
   ENSURE(s != NULL);
@@ -286,6 +315,7 @@ const cmtTest test_sim[] = {
     {"sim.cycle_order", cycle_order},
     {"sim.dva_in_cycle", dva_in_cycle},
     {"sim.nan_ends_run", nan_ends_run},
+    {"sim.huge_finite_is_fine", huge_finite_is_fine},
     {"sim.model_error_and_warning", model_error_and_warning},
     {"sim.two_runs_independent", two_runs_independent},
     {NULL, NULL},
