@@ -235,9 +235,11 @@ static void rolls_forward(void) {
  * M udot = f for the assembled matrix (the block elimination against the plain product),
  * and 1/2 u'M u = the kinetic energy summed from the bodies' velocities (an independent
  * computation; spin and steering speeds zero, so the velocities are linear in u) */
-static void mass_matrix_blocks(void) {
+static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+static void massMatrixCheck(const char* const* vset) {
   Rig r;
-  ENSURE(rig(&r, NULL, NULL) == 0);
+  ENSURE(rig(&r, vset, NULL) == 0);
   cmVhcl* c = &r.car->v;
   const double u[CM_VHCL_NU] = {12.0, -0.7, 0.2, 0.05, -0.11, 0.3, 0.4, -0.25, 0.15, -0.6};
   memcpy(c->s.u, u, sizeof u);
@@ -263,7 +265,36 @@ static void mass_matrix_blocks(void) {
   }
   ENSURE_NEAR(0.5 * e2, c->o.ekin, 1e-12 * c->o.ekin);
   ENSURE(c->o.Mqq[0] > 0 && c->o.Mcol[0][3] != 0);   /* a carrier that turns: I b terms */
+  /* the rotational block from its definition: sum m ((c.c) 1 - c c') + A diag(I) A' over
+   * body and carriers, A the carrier's Z-X-Y rotation (kc.h), c its centre */
+  double J[3][3];
+  const cmVhclPrm* p = &c->p;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      J[i][j] = p->I[i][j] + p->mass * ((i == j ? dot3(p->com, p->com) : 0) - p->com[i] * p->com[j]);
+  for (int k = 0; k < 4; k++) {
+    double A[3][3], ck[3];
+    cm_kcRotZXY(c->o.kc[k].r, A, NULL);
+    for (int i = 0; i < 3; i++) ck[i] = p->wheel[k].pos0[i] + c->o.kc[k].t[i];
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        double Iij = 0;
+        for (int l = 0; l < 3; l++) Iij += A[i][l] * p->wheel[k].I[l] * A[j][l];
+        J[i][j] += Iij + p->wheel[k].mass * ((i == j ? dot3(ck, ck) : 0) - ck[i] * ck[j]);
+      }
+  }
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) ENSURE_NEAR(M[3 + i][3 + j], J[i][j], 1e-12 * J[2][2]);
   rigFree(&r);
+}
+
+static void mass_matrix_blocks(void) {
+  /* the demo car's wheels are symmetric about their axes (Ixx = Izz: the inertia from the
+   * axis alone); carriers with three different inertias take the full rotation */
+  massMatrixCheck(NULL);
+  static const char* const asym[] = {"WheelCarrier.fl.I", "0.35 0.2 0.1", "WheelCarrier.fr.I", "0.3 0.25 0.05",
+                                     "WheelCarrier.rl.I", "0.2 0.1 0.4", "WheelCarrier.rr.I", "0.1 0.3 0.2", NULL};
+  massMatrixCheck(asym);
 }
 
 const cmtTest test_vhcl[] = {

@@ -50,6 +50,14 @@ typedef struct cardanSC {
   double cx, sx, cy, sy, cz, sz;
 } cardanSC;
 
+/* the two the angular velocity needs (cardanRate): X and Z */
+static void cardanSinCosXZ(cardanSC* t, const double r[3]) {
+  t->cx = cos(r[0]);
+  t->sx = sin(r[0]);
+  t->cz = cos(r[2]);
+  t->sz = sin(r[2]);
+}
+
 static void cardanSinCos(cardanSC* t, const double r[3]) {
   t->cx = cos(r[0]);
   t->sx = sin(r[0]);
@@ -313,8 +321,28 @@ int cm_vhclEval(cmVhcl* c) {
     double cpos[3], Rc[3][3], a[3], b[3], b1[3], cdot[3], omr[3];
     for (int i = 0; i < 3; i++) cpos[i] = wp->pos0[i] + kc->t[i];
     cardanSC sc;
-    cardanSinCos(&sc, kc->r);
-    cardanZXY(Rc, &sc);
+    /* inertia in Fr1: Rc diag(I) Rc'; for a carrier symmetric about its axis (Ixx = Izz,
+     * as a wheel is) that is Ixx 1 + (Iyy - Ixx) ey ey', which needs only the axis ey, i.e.
+     * not the third angle (the axis of the Y turn is the wheel's own) */
+    double Ik[3][3], ey[3];
+    if (wp->I[0] == wp->I[2]) {
+      cardanSinCosXZ(&sc, kc->r);
+      ey[0] = -sc.sz * sc.cx;                 /* column 1 of cardanZXY */
+      ey[1] = sc.cz * sc.cx;
+      ey[2] = sc.sx;
+      double ia = wp->I[0], ie = wp->I[1] - wp->I[0];
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j <= i; j++) Ik[i][j] = Ik[j][i] = ie * ey[i] * ey[j] + (i == j ? ia : 0.0);
+    } else {
+      cardanSinCos(&sc, kc->r);
+      cardanZXY(Rc, &sc);
+      for (int i = 0; i < 3; i++) {
+        ey[i] = Rc[i][1];
+        for (int j = 0; j <= i; j++)
+          Ik[i][j] = Ik[j][i] = Rc[i][0] * wp->I[0] * Rc[j][0] + Rc[i][1] * wp->I[1] * Rc[j][1] +
+                                Rc[i][2] * wp->I[2] * Rc[j][2];
+      }
+    }
     memcpy(a, kc->dt[0], sizeof a);
     cardanRate(b, &sc, kc->dr[0]);
     cardanRate(b1, &sc, kc->dr[1]);
@@ -328,18 +356,11 @@ int cm_vhclEval(cmVhcl* c) {
       vk[i] += v[i] + cdot[i];
       omk[i] = w[i] + omr[i];
     }
-    /* inertia in Fr1: Rc diag(I) Rc' (symmetric: the lower triangle, mirrored) */
-    double Ik[3][3];
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j <= i; j++)
-        Ik[i][j] = Ik[j][i] = Rc[i][0] * wp->I[0] * Rc[j][0] + Rc[i][1] * wp->I[1] * Rc[j][1] +
-                              Rc[i][2] * wp->I[2] * Rc[j][2];
-
     /* tire contact: the point of the wheel plane closest to the road plane under the
      * wheel centre (flat ground z = 0 without a road). The road answers in Fr0; the
      * contact geometry is done in Fr1 (the normal turned once), where the carrier's
      * velocities and the Kane terms are. */
-    double wc0[3], ey[3] = {Rc[0][1], Rc[1][1], Rc[2][1]};
+    double wc0[3];
     matVec(wc0, R, cpos);
     axpy(wc0, 1, s->r);
     double n0[3] = {0, 0, 1}, n[3], d[3], zr = 0, mu = in->mu;
