@@ -527,7 +527,51 @@ static void r45_corpus(void) {
   ENSURE(w.nseg >= 11);   /* 1 + 1 + 6 + 1 + 2 + 0 (DigRoad only) */
 }
 
+/* cm_roadPointGrad against central differences of cm_roadPoint (exact to rounding for the
+ * quadratic height in s, the linear camber and the clothoid's linear curvature), inside
+ * the segments, across a sloped straight, a cambered clothoid and an arc; and the held
+ * directions: beyond the edges dz/dt = 0, before the start dz/ds = dk/ds = 0 */
+static void point_gradient(void) {
+  cmRoadSeg seg[3] = {lr_straight(60.0), lr_clothoid(40.0, 0.0, 1.0 / 50), lr_arc(50.0, 30 * DEG)};
+  seg[0].slope0 = 0.01;
+  seg[0].slope1 = 0.05;
+  seg[1].slope0 = seg[1].slope1 = 0.05;
+  seg[1].camber0 = 0.0;
+  seg[1].camber1 = 0.04;
+  seg[2].slope0 = 0.05;
+  seg[2].slope1 = -0.02;
+  seg[2].camber0 = seg[2].camber1 = 0.04;
+  cmRoad* r = lr_build(seg, 3, 0, 0, 0, 0);
+  ENSURE(r != NULL);
+  const double h = 1e-4;
+  int n = 0;
+  for (double s = 2.0; s < 124.0; s += 3.7) {
+    if (fabs(s - 60.0) < 0.1 || fabs(s - 100.0) < 0.1) continue;    /* not across a joint */
+    for (double t = -2.5; t <= 2.5; t += 1.25) {
+      double zp, zm, zl, zr, kp, km, a, b, dk;
+      cm_roadPoint(r, s + h, t, NULL, NULL, &zp, NULL, &kp);
+      cm_roadPoint(r, s - h, t, NULL, NULL, &zm, NULL, &km);
+      cm_roadPoint(r, s, t + h, NULL, NULL, &zl, NULL, NULL);
+      cm_roadPoint(r, s, t - h, NULL, NULL, &zr, NULL, NULL);
+      cm_roadPointGrad(r, s, t, &a, &b, &dk);
+      ENSURE_NEAR(a, (zp - zm) / (2 * h), 1e-9);
+      ENSURE_NEAR(b, (zl - zr) / (2 * h), 1e-9);
+      ENSURE_NEAR(dk, (kp - km) / (2 * h), 1e-9);
+      n++;
+    }
+  }
+  ENSURE(n > 100);
+  double a, b, dk;
+  cm_roadPointGrad(r, 70.0, 20.0, &a, &b, &dk);       /* far beyond the left edge */
+  ENSURE(b == 0.0 && a != 0.0);
+  ENSURE_NEAR(dk, 1.0 / 50 / 40.0, 1e-15);
+  cm_roadPointGrad(r, -5.0, 0.0, &a, &b, &dk);
+  ENSURE(a == 0.0 && dk == 0.0);
+  cm_roadFree(r);
+}
+
 const cmtTest test_road[] = {
+    {"road.point_gradient", point_gradient},
     {"road.straight", straight_hand},
     {"road.arc_quarter", arc_quarter},
     {"road.clothoid_simpson", clothoid_simpson},

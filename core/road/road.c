@@ -679,6 +679,15 @@ void cm_roadPoint(const cmRoad* r, double s, double t, double* x, double* y, dou
   if (curv) *curv = k;
 }
 
+void cm_roadPointGrad(const cmRoad* r, double s, double t, double* dzds, double* dzdt, double* dkds) {
+  const Seg* g = &r->seg[segOf(r, s)];
+  double a, b;
+  height(r, g, s, t, &a, &b);
+  if (dzds) *dzds = a;
+  if (dzdt) *dzdt = b;
+  if (dkds) *dkds = s >= 0.0 && s <= r->len ? g->dk : 0.0;
+}
+
 int cm_roadSurface(const cmRoad* r, double x, double y, double* z, double normal[3], double* mu,
                    int* hint) {
   double s, t;

@@ -98,6 +98,12 @@ int cm_roadToST(const cmRoad* r, double x, double y, double* s, double* t, int* 
 void cm_roadPoint(const cmRoad* r, double s, double t, double* x, double* y, double* z,
                   double* heading, double* curv);
 
+/* derivatives of the surface height without obstacles at road coordinates (s, t) - dz/ds
+ * along the centerline, dz/dt across, as cm_roadPoint's z holds them (0 in a held direction:
+ * beyond the ends or the road's edges) - and of the centerline curvature dk/ds (0 outside
+ * [0, length]); outputs may be NULL */
+void cm_roadPointGrad(const cmRoad* r, double s, double t, double* dzds, double* dzdt, double* dkds);
+
 /* surface at (x, y): height, unit normal (z component > 0), friction; any
  * output may be NULL. Returns the cmrtZone (of the road below; an obstacle does not
  * change the zone). Obstacles (cm_roadSetObstacles): the highest one whose footprint

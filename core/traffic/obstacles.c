@@ -8,7 +8,6 @@
 
 #define PI 3.14159265358979323846
 #define MAXEVENTS 1000000     /* events per Calc: a guard against a stuck loop */
-#define HDIFF 1e-3            /* [m] step of the difference quotients of the road */
 
 /* the superimposed offset in force (one per direction) */
 typedef struct Sup {
@@ -476,14 +475,9 @@ static void obstAbs(const tObstcl* o, const State* st, const cmRoad* road, tObst
   double s = st->s + ds, sd = vel + dsd, sdd = a + dsdd, ydot = yd + dyd, ydd = dydd;
   double len = cm_roadLength(road);
   if (o->DriveEndless && len > 0.0 && s >= len) s = fmod(s, len);
-  double x, yy, z, psi, k, zp, zm, zl, zr, kp, km;
+  double x, yy, z, psi, k, zs, zy, ks;
   cm_roadPoint(road, s, y, &x, &yy, &z, &psi, &k);
-  cm_roadPoint(road, s + HDIFF, y, NULL, NULL, &zp, NULL, &kp);
-  cm_roadPoint(road, s - HDIFF, y, NULL, NULL, &zm, NULL, &km);
-  cm_roadPoint(road, s, y + HDIFF, NULL, NULL, &zl, NULL, NULL);
-  cm_roadPoint(road, s, y - HDIFF, NULL, NULL, &zr, NULL, NULL);
-  double zs = (zp - zm) / (2.0 * HDIFF), zy = (zl - zr) / (2.0 * HDIFF);
-  double ks = (kp - km) / (2.0 * HDIFF);
+  cm_roadPointGrad(road, s, y, &zs, &zy, &ks);
   double c = cos(psi), sn = sin(psi), f = 1.0 - k * y;
   /* P = c(s) + y n(s): velocity and acceleration in the tangent / normal directions */
   double vt = sd * f, vn = ydot;
