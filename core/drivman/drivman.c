@@ -584,11 +584,12 @@ static double laneOffAt(const cmDrivMan* dm, double x, double* slope, double* cu
     if (x <= m->dlimit) {
       const double pi = 3.141592653589793;
       double u = x > 0.0 ? x / m->dlimit : 0.0, h = 0.5 * (m->laneOff - o0), w = pi / m->dlimit;
+      double cu = cos(pi * u);               /* one sincos with the sine below */
       if (x > 0.0) {
         *slope = h * w * sin(pi * u);
-        *curv = h * w * w * cos(pi * u);
+        *curv = h * w * w * cu;
       }
-      return o0 + h * (1.0 - cos(pi * u));
+      return o0 + h * (1.0 - cu);
     }
     x -= m->dlimit;
     o0 = m->laneOff;
