@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""fastmath_coef.py - derives the constants of core/util/fastmath.h (run: python3 tools/fastmath_coef.py).
+
+Needs mpmath (arbitrary precision). Prints every constant as a C hex-float literal, so the
+header can be checked against this output digit by digit, and the estimated approximation
+error of each polynomial (before rounding of the coefficients and the evaluation in double).
+
+Method (docs/MODELS.md, "Fast elementary functions"):
+- The polynomials are Chebyshev interpolants (mpmath.chebyfit: interpolation in the
+  Chebyshev nodes, near-minimax - within a small factor of the best uniform approximation
+  of the same degree) of the smooth remainder functions
+      atan:  g(z) = (atan(sqrt z) - sqrt z) / (z sqrt z)    so atan t = t + t^3 g(t^2)
+      sin:   g(z) = (sin(sqrt z) - sqrt z) / (z sqrt z)     so sin r  = r + r^3 g(r^2)
+      cos:   g(z) = (cos(sqrt z) - 1 + z/2) / z^2           so cos r  = 1 - r^2/2 + r^4 g(r^2)
+      exp:   g(r) = (exp r - 1 - r) / r^2                   so exp r  = 1 + r + r^2 g(r)
+  on the reduced ranges the header uses; the error of g times the leading power is the
+  error of the function, relative to its value at most z * err(g).
+- The table values atan(k/16) and pi/2 - atan(k/16), k = 0..16, and the constants pi/2, 2/pi, ln 2 are rounded
+  to double (hi) with the rounding error kept as a second double (lo).
+- Cody-Waite splits: pi/2 = P1 + P2 + P3 with P1, P2 of 33 significant bits, so that
+  n * P1 and n * P2 are exact for |n| < 2^20; ln 2 = L1 + L2 with L1 of 32 bits.
+"""
+import mpmath as mp
+
+mp.mp.dps = 60
+
+
+def h(x):
+    """a double as a C hex-float literal"""
+    return float(x).hex()
+
+
+def cut(x, bits):
+    """x rounded to a double of `bits` significant bits"""
+    m, e = mp.frexp(x)
+    return mp.ldexp(mp.nint(mp.ldexp(m, bits)), e - bits)
+
+
+def fit(name, g, a, b, n):
+    poly, err = mp.chebyfit(g, [a, b], n, error=True)
+    coef = list(reversed(poly))        # ascending powers
+    print("/* %s: %d coefficients on [%s, %s], max |error of g| %s */" %
+          (name, n, mp.nstr(a, 6), mp.nstr(b, 6), mp.nstr(err, 3)))
+    for i, c in enumerate(coef):
+        print("  %s  /* c%d = %s */" % (h(c), i, mp.nstr(c, 20)))
+    return coef
+
+
+def gexp(r):
+    """(exp r - 1 - r) / r^2, by its series near 0 (no cancellation)"""
+    if abs(r) < mp.mpf(10) ** -12:
+        return mp.mpf(1) / 2 + r / 6 + r * r / 24
+    return (mp.expm1(r) - r) / (r * r)
+
+
+def main():
+    T = mp.mpf(1) / 32
+    fit("atan, t in [-1/32, 1/32]", lambda z: (mp.atan(mp.sqrt(z)) - mp.sqrt(z)) / (z * mp.sqrt(z)),
+        mp.mpf(0), T * T, 4)
+    Q = mp.pi / 4
+    fit("sin, r in [-pi/4, pi/4]", lambda z: (mp.sin(mp.sqrt(z)) - mp.sqrt(z)) / (z * mp.sqrt(z)),
+        mp.mpf(0), Q * Q, 6)
+    fit("cos, r in [-pi/4, pi/4]", lambda z: (mp.cos(mp.sqrt(z)) - 1 + z / 2) / (z * z),
+        mp.mpf(0), Q * Q, 6)
+    L = mp.log(2) / 2
+    fit("exp, r in [-ln2/2, ln2/2]", gexp, -L, L, 10)
+
+    for row, nm in ((0, "atan(k/16)"), (1, "pi/2 - atan(k/16)")):
+        print("/* %s, k = 0..16: {hi, lo} (cmu_fmAtanTab[%d]) */" % (nm, row))
+        for k in range(17):
+            v = mp.atan(mp.mpf(k) / 16)
+            if row:
+                v = mp.pi / 2 - v
+            hi = mp.mpf(float(v))
+            print("     {%s, %s}," % (h(hi), h(v - hi)))
+    for nm, v in (("pi/2", mp.pi / 2), ("2/pi", 2 / mp.pi), ("ln 2", mp.log(2)),
+                  ("1/ln 2", 1 / mp.log(2))):
+        hi = mp.mpf(float(v))
+        print("/* %s */ hi %s lo %s" % (nm, h(hi), h(v - hi)))
+    p1 = cut(mp.pi / 2, 33)
+    p2 = cut(mp.pi / 2 - p1, 33)
+    p3 = mp.pi / 2 - p1 - p2
+    print("/* pi/2 = P1 + P2 + P3 */ P1 %s P2 %s P3 %s" % (h(p1), h(p2), h(p3)))
+    l1 = cut(mp.log(2), 32)
+    print("/* ln 2 = L1 + L2 */ L1 %s L2 %s" % (h(l1), h(mp.log(2) - l1)))
+
+
+if __name__ == "__main__":
+    main()
