@@ -4,6 +4,7 @@
 #include "tire/tire_mf52.h"
 
 #include "tire/tire_slip.h"
+#include "util/fastmath.h"
 
 #include <math.h>
 #include <string.h>
@@ -56,13 +57,13 @@ static double capE(double e) { return e > 1 ? 1 : e; }
 /* D sin[C atan{Bx - E(Bx - atan Bx)}], EQ 93 */
 static double mfSin(double b, double cc, double d, double e, double x) {
   double bx = b * x;
-  return d * sin(cc * atan(bx - e * (bx - atan(bx))));
+  return d * cmu_sin(cc * cmu_atan(bx - e * (bx - cmu_atan(bx))));
 }
 
 /* cos[C atan{Bx - E(Bx - atan Bx)}], the cosine version of EQ 93 */
 static double mfCos(double b, double cc, double e, double x) {
   double bx = b * x;
-  return cos(cc * atan(bx - e * (bx - atan(bx))));
+  return cmu_cos(cc * cmu_atan(bx - e * (bx - cmu_atan(bx))));
 }
 
 /* cos(atan x) = 1/sqrt(1 + x^2) and sin(2 atan u) = 2u/(1 + u^2) = 2/(u + 1/u): the same
@@ -77,22 +78,26 @@ double cm_tireMF52Re(const cmTireMF52Coef* c, double fz) {
   double rho = (fz > 0 ? fz : 0) / cz;                                    /* EQ 97 */
   double rhofz0 = c->FNOMIN / cz;                                         /* EQ 99 */
   double rhod = rho / rhofz0;                                             /* EQ 100 */
-  return r0 - rhofz0 * (c->FREFF * rhod + c->DREFF * atan(c->BREFF * rhod)); /* EQ 98 */
+  return r0 - rhofz0 * (c->FREFF * rhod + c->DREFF * cmu_atan(c->BREFF * rhod)); /* EQ 98 */
 }
 
-/* the steady state; *cosBr receives cos[atan(Br alpha_r,eq)] for EQ 198 */
-static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut* o,
-                   double* cosBr) {
+/* the steady state; calpha = cos(alpha) (the caller often knows tan alpha: cos(atan q) =
+ * 1/sqrt(1 + q^2)); *cosBr receives cos[atan(Br alpha_r,eq)] for EQ 198. Sets F, T, fx0,
+ * fy0, mz0, slip and alpha of *o, nothing else. */
+static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, double calpha,
+                   cmTireOut* o, double* cosBr) {
   double fz = p->fz, kappa = p->kappa, alpha = p->alpha, gamma = p->gamma;
   double r0 = c->UNLOADED_RADIUS;
   double fz0 = c->LFZO * c->FNOMIN;                                       /* EQ 94 */
-  o->F[0] = o->F[1] = o->T[0] = o->T[1] = o->T[2] = 0;
-  o->F[2] = fz > 0 ? fz : 0;
-  o->fx0 = o->fy0 = o->mz0 = 0;
   o->slip = kappa;
   o->alpha = alpha;
-  *cosBr = 1;
-  if (!(fz > 0) || !(fz0 > 0)) return;
+  if (!(fz > 0) || !(fz0 > 0)) {
+    o->F[0] = o->F[1] = o->T[0] = o->T[1] = o->T[2] = 0;
+    o->F[2] = fz > 0 ? fz : 0;
+    o->fx0 = o->fy0 = o->mz0 = 0;
+    *cosBr = 1;
+    return;
+  }
   double dfz = (fz - fz0) / fz0;                                          /* EQ 95 */
   /* EQ 202: mu_road / lambda_mu replaces lambda_mu where the spec lists it */
   double mu = p->mu > 0 ? p->mu : 0;
@@ -146,12 +151,11 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut*
   double dt0 = fz * (r0 / fz0) * (c->QDZ1 + c->QDZ2 * dfz) * c->LTR;      /* EQ 144, no sgn Vcx */
   double dtt = dt0 * (1 + c->QDZ3 * gz + c->QDZ4 * gz * gz);              /* EQ 152, zeta5 = 1 */
   double et = capE((c->QEZ1 + c->QEZ2 * dfz + c->QEZ3 * dfz * dfz) *
-                   (1 + (c->QEZ4 + c->QEZ5 * gz) * (2 / MF_PI) * atan(bt * ct * at))); /* EQ 146 */
+                   (1 + (c->QEZ4 + c->QEZ5 * gz) * (2 / MF_PI) * cmu_atan(bt * ct * at))); /* EQ 146 */
   double br = c->QBZ9 * c->LKY / (c->LMUY != 0 ? c->LMUY : 1) +
               c->QBZ10 * by * cy;                                         /* EQ 147, zeta6 = 1 */
   double dr = fz * r0 * ((c->QDZ6 + c->QDZ7 * dfz) * c->LRES +
                          (c->QDZ8 + c->QDZ9 * dfz) * gz) * lmuy;          /* EQ 153 */
-  double calpha = cos(alpha);                                             /* EQ 135/149/175/181 */
   double t0 = dtt * mfCos(bt, ct, et, at) * calpha;                       /* EQ 135 */
   double mz0p = -t0 * fy0;                                                /* EQ 134 */
   double mzr0 = dr * cosAtan(br * ar) * calpha;                           /* EQ 149 */
@@ -179,14 +183,14 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut*
   if (gyk < 0) gyk = 0;
   double dvyk = muy * fz * (c->RVY1 + c->RVY2 * dfz + c->RVY3 * gz) *
                 cosAtan(c->RVY4 * alpha);                                 /* EQ 171, zeta2 = 1 */
-  double svyk = dvyk * sin(c->RVY5 * atan(c->RVY6 * kappa)) * c->LVYKA;   /* EQ 172 */
+  double svyk = dvyk * cmu_sin(c->RVY5 * cmu_atan(c->RVY6 * kappa)) * c->LVYKA;   /* EQ 172 */
   double fy = gyk * fy0 + svyk;                                           /* EQ 162 */
 
   /* aligning torque, combined slip, 10.4.11 */
   double kr = kxk / kyap;
-  double ta = tan(at), tr = tan(ar);
-  double ateq = atan(sqrt(ta * ta + kr * kr * kappa * kappa)) * sgn(at);  /* EQ 182 */
-  double areq = atan(sqrt(tr * tr + kr * kr * kappa * kappa)) * sgn(ar);  /* EQ 183 */
+  double ta = cmu_tan(at), tr = cmu_tan(ar);
+  double ateq = cmu_atan(sqrt(ta * ta + kr * kr * kappa * kappa)) * sgn(at);  /* EQ 182 */
+  double areq = cmu_atan(sqrt(tr * tr + kr * kr * kappa * kappa)) * sgn(ar);  /* EQ 183 */
   double s = r0 * (c->SSZ1 + c->SSZ2 * (fy / fz0) + (c->SSZ3 + c->SSZ4 * dfz) * gz) *
              c->LS;                                                       /* EQ 178 */
   double fyp = fy - svyk;                                                 /* EQ 176 */
@@ -216,6 +220,7 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut*
 
   o->F[0] = fx;
   o->F[1] = fy;
+  o->F[2] = fz;
   o->T[0] = mx;
   o->T[1] = my;
   o->T[2] = mz;
@@ -226,7 +231,8 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut*
 
 void cm_tireMF52Steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut* out) {
   double cosBr;
-  steady(c, p, out, &cosBr);
+  memset(out, 0, sizeof *out);
+  steady(c, p, cmu_cos(p->alpha), out, &cosBr);                          /* EQ 135/149/175/181 */
 }
 
 void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg* cfg) {
@@ -238,7 +244,8 @@ void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg
 
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
   const cmTireMF52Coef* c = t->c;
-  memset(out, 0, sizeof *out);
+  /* every output field is set below: steady (F, T, fx0, fy0, mz0, slip, alpha),
+   * cm_tireSlipOut (the rest) and mzGyr here */
   /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
   double m = t->cfg.side != c->TYRESIDE ? -1.0 : 1.0;
   double gamma = m * in->camber;
@@ -251,7 +258,7 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
   cm_tireSlip(in, m, re, t->cfg.vMinSlip, t->cfg.vMinAlpha, &sl);
   double vx = sl.vx, vr = sl.vr, vsx = sl.vsx, vsy = sl.vsy, ax = sl.ax;
   double kappa = sl.kappa, alpha = sl.alpha;
-  double kappaT = kappa, alphaT = alpha, dvdt = 0;
+  double kappaT = kappa, alphaT = alpha, dvdt = 0, tanAlphaT = sl.tanAlpha;
 
   if (t->cfg.transient && in->dt > 0 && fz > 0 && fz0 > 0) {
     double dfz = (fz - fz0) / fz0;                                        /* EQ 95 */
@@ -272,14 +279,17 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
       double v0 = t->v;
       /* EQ 191 sigma dv/dt + |Vcx| v = sigma Vsy */
       t->v = cm_tireLagLat(t->v, vsy, ax, sa, h);
-      alphaT = atan(t->v / sa);                                           /* EQ 195 */
+      tanAlphaT = t->v / sa;
+      alphaT = cmu_atan(tanAlphaT);                                       /* EQ 195 */
       dvdt = (t->v - v0) / h;
     }
   }
 
   cmTireMF52Point p = {kappaT, alphaT, gamma, fz, in->mu, vx, vr};
   double cosBr;
-  steady(c, &p, out, &cosBr);
+  /* cos(alpha') = cos(atan tan alpha') = 1/sqrt(1 + tan^2 alpha'), EQ 135/149/175/181 */
+  steady(c, &p, cosAtan(tanAlphaT), out, &cosBr);
+  out->mzGyr = 0;
   if (t->cfg.transient && fz > 0) {
     double mzg = c->QTZ1 * c->LGYR * c->MBELT * vr * dvdt * cosBr;       /* EQ 198, EQ 199 */
     out->mzGyr = mzg;

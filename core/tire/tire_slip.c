@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+#include "util/fastmath.h"
+
 static double clampAbs(double x, double lim) { return x > lim ? lim : x < -lim ? -lim : x; }
 
 void cm_tireSlip(const cmTireIn* in, double m, double re, double vMinSlip, double vMinAlpha,
@@ -17,7 +19,8 @@ void cm_tireSlip(const cmTireIn* in, double m, double re, double vMinSlip, doubl
   s->vmk = vMinSlip > CM_TIRE_VFLOOR ? vMinSlip : CM_TIRE_VFLOOR;
   s->vma = vMinAlpha > CM_TIRE_VFLOOR ? vMinAlpha : CM_TIRE_VFLOOR;
   s->kappa = -s->vsx / (s->ax > s->vmk ? s->ax : s->vmk);                 /* EQ 102 */
-  s->alpha = atan(s->vsy / (s->ax > s->vma ? s->ax : s->vma));           /* EQ 104, EQ 105 */
+  s->tanAlpha = s->vsy / (s->ax > s->vma ? s->ax : s->vma);
+  s->alpha = cmu_atan(s->tanAlpha);                                       /* EQ 104, EQ 105 */
 }
 
 /* implicit Euler, so that the lags are stable at any speed */

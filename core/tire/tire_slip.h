@@ -17,6 +17,7 @@ typedef struct cmTireSlip {
   double vr;                  /* rolling speed Re * omega, EQ 106 [m/s] */
   double vsx, vsy;            /* slip velocities, EQ 101 / EQ 103 [m/s] */
   double kappa, alpha;        /* steady-state slips, EQ 102 / EQ 104-105 */
+  double tanAlpha;            /* tan alpha, the argument of the atan of EQ 104 */
 } cmTireSlip;
 
 /* m = -1 mirrors a tire fitted for the other side, re the effective rolling radius */
