@@ -61,9 +61,9 @@ static void atan_range(void) {
     checkAtan(&w, 4 * urand() - 2);
     checkAtan(&w, pow(10, -320 + 620 * urand()));
   }
-  /* the breakpoints k/16, the switch points (k + 1/2)/16, their neighbours, and 1/them */
-  for (int k = 0; k <= 32; k++) {
-    double b = k / 32.0;
+  /* the breakpoints k/32, the switch points (k + 1/2)/32, their neighbours, and 1/them */
+  for (int k = 0; k <= 64; k++) {
+    double b = k / 64.0;
     double pts[] = {b, nextafter(b, 0), nextafter(b, 2)};
     for (int j = 0; j < 3; j++) {
       checkAtan(&w, pts[j]);

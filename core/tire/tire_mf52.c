@@ -55,13 +55,13 @@ static double plusEps(double x) { return x >= 0 ? x + MF_EPS : x - MF_EPS; }
 static double capE(double e) { return e > 1 ? 1 : e; }
 
 /* D sin[C atan{Bx - E(Bx - atan Bx)}], EQ 93 */
-static double mfSin(double b, double cc, double d, double e, double x) {
+static inline double mfSin(double b, double cc, double d, double e, double x) {
   double bx = b * x;
   return d * cmu_sin(cc * cmu_atan(bx - e * (bx - cmu_atan(bx))));
 }
 
 /* cos[C atan{Bx - E(Bx - atan Bx)}], the cosine version of EQ 93 */
-static double mfCos(double b, double cc, double e, double x) {
+static inline double mfCos(double b, double cc, double e, double x) {
   double bx = b * x;
   return cmu_cos(cc * cmu_atan(bx - e * (bx - cmu_atan(bx))));
 }
