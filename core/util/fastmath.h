@@ -28,11 +28,22 @@
 #define CMU_FM_INLINE static inline
 #endif
 
+#ifdef CMU_FASTMATH_LIBM
+/* every function is libm's: tests/test_tire_libm.c builds the tire model a second time
+ * so, to compare the fast build with it */
+#define cmu_atan atan
+#define cmu_sin sin
+#define cmu_cos cos
+#define cmu_tan tan
+#define cmu_sincos(x, s, c) (*(s) = sin(x), *(c) = cos(x))
+#endif
+
 #define CMU_FM_TRIGMAX 1e5    /* |x| up to which sin/cos/tan are evaluated here */
 #define CMU_FM_ULP_ATAN 1.0   /* asserted error bounds (tests/test_fastmath.c) */
 #define CMU_FM_ULP_TRIG 2.0
 #define CMU_FM_ULP_TAN 4.0
 
+#ifndef CMU_FASTMATH_LIBM
 /* k = 0..32: {k/32, atan(k/32) as hi + lo, pi/2 - atan(k/32) as hi + lo} */
 static const double cmu_fmAtanTab[33][5] = {
     {0x0.0p+0, 0x0.0p+0, 0x0.0p+0, 0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54},
@@ -200,5 +211,7 @@ CMU_FM_INLINE double cmu_tan(double x) {
   double z = r * r, sr = r + r * z * cmu_fmSinG(z), cr = cmu_fmCosPoly(z);
   return n & 1 ? -cr / sr : sr / cr;
 }
+
+#endif /* CMU_FASTMATH_LIBM */
 
 #endif
