@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/fastmath.h"
+
 /* time comparisons: t is cycle * dt, limits are decimal; keep 0.5 s from being 0.49999 */
 #define DM_TEPS 1e-9
 
@@ -584,9 +586,10 @@ static double laneOffAt(const cmDrivMan* dm, double x, double* slope, double* cu
     if (x <= m->dlimit) {
       const double pi = 3.141592653589793;
       double u = x > 0.0 ? x / m->dlimit : 0.0, h = 0.5 * (m->laneOff - o0), w = pi / m->dlimit;
-      double cu = cos(pi * u);               /* one sincos with the sine below */
+      double su, cu;
+      cmu_sincos(pi * u, &su, &cu);
       if (x > 0.0) {
-        *slope = h * w * sin(pi * u);
+        *slope = h * w * su;
         *curv = h * w * w * cu;
       }
       return o0 + h * (1.0 - cu);

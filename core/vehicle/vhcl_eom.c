@@ -5,6 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "util/fastmath.h"
+
 /* ---------------------------------------------------------------- 3-vectors */
 
 static void cross(double r[3], const double a[3], const double b[3]) {
@@ -52,19 +54,13 @@ typedef struct cardanSC {
 
 /* the two the angular velocity needs (cardanRate): X and Z */
 static void cardanSinCosXZ(cardanSC* t, const double r[3]) {
-  t->cx = cos(r[0]);
-  t->sx = sin(r[0]);
-  t->cz = cos(r[2]);
-  t->sz = sin(r[2]);
+  cmu_sincos(r[0], &t->sx, &t->cx);
+  cmu_sincos(r[2], &t->sz, &t->cz);
 }
 
 static void cardanSinCos(cardanSC* t, const double r[3]) {
-  t->cx = cos(r[0]);
-  t->sx = sin(r[0]);
-  t->cy = cos(r[1]);
-  t->sy = sin(r[1]);
-  t->cz = cos(r[2]);
-  t->sz = sin(r[2]);
+  cardanSinCosXZ(t, r);
+  cmu_sincos(r[1], &t->sy, &t->cy);
 }
 
 /* carrier rotation relative to Fr1 from cardan angles, sequence Z-X-Y (spec 5.2) */
@@ -529,7 +525,10 @@ int cm_vhclSettle(cmVhcl* c, int maxsteps, double tol) {
 void cm_quatTurn(double quat[4], const double w[3], double dt) {
   double ang = norm(w) * dt;
   if (!(ang > 0)) return;
-  double h = 0.5 * ang, sh = sin(h) / norm(w), e[4] = {cos(h), w[0] * sh, w[1] * sh, w[2] * sh};
+  double h = 0.5 * ang, sh, ch;
+  cmu_sincos(h, &sh, &ch);
+  sh /= norm(w);
+  double e[4] = {ch, w[0] * sh, w[1] * sh, w[2] * sh};
   const double* q = quat;
   double r[4] = {q[0] * e[0] - q[1] * e[1] - q[2] * e[2] - q[3] * e[3],
                  q[0] * e[1] + q[1] * e[0] + q[2] * e[3] - q[3] * e[2],
