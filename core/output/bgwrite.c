@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "output.h"
 
@@ -52,6 +53,16 @@ static void pollWait(cmoBg* b) {
   pthread_cond_timedwait(&b->work, &b->mu, &t);
 }
 
+/* fault the pages of [p, p + n) in by one write each (the kernel hands them out zeroed;
+ * a memset would write every byte a second time) */
+static void touchPages(unsigned char* p, size_t n) {
+  long ps = sysconf(_SC_PAGESIZE);
+  size_t step = ps > 0 ? (size_t)ps : 4096;
+  volatile unsigned char* v = p;
+  for (size_t i = 0; i < n; i += step) v[i] = 0;
+  if (n > 0) v[n - 1] = 0;
+}
+
 static void* run(void* arg) {
   cmoBg* b = arg;
   pthread_mutex_lock(&b->mu);
@@ -65,7 +76,7 @@ static void* run(void* arg) {
     /* the slow part runs unlocked: the stepping thread keeps filling its buffer */
     unsigned char* p = b->mem + (size_t)i * b->cap;
     if (!skip && n == TOUCH)
-      memset(p, 0, b->cap);
+      touchPages(p, b->cap);
     else if (!skip && b->sink(b->ctx, p, n) != 0)
       atomic_store(&b->failed, 1);
     pthread_mutex_lock(&b->mu);
@@ -110,7 +121,7 @@ int cmo_bgStart(cmoBg** out, size_t bufsize, int nbuf, cmoBgSink sink, void* ctx
   }
   /* fault the pages in now rather than in cmo_row: the first buffer here, the others on
    * the thread (handed over as touch jobs, so that the ring order stays as it is) */
-  memset(b->mem, 0, bufsize);
+  touchPages(b->mem, bufsize);
   b->next = 1;
   b->inflight = b->nbuf - 1;
   for (int i = 1; i < b->nbuf; i++) b->len[i] = TOUCH;
