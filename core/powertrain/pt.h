@@ -179,6 +179,56 @@ typedef struct cmPtOut {
   double hangOnDrotv;         /* PT.Gen.DL.HangOn.drotv_Diff2o: hang-on minus diff input speed */
 } cmPtOut;
 
+/* --- the step's caches (pt_generic.c) -------------------------------------------------- */
+
+#define CM_PT_NF 6                          /* coordinates: E, [C in neutral], wheels */
+#define CM_PT_NA (CM_PT_NF + CM_PT_NDIFF)   /* plus one multiplier per sticking coupling */
+#define CM_PT_NFAC 4                        /* factorizations kept (active sets of a step) */
+
+/* the kinematics of one configuration (gear ratio, neutral): every shaft's speed as a
+ * vector over the coordinates y */
+typedef struct cmPtKin {
+  int n, w0;                  /* coordinates, index of wheel FL */
+  double w[4][CM_PT_NF];      /* wheels = diff outputs */
+  double cage[2][CM_PT_NF];   /* front / rear axle differential cage */
+  double in[2][CM_PT_NF];     /* front / rear axle differential input shaft */
+  double cc[CM_PT_NF];        /* centre differential cage (Gen4WD) */
+  double hin[CM_PT_NF], hout[CM_PT_NF]; /* hang-on coupling input (gearbox side), output */
+  double gb[CM_PT_NF];        /* gearbox output */
+  double c[CM_PT_NF];         /* clutch output = gearbox input */
+  double g[CM_PT_NF];         /* clutch slip direction: omE - omC */
+} cmPtKin;
+
+/* one Gauss elimination with partial pivoting of the step's system for one active set,
+ * kept for the right-hand sides of later steps: the row swaps, the multipliers (below the
+ * diagonal) and the upper triangle */
+typedef struct cmPtFac {
+  int used;
+  unsigned key;               /* the active set (held rows, clutch parts, sticking couplings) */
+  int N, singular;
+  int piv[CM_PT_NA];
+  double LU[CM_PT_NA][CM_PT_NA];
+} cmPtFac;
+
+/* what the step's linear system depends on besides the speeds, built when it changes (a
+ * shift, neutral, other wheel inertias, step size or tire slopes, another active set) and
+ * reused otherwise; the parameters p must not change after cm_ptInit */
+typedef struct cmPtCache {
+  int off;                    /* 1: rebuild everything every step (tests compare both ways) */
+  int kinOk;                  /* K and M are built for the key below */
+  double iG, Iw[4];
+  int neutral;
+  cmPtKin K;
+  double M[CM_PT_NF][CM_PT_NF];          /* mass matrix */
+  int nnz, nzi[CM_PT_NF * CM_PT_NF], nzj[CM_PT_NF * CM_PT_NF]; /* its non-zero entries */
+  int a0Ok;                   /* A0 (and the factorizations) built for K, M and the key below */
+  double dt, dtau[4];
+  double A0[CM_PT_NF][CM_PT_NF];         /* M / dt - dtau on the wheel diagonal */
+  int nextFac;
+  cmPtFac fac[CM_PT_NFAC];
+  int hint[2];                /* engine drag / full load table segments */
+} cmPtCache;
+
 typedef struct cmPt {
   cmPtPrm p;
   /* state */
@@ -198,12 +248,16 @@ typedef struct cmPt {
   int cplMode[CM_PT_NDIFF];   /* coupling stick (0) / slip (+-1) of the last step */
   double tCage[CM_PT_NDIFF];  /* torque into each differential cage, last step [Nm] */
   cmPtOut o;
+  cmPtCache cache;
 } cmPt;
 
 /* --- components (pt_engine.c, pt_clutch.c, pt_gearbox.c) ------------------------------ */
 
 /* engine torque [Nm] from the map at speed om [rad/s] and gas [0..1] (running engine) */
 double cm_ptEngineMap(const cmPtEngine* e, double om, double gas);
+/* the same with the caller's table segment hints (int[2], drag and full load line; the
+ * result does not depend on them) */
+double cm_ptEngineMapHint(const cmPtEngine* e, double om, double gas, int hint[2]);
 /* the idle speed [rad/s] of Fig. 8.12: the highest speed where the drag line crosses zero
  * from positive to negative; 0 if it never does */
 double cm_ptEngineIdle(const cmPtEngine* e);

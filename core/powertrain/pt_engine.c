@@ -8,6 +8,10 @@
 #define RPM2RADS (3.14159265358979323846 / 30.0)
 
 double cm_ptEngineMap(const cmPtEngine* e, double om, double gas) {
+  return cm_ptEngineMapHint(e, om, gas, NULL);
+}
+
+double cm_ptEngineMapHint(const cmPtEngine* e, double om, double gas, int hint[2]) {
   double n = om / RPM2RADS;
   double g = gas < 0.0 ? 0.0 : (gas > 1.0 ? 1.0 : gas);
   if (!(n == n)) return 0.0;  /* nan speed: no torque rather than nan */
@@ -28,10 +32,10 @@ double cm_ptEngineMap(const cmPtEngine* e, double om, double gas) {
     if (e->map.nx < 1) return 0.0;
     return e->ampMap * cmu_mapSecEval(&e->map, n, g, NULL);
   }
-  double td = e->drag.n > 0 ? e->ampDrag * cmu_lut1Eval(&e->drag, n, NULL) : 0.0;
-  double tf = e->full.n > 0 ? e->ampFull * cmu_lut1Eval(&e->full, n, NULL) : 0.0;
-  /* 8.3.1: x = TDrag (1 - gas^Exponent) + TFull gas^Exponent */
-  double w = g > 0.0 ? pow(g, e->exponent) : 0.0;
+  double td = e->drag.n > 0 ? e->ampDrag * cmu_lut1Eval(&e->drag, n, hint ? &hint[0] : NULL) : 0.0;
+  double tf = e->full.n > 0 ? e->ampFull * cmu_lut1Eval(&e->full, n, hint ? &hint[1] : NULL) : 0.0;
+  /* 8.3.1: x = TDrag (1 - gas^Exponent) + TFull gas^Exponent (pow(g, 1) is g exactly) */
+  double w = g > 0.0 ? (e->exponent == 1.0 ? g : pow(g, e->exponent)) : 0.0;
   return td * (1.0 - w) + tf * w;
 }
 

@@ -9,8 +9,9 @@
 #include <string.h>
 
 #define PI 3.14159265358979323846
-#define NF 6                  /* coordinates: E, [C in neutral], wheels FL FR RL RR */
-#define NA (NF + CM_PT_NDIFF) /* plus one multiplier per sticking coupling */
+#define NF CM_PT_NF           /* coordinates: E, [C in neutral], wheels FL FR RL RR */
+#define NA CM_PT_NA           /* plus one multiplier per sticking coupling */
+#define TWOPI (2.0 * PI)
 #define MAXIT 24              /* active-set passes (brakes, engine drag, clutch limits) */
 #define IC_MIN 1e-5           /* floor of the clutch-out inertia: it is a DOF in neutral */
 
@@ -121,18 +122,7 @@ void cm_ptFree(cmPt* pt) {
   for (int d = 0; d < CM_PT_NDIFF; d++) cm_ptCplFree(&pt->p.diff[d].cpl);
 }
 
-/* the kinematics of one configuration: every shaft's speed as a vector over y */
-typedef struct kin {
-  int n, w0;                  /* coordinates, index of wheel FL */
-  double w[4][NF];            /* wheels = diff outputs */
-  double cage[2][NF];         /* front / rear axle differential cage */
-  double in[2][NF];           /* front / rear axle differential input shaft */
-  double cc[NF];              /* centre differential cage (Gen4WD) */
-  double hin[NF], hout[NF];   /* hang-on coupling input (gearbox side) and output (Gen2p2*) */
-  double gb[NF];              /* gearbox output */
-  double c[NF];               /* clutch output = gearbox input */
-  double g[NF];               /* clutch slip direction: omE - omC */
-} kin;
+typedef cmPtKin kin;       /* pt.h: every shaft's speed as a vector over y */
 
 static void vset(double* v, const double* a, double fa, const double* b, double fb) {
   for (int i = 0; i < NF; i++) v[i] = fa * a[i] + (b ? fb * b[i] : 0.0);
@@ -229,30 +219,59 @@ void cm_ptSetOff(cmPt* pt) {
   if (pt->omE < 0) pt->omE = 0;
 }
 
-/* solve A x = b (n <= NA) by Gauss with partial pivoting; A, b destroyed; 0 or -1 */
-static int gauss(double A[NA][NA], double b[NA], int n, double x[NA]) {
+/* Gauss elimination with partial pivoting of A (n <= NA; A destroyed) into f: the pivot
+ * rows, the multipliers (kept in the eliminated lower part) and the upper triangle. The
+ * right-hand side is eliminated later (facSolve) with the same operations in the same order,
+ * so a kept factorization gives the result of eliminating A and b together, bit for bit */
+static void facBuild(double A[NA][NA], int n, cmPtFac* f) {
+  f->N = n;
+  f->singular = 0;
   for (int c = 0; c < n; c++) {
     int piv = c;
     for (int r = c + 1; r < n; r++)
       if (fabs(A[r][c]) > fabs(A[piv][c])) piv = r;
-    if (!(fabs(A[piv][c]) > 1e-300)) return -1;
-    if (piv != c) {
-      for (int k = 0; k < n; k++) { double t = A[c][k]; A[c][k] = A[piv][k]; A[piv][k] = t; }
-      double t = b[c]; b[c] = b[piv]; b[piv] = t;
-    }
+    f->piv[c] = piv;
+    if (!(fabs(A[piv][c]) > 1e-300)) { f->singular = 1; return; }
+    if (piv != c)   /* columns < c are dead (they hold multipliers of earlier columns) */
+      for (int k = c; k < n; k++) { double t = A[c][k]; A[c][k] = A[piv][k]; A[piv][k] = t; }
     for (int r = c + 1; r < n; r++) {
-      double f = A[r][c] / A[c][c];
-      if (f == 0.0) continue;
-      for (int k = c; k < n; k++) A[r][k] -= f * A[c][k];
-      b[r] -= f * b[c];
+      double m = A[r][c] / A[c][c];
+      if (m != 0.0)
+        for (int k = c + 1; k < n; k++) A[r][k] -= m * A[c][k];
+      A[r][c] = m;
+    }
+  }
+  for (int r = 0; r < n; r++)
+    for (int k = 0; k < n; k++) f->LU[r][k] = A[r][k];
+}
+
+/* solve with a factorization: 0, or -1 if it is singular */
+static int facSolve(const cmPtFac* f, const double rhs[NA], double x[NA]) {
+  const int n = f->N;
+  double b[NA];
+  if (f->singular) return -1;
+  for (int i = 0; i < n; i++) b[i] = rhs[i];
+  for (int c = 0; c < n; c++) {
+    int piv = f->piv[c];
+    if (piv != c) { double t = b[c]; b[c] = b[piv]; b[piv] = t; }
+    for (int r = c + 1; r < n; r++) {
+      double m = f->LU[r][c];
+      if (m != 0.0) b[r] -= m * b[c];
     }
   }
   for (int r = n - 1; r >= 0; r--) {
     double s = b[r];
-    for (int k = r + 1; k < n; k++) s -= A[r][k] * x[k];
-    x[r] = s / A[r][r];
+    for (int k = r + 1; k < n; k++) s -= f->LU[r][k] * x[k];
+    x[r] = s / f->LU[r][r];
   }
   return 0;
+}
+
+/* fmod(x, 2 pi) (exact, so for |x| < 4 pi it is x or x - 2 pi without the library call) */
+static double wrap2pi(double x) {
+  if (x > -TWOPI && x < TWOPI) return x;
+  if (x >= TWOPI && x < 2.0 * TWOPI) return x - TWOPI;   /* Sterbenz: exact */
+  return fmod(x, TWOPI);
 }
 
 static double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
@@ -294,6 +313,113 @@ static void gearUpdate(cmPt* pt, int gear) {
     pt->shiftLeft--;
     pt->iG = pt->iTo + (pt->iFrom - pt->iTo) * pt->shiftLeft / (double)g->nFit;
   }
+}
+
+/* the kinematics K and the mass matrix M (with its non-zero entries) of the gear ratio iG,
+ * neutral and the wheel inertias Iw, into the cache; the kept A0 and factorizations go */
+static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
+  const cmPtPrm* p = &pt->p;
+  const cmPtEngine* e = &p->eng;
+  cmPtCache* C = &pt->cache;
+  kin* K = &C->K;
+  kinematics(pt, iG, neutral, K);
+  const int n = K->n;
+  double JE = e->I + p->cl.Iin;
+  double JC = p->cl.Iout + p->gb.Iin;
+  if (JC < IC_MIN) JC = IC_MIN;
+  double (*M)[NF] = C->M;
+  memset(C->M, 0, sizeof C->M);
+  const double e0[NF] = {1.0, 0, 0, 0, 0, 0};
+  addJ(M, JE, e0, n);
+  addJ(M, JC, K->c, n);
+  for (int k = 0; k < 4; k++) addJ(M, Iw[k], K->w[k], n);
+  if (p->kind == CM_PT_GEN4WD) {
+    const cmPtDiff* cd = &p->diff[CM_PT_CDIFF];
+    addJ(M, p->gb.Iout + p->Idl + cd->Iin, K->gb, n);
+    addJ(M, cd->Icage, K->cc, n);
+    addJ(M, cd->IoutF + p->diff[0].Iin, K->in[0], n);
+    addJ(M, cd->IoutR + p->diff[1].Iin, K->in[1], n);
+    for (int ax = 0; ax < 2; ax++) {
+      addJ(M, p->diff[ax].Icage, K->cage[ax], n);
+      addJ(M, p->diff[ax].Iout, K->w[2 * ax], n);
+      addJ(M, p->diff[ax].Iout, K->w[2 * ax + 1], n);
+    }
+  } else {
+    int ax = drivenAxle(p->kind);
+    const cmPtDiff* df = &p->diff[ax];
+    addJ(M, p->gb.Iout + p->Idl + df->Iin, K->gb, n);
+    addJ(M, df->Icage, K->cage[ax], n);
+    addJ(M, df->Iout, K->w[2 * ax], n);
+    addJ(M, df->Iout, K->w[2 * ax + 1], n);
+    if (p->kind == CM_PT_GEN2P2FRONT || p->kind == CM_PT_GEN2P2REAR) {
+      const cmPtDiff *ho = &p->diff[CM_PT_HANGON], *d2 = &p->diff[1 - ax];
+      addJ(M, ho->Iin, K->hin, n);
+      addJ(M, ho->Iout + d2->Iin, K->hout, n);
+      addJ(M, d2->Icage, K->cage[1 - ax], n);
+      addJ(M, d2->Iout, K->w[2 * (1 - ax)], n);
+      addJ(M, d2->Iout, K->w[2 * (1 - ax) + 1], n);
+    }
+  }
+  C->nnz = 0;
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++)
+      if (M[i][j] != 0.0) {
+        C->nzi[C->nnz] = i;
+        C->nzj[C->nnz++] = j;
+      }
+  C->iG = iG;
+  C->neutral = neutral;
+  memcpy(C->Iw, Iw, sizeof C->Iw);
+  C->kinOk = 1;
+  C->a0Ok = 0;
+}
+
+/* A = M / dt */
+static void baseA0(const cmPtCache* C, double dt, double A[NF][NF]) {
+  const int n = C->K.n;
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) A[i][j] = C->M[i][j] / dt;
+}
+
+/* the system of one pass of the active set: A1 = A0 + c g g^T, a multiplier row and column
+ * per sticking coupling, held coordinates fixed at 0; factorized into f */
+static void buildSystem(double A0[NF][NF], int n, int N, double c, const double* g,
+                        const cplSt* cs, int nc, const int* mode, cmPtFac* f) {
+  double A[NA][NA];
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) A[i][j] = A0[i][j] + c * g[i] * g[j];
+  for (int m = n; m < N; m++)
+    for (int j = 0; j < N; j++) A[m][j] = A[j][m] = 0.0;
+  for (int q = 0; q < nc; q++) {
+    if (cs[q].kind == CM_PT_CPL_VISCO || cs[q].mode != 0) continue;
+    int m = cs[q].m;
+    for (int i = 0; i < n; i++) A[i][m] = A[m][i] = cs[q].g[i];
+  }
+  for (int i = 0; i < n; i++) {
+    if (mode[i] != 2) continue;
+    for (int j = 0; j < N; j++) A[i][j] = 0.0;
+    A[i][i] = 1.0;
+  }
+  /* a multiplier no free coordinate feels (all its shafts held) carries no torque */
+  for (int m = n; m < N; m++) {
+    int any = 0;
+    for (int i = 0; i < n; i++) any |= A[i][m] != 0.0;
+    if (!any) {
+      for (int j = 0; j < N; j++) A[m][j] = 0.0;
+      A[m][m] = 1.0;
+    }
+  }
+  facBuild(A, N, f);
+}
+
+/* the friction torque a held coordinate i needs: its row of A1 y - r1 plus the multipliers */
+static double heldNeed(double A0[NF][NF], int n, double c, const double* g, const double* r1,
+                       const cplSt* cs, int nc, const double* y, int i) {
+  double need = -r1[i];
+  for (int j = 0; j < n; j++) need += (A0[i][j] + c * g[i] * g[j]) * y[j];
+  for (int q = 0; q < nc; q++)
+    if (cs[q].kind != CM_PT_CPL_VISCO && cs[q].mode == 0) need += cs[q].g[i] * y[cs[q].m];
+  return need;
 }
 
 int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
@@ -341,117 +467,58 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   } else {
     pt->iscInt = 0.0;
   }
-  double tE = pt->on ? cm_ptEngineMap(e, pt->omE, gas) : (crank ? e->starterTrq : 0.0);
+  double tE = pt->on ? cm_ptEngineMapHint(e, pt->omE, gas, pt->cache.hint) : (crank ? e->starterTrq : 0.0);
   if (pt->on && crank) tE += e->starterTrq;
   double dragOff = (!pt->on && !crank) ? fabs(e->trqKl15Off) : 0.0;
 
   /* coordinates y: E, [C in neutral], wheels; all other shafts from the kinematics */
   const int neutral = pt->gear == 0;
-  kin K;
-  kinematics(pt, pt->iG, neutral, &K);
-  const int n = K.n, w0 = K.w0;
-  double JE = e->I + p->cl.Iin;
+  cmPtCache* C = &pt->cache;
+  if (C->off || !C->kinOk || C->iG != pt->iG || C->neutral != neutral ||
+      memcmp(C->Iw, in->Iwheel, sizeof C->Iw) != 0)
+    buildKinM(pt, pt->iG, neutral, in->Iwheel);
+  const kin* K = &C->K;
+  const int n = K->n, w0 = K->w0;
   double JC = p->cl.Iout + p->gb.Iin;
   if (JC < IC_MIN) JC = IC_MIN;
-
-  double M[NF][NF], y0[NF];
-  memset(M, 0, sizeof M);
+  double y0[NF];
   memset(y0, 0, sizeof y0);
   y0[0] = pt->omE;
   if (neutral) y0[1] = pt->omC;
   for (int k = 0; k < 4; k++) y0[w0 + k] = pt->om[k];
-  double e0[NF] = {1.0, 0, 0, 0, 0, 0};
-  addJ(M, JE, e0, n);
-  addJ(M, JC, K.c, n);
-  for (int k = 0; k < 4; k++) addJ(M, in->Iwheel[k], K.w[k], n);
-  if (p->kind == CM_PT_GEN4WD) {
-    const cmPtDiff* cd = &p->diff[CM_PT_CDIFF];
-    addJ(M, p->gb.Iout + p->Idl + cd->Iin, K.gb, n);
-    addJ(M, cd->Icage, K.cc, n);
-    addJ(M, cd->IoutF + p->diff[0].Iin, K.in[0], n);
-    addJ(M, cd->IoutR + p->diff[1].Iin, K.in[1], n);
-    for (int ax = 0; ax < 2; ax++) {
-      addJ(M, p->diff[ax].Icage, K.cage[ax], n);
-      addJ(M, p->diff[ax].Iout, K.w[2 * ax], n);
-      addJ(M, p->diff[ax].Iout, K.w[2 * ax + 1], n);
-    }
-  } else {
-    int ax = drivenAxle(p->kind);
-    const cmPtDiff* df = &p->diff[ax];
-    addJ(M, p->gb.Iout + p->Idl + df->Iin, K.gb, n);
-    addJ(M, df->Icage, K.cage[ax], n);
-    addJ(M, df->Iout, K.w[2 * ax], n);
-    addJ(M, df->Iout, K.w[2 * ax + 1], n);
-    if (p->kind == CM_PT_GEN2P2FRONT || p->kind == CM_PT_GEN2P2REAR) {
-      const cmPtDiff *ho = &p->diff[CM_PT_HANGON], *d2 = &p->diff[1 - ax];
-      addJ(M, ho->Iin, K.hin, n);
-      addJ(M, ho->Iout + d2->Iin, K.hout, n);
-      addJ(M, d2->Icage, K.cage[1 - ax], n);
-      addJ(M, d2->Iout, K.w[2 * (1 - ax)], n);
-      addJ(M, d2->Iout, K.w[2 * (1 - ax) + 1], n);
-    }
-  }
-  const double* g = K.g;
+  const double e0[NF] = {1.0, 0, 0, 0, 0, 0};
+  const double* g = K->g;
 
-  /* base system A0 y = r0: backward Euler with the implicit tire slope */
-  double A0[NF][NF], r0[NF];
-  for (int i = 0; i < n; i++) {
-    r0[i] = 0.0;
-    for (int j = 0; j < n; j++) {
-      A0[i][j] = M[i][j] / dt;
-      r0[i] += M[i][j] * y0[j] / dt;
-    }
+  /* base system A0 y = r0: backward Euler with the implicit tire slope (the zero entries of
+   * M add nothing to r0) */
+  double r0[NF];
+  for (int i = 0; i < n; i++) r0[i] = 0.0;
+  for (int z = 0; z < C->nnz; z++) {
+    int i = C->nzi[z], j = C->nzj[z];
+    r0[i] += C->M[i][j] * y0[j] / dt;
   }
   r0[0] += tE;
-  /* converter (EQ 47-48), linearized about the last step's speeds (implicit in both slopes,
-   * by differences): the pump torque brakes the engine, the turbine drives C */
-  const int conv = p->cl.kind == CM_PT_CL_CONVERTER;
-  double cv[6] = {0, 0, 0, 0, 0, 0};   /* Tin, Tout, dTin/dwE, dTin/dwC, dTout/dwE, dTout/dwC */
-  if (conv) {
-    double wE = pt->omE, wC = pt->omC, hE = 1e-6 * (1.0 + fabs(wE)), hC = 1e-6 * (1.0 + fabs(wC));
-    double to1, to2;
-    cv[0] = cm_ptConverter(&p->cl, wE, wC, &cv[1]);
-    cv[2] = (cm_ptConverter(&p->cl, wE + hE, wC, &to1) - cv[0]) / hE;
-    cv[4] = (to1 - cv[1]) / hE;
-    cv[3] = (cm_ptConverter(&p->cl, wE, wC + hC, &to2) - cv[0]) / hC;
-    cv[5] = (to2 - cv[1]) / hC;
-    for (int j = 0; j < n; j++) A0[0][j] += cv[2] * e0[j] + cv[3] * K.c[j];
-    r0[0] += -cv[0] + cv[2] * wE + cv[3] * wC;
-    for (int i = 0; i < n; i++) {
-      if (K.c[i] == 0.0) continue;
-      for (int j = 0; j < n; j++) A0[i][j] -= K.c[i] * (cv[4] * e0[j] + cv[5] * K.c[j]);
-      r0[i] += K.c[i] * (cv[1] - cv[4] * wE - cv[5] * wC);
-    }
-  }
-  for (int k = 0; k < 4; k++) {
-    double dtau = in->dTauTire[k] < 0.0 ? in->dTauTire[k] : 0.0;
-    A0[w0 + k][w0 + k] -= dtau;
-    r0[w0 + k] += in->tauTire[k] - dtau * pt->om[k];
-  }
 
   /* couplings (8.2.4): generalized force -g_c T along the relative speed g_c . y */
   cplSt cs[CM_PT_NDIFF];
-  int nc = 0;
+  int nc = 0, visco = 0;
   for (int d = 0; d < CM_PT_NDIFF; d++) {
     const cmPtCpl* c = &p->diff[d].cpl;
-    if (!hasDiff(p->kind, d) || c->kind == CM_PT_CPL_NONE) continue;
+    if (c->kind == CM_PT_CPL_NONE || !hasDiff(p->kind, d)) continue;
     /* the disconnect unit of Gen2p2Front (8.2.4): open while dragged above rotv_open */
     if (d == CM_PT_HANGON && p->kind == CM_PT_GEN2P2FRONT && pt->o.gbTrqGB2DL < 0.0 &&
-        fabs(dot(K.hout, y0, K.n)) > p->diff[d].rotvOpen)
+        fabs(dot(K->hout, y0, K->n)) > p->diff[d].rotvOpen)
       continue;
     cplSt* q = &cs[nc++];
     memset(q, 0, sizeof *q);
     q->d = d;
     q->kind = c->kind;
-    cplDir(pt, &K, d, q->g);
+    cplDir(pt, K, d, q->g);
     q->dw0 = dot(q->g, y0, n);
     if (c->kind == CM_PT_CPL_VISCO) {
       /* EQ 31, linearized about the last relative speed: implicit in its slope */
       q->t0 = cm_ptCplVisco(c, q->dw0, &q->s);
-      for (int i = 0; i < n; i++) {
-        for (int j = 0; j < n; j++) A0[i][j] += q->s * q->g[i] * q->g[j];
-        r0[i] -= q->g[i] * (q->t0 - q->s * q->dw0);
-      }
+      visco = 1;
     } else if (c->kind == CM_PT_CPL_LOCKED) {
       q->cap = HUGE_VAL;
       q->mode = 0;
@@ -461,6 +528,59 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       /* between the two outputs the torque T makes them differ by 2 T (EQ 34: by T_Lock) */
       if (c->mount == CM_PT_MNT_A2B) q->cap *= 0.5;
       q->mode = pt->cplMode[d];
+    }
+  }
+
+  /* the converter and Visco slopes change A0 every step; else A0 and the factorizations of
+   * the system are kept while M, dt and the tire slopes stay */
+  const int conv = p->cl.kind == CM_PT_CL_CONVERTER;
+  const int keep = !conv && !visco && !C->off;
+  double dtau[4];
+  for (int k = 0; k < 4; k++) dtau[k] = in->dTauTire[k] < 0.0 ? in->dTauTire[k] : 0.0;
+  double A0s[NF][NF];
+  double (*A0)[NF] = A0s;
+  if (keep) {
+    A0 = C->A0;
+    if (!C->a0Ok || C->dt != dt || memcmp(C->dtau, dtau, sizeof dtau) != 0) {
+      baseA0(C, dt, C->A0);
+      for (int k = 0; k < 4; k++) C->A0[w0 + k][w0 + k] -= dtau[k];
+      C->dt = dt;
+      memcpy(C->dtau, dtau, sizeof dtau);
+      C->a0Ok = 1;
+      for (int f = 0; f < CM_PT_NFAC; f++) C->fac[f].used = 0;
+    }
+  } else {
+    C->a0Ok = 0;
+    baseA0(C, dt, A0s);
+  }
+  /* converter (EQ 47-48), linearized about the last step's speeds (implicit in both slopes,
+   * by differences): the pump torque brakes the engine, the turbine drives C */
+  double cv[6] = {0, 0, 0, 0, 0, 0};   /* Tin, Tout, dTin/dwE, dTin/dwC, dTout/dwE, dTout/dwC */
+  if (conv) {
+    double wE = pt->omE, wC = pt->omC, hE = 1e-6 * (1.0 + fabs(wE)), hC = 1e-6 * (1.0 + fabs(wC));
+    double to1, to2;
+    cv[0] = cm_ptConverter(&p->cl, wE, wC, &cv[1]);
+    cv[2] = (cm_ptConverter(&p->cl, wE + hE, wC, &to1) - cv[0]) / hE;
+    cv[4] = (to1 - cv[1]) / hE;
+    cv[3] = (cm_ptConverter(&p->cl, wE, wC + hC, &to2) - cv[0]) / hC;
+    cv[5] = (to2 - cv[1]) / hC;
+    for (int j = 0; j < n; j++) A0[0][j] += cv[2] * e0[j] + cv[3] * K->c[j];
+    r0[0] += -cv[0] + cv[2] * wE + cv[3] * wC;
+    for (int i = 0; i < n; i++) {
+      if (K->c[i] == 0.0) continue;
+      for (int j = 0; j < n; j++) A0[i][j] -= K->c[i] * (cv[4] * e0[j] + cv[5] * K->c[j]);
+      r0[i] += K->c[i] * (cv[1] - cv[4] * wE - cv[5] * wC);
+    }
+  }
+  for (int k = 0; k < 4; k++) {
+    if (!keep) A0[w0 + k][w0 + k] -= dtau[k];
+    r0[w0 + k] += in->tauTire[k] - dtau[k] * pt->om[k];
+  }
+  for (int q = 0; q < nc; q++) {
+    if (cs[q].kind != CM_PT_CPL_VISCO) continue;
+    for (int i = 0; i < n; i++) {
+      for (int j = 0; j < n; j++) A0[i][j] += cs[q].s * cs[q].g[i] * cs[q].g[j];
+      r0[i] -= cs[q].g[i] * (cs[q].t0 - cs[q].s * cs[q].dw0);
     }
   }
 
@@ -480,59 +600,57 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   for (int i = 0; i < n; i++)
     if (F[i] > 0.0) mode[i] = y0[i] > 0.0 ? 1 : (y0[i] < 0.0 ? -1 : 2);
 
-  double y[NA], A1[NF][NF], r1[NF];
-  int N = n;
+  double y[NA], r1[NF], c = 0.0;
+  cmPtFac scratch;
   for (int it = 0; it < MAXIT; it++) {
-    /* clutch terms: T = T0 + c (g . y) on the linear parts, fixed on the saturated ones */
-    double c = 0.0, t0 = 0.0;
+    /* clutch terms: T = T0 + c (g . y) on the linear parts, fixed on the saturated ones;
+     * the system matrix A1 = A0 + c g g^T */
+    double t0 = 0.0;
+    c = 0.0;
     if (!kd.sat) { c += p->cl.kFP * dt + p->cl.dFP; t0 += p->cl.kFP * pt->phi; }
     else t0 += kd.tsat;
     if (!fr.sat) c += p->cl.dFric;
     else t0 += fr.tsat;
-    for (int i = 0; i < n; i++) {
-      for (int j = 0; j < n; j++) A1[i][j] = A0[i][j] + c * g[i] * g[j];
-      r1[i] = r0[i] - g[i] * t0;
-    }
+    for (int i = 0; i < n; i++) r1[i] = r0[i] - g[i] * t0;
     /* slipping couplings: a fixed torque; sticking ones: a multiplier and g_c . y = 0 */
-    N = n;
+    int N = n;
+    unsigned key = (unsigned)kd.sat << 6 | (unsigned)fr.sat << 7;
     for (int q = 0; q < nc; q++) {
       if (cs[q].kind == CM_PT_CPL_VISCO) continue;
       if (cs[q].mode != 0)
         for (int i = 0; i < n; i++) r1[i] -= cs[q].g[i] * cs[q].mode * cs[q].cap;
-      else cs[q].m = N++;
+      else {
+        cs[q].m = N++;
+        key |= 1u << (8 + cs[q].d);
+      }
     }
-    double A[NA][NA], r[NA];
-    for (int i = 0; i < n; i++) {
-      for (int j = 0; j < n; j++) A[i][j] = A1[i][j];
-      r[i] = r1[i];
-    }
-    for (int m = n; m < N; m++)
-      for (int j = 0; j < N; j++) A[m][j] = A[j][m] = 0.0;
-    for (int q = 0; q < nc; q++) {
-      if (cs[q].kind == CM_PT_CPL_VISCO || cs[q].mode != 0) continue;
-      int m = cs[q].m;
-      for (int i = 0; i < n; i++) A[i][m] = A[m][i] = cs[q].g[i];
-      r[m] = 0.0;
-    }
+    double r[NA];
+    for (int i = 0; i < n; i++) r[i] = r1[i];
+    for (int m = n; m < N; m++) r[m] = 0.0;
     for (int i = 0; i < n; i++) {
       if (mode[i] == 1 || mode[i] == -1) r[i] -= mode[i] * F[i];
       if (mode[i] == 2) {
-        for (int j = 0; j < N; j++) A[i][j] = 0.0;
-        A[i][i] = 1.0;
         r[i] = 0.0;
+        key |= 1u << i;
       }
     }
-    /* a multiplier no free coordinate feels (all its shafts held) carries no torque */
-    for (int m = n; m < N; m++) {
-      int any = 0;
-      for (int i = 0; i < n; i++) any |= A[i][m] != 0.0;
-      if (!any) {
-        for (int j = 0; j < N; j++) A[m][j] = 0.0;
-        A[m][m] = 1.0;
-        r[m] = 0.0;
+    /* the factorization of this active set: kept, or built now */
+    cmPtFac* fac = NULL;
+    if (keep)
+      for (int f = 0; f < CM_PT_NFAC; f++)
+        if (C->fac[f].used && C->fac[f].key == key) { fac = &C->fac[f]; break; }
+    if (!fac) {
+      if (keep) {
+        fac = &C->fac[C->nextFac];
+        C->nextFac = (C->nextFac + 1) % CM_PT_NFAC;
+      } else {
+        fac = &scratch;
       }
+      buildSystem(A0, n, N, c, g, cs, nc, mode, fac);
+      fac->key = key;
+      fac->used = 1;
     }
-    if (gauss(A, r, N, y) < 0) { snprintf(err, nerr, "singular powertrain system"); return -1; }
+    if (facSolve(fac, r, y) < 0) { snprintf(err, nerr, "singular powertrain system"); return -1; }
     int changed = 0;
     double dw = dot(g, y, n);
     if (!kd.sat) {
@@ -557,10 +675,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       if (mode[i] == 1 || mode[i] == -1) {
         if (y[i] * mode[i] <= 0.0) { mode[i] = 2; changed = 1; }
       } else if (mode[i] == 2) {
-        double need = -r1[i];
-        for (int j = 0; j < n; j++) need += A1[i][j] * y[j];
-        for (int q = 0; q < nc; q++)
-          if (cs[q].kind != CM_PT_CPL_VISCO && cs[q].mode == 0) need += cs[q].g[i] * y[cs[q].m];
+        double need = heldNeed(A0, n, c, g, r1, cs, nc, y, i);
         if (fabs(need) > F[i] * (1.0 + 1e-12)) { mode[i] = need > 0.0 ? -1 : 1; changed = 1; }
       }
     }
@@ -584,11 +699,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     fapp[i] = 0.0;
     if (mode[i] == 1 || mode[i] == -1) fapp[i] = -mode[i] * F[i];
     else if (mode[i] == 2) {
-      double need = -r1[i];
-      for (int j = 0; j < n; j++) need += A1[i][j] * y[j];
-      for (int q = 0; q < nc; q++)
-        if (cs[q].kind != CM_PT_CPL_VISCO && cs[q].mode == 0) need += cs[q].g[i] * y[cs[q].m];
-      fapp[i] = need;
+      fapp[i] = heldNeed(A0, n, c, g, r1, cs, nc, y, i);
       y[i] = 0.0;
     }
   }
@@ -608,7 +719,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
 
   /* new state */
   double omE1 = y[0];
-  double omC1 = dot(K.c, y, n);
+  double omC1 = dot(K->c, y, n);
   if (conv) tcl = cv[1] + cv[4] * (omE1 - pt->omE) + cv[5] * (omC1 - pt->omC);
   double omdE = (omE1 - pt->omE) / dt, omdC = (omC1 - pt->omC) / dt;
   double yd[NF];
@@ -617,24 +728,23 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   double outT[4];             /* torque of the spider gears on each output shaft */
   for (int k = 0; k < 4; k++) {
     double om1 = y[w0 + k];
-    double dtau = in->dTauTire[k] < 0.0 ? in->dTauTire[k] : 0.0;
-    double tau = in->tauTire[k] + dtau * (om1 - pt->om[k]);
+    double tau = in->tauTire[k] + dtau[k] * (om1 - pt->om[k]);
     double omd = (om1 - pt->om[k]) / dt;
     o->trqB2W[k] = fapp[w0 + k];
     o->trqDrive[k] = in->Iwheel[k] * omd - tau - fapp[w0 + k];
     outT[k] = o->trqDrive[k] + (hasDiff(p->kind, k / 2) ? p->diff[k / 2].Iout * omd : 0.0);
     pt->om[k] = om1;
-    pt->rot[k] = fmod(pt->rot[k] + dt * om1, 2.0 * PI);
+    pt->rot[k] = wrap2pi(pt->rot[k] + dt * om1);
     if (pt->rot[k] < 0.0) pt->rot[k] += 2.0 * PI;
     o->rotv[k] = om1;
     o->rot[k] = pt->rot[k];
   }
   pt->omE = omE1;
   pt->omC = omC1;
-  pt->rotE = fmod(pt->rotE + dt * omE1, 2.0 * PI);
-  pt->rotC = fmod(pt->rotC + dt * omC1, 2.0 * PI);
-  double omGbOut = dot(K.gb, y, n);
-  pt->rotGbOut = fmod(pt->rotGbOut + dt * omGbOut, 2.0 * PI);
+  pt->rotE = wrap2pi(pt->rotE + dt * omE1);
+  pt->rotC = wrap2pi(pt->rotC + dt * omC1);
+  double omGbOut = dot(K->gb, y, n);
+  pt->rotGbOut = wrap2pi(pt->rotGbOut + dt * omGbOut);
 
   o->engRotv = omE1;
   o->engRot = pt->rotE;
@@ -664,17 +774,17 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   double tin[2];
   for (int ax = 0; ax < 2; ax++) {
     const cmPtDiff* df = &p->diff[ax];
-    pt->tCage[ax] = outT[2 * ax] + outT[2 * ax + 1] + df->Icage * dot(K.cage[ax], yd, n);
+    pt->tCage[ax] = outT[2 * ax] + outT[2 * ax + 1] + df->Icage * dot(K->cage[ax], yd, n);
     tin[ax] = df->i != 0.0 ? pt->tCage[ax] / df->i : 0.0;
-    o->diffRotvIn[ax] = dot(K.in[ax], y, n);
+    o->diffRotvIn[ax] = dot(K->in[ax], y, n);
     o->diffTrqIn[ax] = tin[ax];
     o->cplTrq2B[ax] = -tq[ax];
   }
   if (p->kind == CM_PT_GEN4WD) {
     const cmPtDiff* cd = &p->diff[CM_PT_CDIFF];
-    tin[0] += (cd->IoutF + p->diff[0].Iin) * dot(K.in[0], yd, n);
-    tin[1] += (cd->IoutR + p->diff[1].Iin) * dot(K.in[1], yd, n);
-    pt->tCage[2] = tin[0] + tin[1] + cd->Icage * dot(K.cc, yd, n);
+    tin[0] += (cd->IoutF + p->diff[0].Iin) * dot(K->in[0], yd, n);
+    tin[1] += (cd->IoutR + p->diff[1].Iin) * dot(K->in[1], yd, n);
+    pt->tCage[2] = tin[0] + tin[1] + cd->Icage * dot(K->cc, yd, n);
     o->diffRotvIn[2] = omGbOut;
     o->diffTrqIn[2] = o->gbTrqGB2DL;
     o->cplTrq2B[2] = -tq[2];
@@ -683,7 +793,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     o->diffTrqIn[ax] = o->gbTrqGB2DL;
     if (p->kind == CM_PT_GEN2P2FRONT || p->kind == CM_PT_GEN2P2REAR) {
       o->cplTrq2B[CM_PT_HANGON] = -tq[CM_PT_HANGON];
-      o->hangOnDrotv = dot(K.hin, y, n) - dot(K.hout, y, n);
+      o->hangOnDrotv = dot(K->hin, y, n) - dot(K->hout, y, n);
     }
   }
   for (int i = 0; i < n; i++)
