@@ -199,6 +199,13 @@ typedef struct cmPtKin {
   double g[CM_PT_NF];         /* clutch slip direction: omE - omC */
 } cmPtKin;
 
+/* a vector over the coordinates by its non-zero entries (in increasing index order) */
+typedef struct cmPtSpv {
+  int nz;
+  int idx[CM_PT_NF];
+  double v[CM_PT_NF];
+} cmPtSpv;
+
 /* one Gauss elimination with partial pivoting of the step's system for one active set,
  * kept for the right-hand sides of later steps: the row swaps, the multipliers (below the
  * diagonal) and the upper triangle */
@@ -208,6 +215,11 @@ typedef struct cmPtFac {
   int N, singular;
   int piv[CM_PT_NA];
   double LU[CM_PT_NA][CM_PT_NA];
+  /* the non-zero multipliers of column c: lRow/lVal[lOff[c] .. lOff[c+1]); the non-zero
+   * entries right of the diagonal of row r: uCol/uVal[uOff[r] .. uOff[r+1]) */
+  int lOff[CM_PT_NA + 1], uOff[CM_PT_NA + 1];
+  int lRow[CM_PT_NA * (CM_PT_NA - 1) / 2], uCol[CM_PT_NA * (CM_PT_NA - 1) / 2];
+  double lVal[CM_PT_NA * (CM_PT_NA - 1) / 2], uVal[CM_PT_NA * (CM_PT_NA - 1) / 2];
 } cmPtFac;
 
 /* what the step's linear system depends on besides the speeds, built when it changes (a
@@ -219,6 +231,10 @@ typedef struct cmPtCache {
   double iG, Iw[4];
   int neutral;
   cmPtKin K;
+  double gcpl[CM_PT_NDIFF][CM_PT_NF];    /* relative speed direction of each coupling */
+  /* the same vectors by their non-zero entries */
+  cmPtSpv sCage[2], sIn[2], sCc, sHin, sHout, sGb, sC, sG, sCpl[CM_PT_NDIFF];
+  int hasW[4];                /* the wheel is an output of a differential of the kind */
   double M[CM_PT_NF][CM_PT_NF];          /* mass matrix */
   int nnz, nzi[CM_PT_NF * CM_PT_NF], nzj[CM_PT_NF * CM_PT_NF]; /* its non-zero entries */
   int a0Ok;                   /* A0 (and the factorizations) built for K, M and the key below */

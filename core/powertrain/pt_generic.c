@@ -128,6 +128,23 @@ static void vset(double* v, const double* a, double fa, const double* b, double 
   for (int i = 0; i < NF; i++) v[i] = fa * a[i] + (b ? fb * b[i] : 0.0);
 }
 
+static void spvSet(cmPtSpv* s, const double* v, int n) {
+  s->nz = 0;
+  for (int i = 0; i < n; i++)
+    if (v[i] != 0.0) {
+      s->idx[s->nz] = i;
+      s->v[s->nz++] = v[i];
+    }
+}
+
+/* a . y over the non-zero entries of a: the same sum as dot() (the terms left out are zeros
+ * added to a sum that starts at +0) */
+static double sdot(const cmPtSpv* a, const double* y) {
+  double s = 0.0;
+  for (int z = 0; z < a->nz; z++) s += a->v[z] * y[a->idx[z]];
+  return s;
+}
+
 static double dot(const double* a, const double* b, int n) {
   double s = 0.0;
   for (int i = 0; i < n; i++) s += a[i] * b[i];
@@ -241,27 +258,33 @@ static void facBuild(double A[NA][NA], int n, cmPtFac* f) {
       A[r][c] = m;
     }
   }
-  for (int r = 0; r < n; r++)
+  int nl = 0, nu = 0;
+  for (int r = 0; r < n; r++) {
     for (int k = 0; k < n; k++) f->LU[r][k] = A[r][k];
+    f->lOff[r] = nl;
+    for (int i = r + 1; i < n; i++)
+      if (A[i][r] != 0.0) { f->lRow[nl] = i; f->lVal[nl++] = A[i][r]; }
+    f->uOff[r] = nu;
+    for (int k = r + 1; k < n; k++)
+      if (A[r][k] != 0.0) { f->uCol[nu] = k; f->uVal[nu++] = A[r][k]; }
+  }
+  f->lOff[n] = nl;
+  f->uOff[n] = nu;
 }
 
-/* solve with a factorization: 0, or -1 if it is singular */
-static int facSolve(const cmPtFac* f, const double rhs[NA], double x[NA]) {
+/* solve with a factorization (b destroyed): 0, or -1 if it is singular */
+static int facSolve(const cmPtFac* f, double b[NA], double x[NA]) {
   const int n = f->N;
-  double b[NA];
   if (f->singular) return -1;
-  for (int i = 0; i < n; i++) b[i] = rhs[i];
   for (int c = 0; c < n; c++) {
     int piv = f->piv[c];
     if (piv != c) { double t = b[c]; b[c] = b[piv]; b[piv] = t; }
-    for (int r = c + 1; r < n; r++) {
-      double m = f->LU[r][c];
-      if (m != 0.0) b[r] -= m * b[c];
-    }
+    for (int z = f->lOff[c]; z < f->lOff[c + 1]; z++) b[f->lRow[z]] -= f->lVal[z] * b[c];
   }
+  /* back substitution over the non-zero entries (a zero one could only turn a -0 into +0) */
   for (int r = n - 1; r >= 0; r--) {
     double s = b[r];
-    for (int k = r + 1; k < n; k++) s -= f->LU[r][k] * x[k];
+    for (int z = f->uOff[r]; z < f->uOff[r + 1]; z++) s -= f->uVal[z] * x[f->uCol[z]];
     x[r] = s / f->LU[r][r];
   }
   return 0;
@@ -287,7 +310,8 @@ typedef struct clPart {
 typedef struct cplSt {
   int d;                      /* CM_PT_FDIFF .. CM_PT_CDIFF */
   int kind;
-  double g[NF];               /* relative speed direction */
+  const double* g;            /* relative speed direction (the cache's) */
+  const cmPtSpv* sg;          /* the same by its non-zero entries */
   double cap;                 /* TrqSensing: the locking torque limit (Locked: inf) */
   int mode;                   /* 0 stick, +-1 slip with torque +-cap */
   int m;                      /* multiplier index while sticking */
@@ -360,6 +384,22 @@ static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
       addJ(M, d2->Iout, K->w[2 * (1 - ax) + 1], n);
     }
   }
+  for (int ax = 0; ax < 2; ax++) {
+    spvSet(&C->sCage[ax], K->cage[ax], n);
+    spvSet(&C->sIn[ax], K->in[ax], n);
+  }
+  spvSet(&C->sCc, K->cc, n);
+  spvSet(&C->sHin, K->hin, n);
+  spvSet(&C->sHout, K->hout, n);
+  spvSet(&C->sGb, K->gb, n);
+  spvSet(&C->sC, K->c, n);
+  spvSet(&C->sG, K->g, n);
+  for (int d = 0; d < CM_PT_NDIFF; d++) {
+    memset(C->gcpl[d], 0, sizeof C->gcpl[d]);
+    if (hasDiff(p->kind, d) && p->diff[d].cpl.kind != CM_PT_CPL_NONE) cplDir(pt, K, d, C->gcpl[d]);
+    spvSet(&C->sCpl[d], C->gcpl[d], n);
+  }
+  for (int k = 0; k < 4; k++) C->hasW[k] = hasDiff(p->kind, k / 2);
   C->nnz = 0;
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++)
@@ -507,14 +547,15 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     if (c->kind == CM_PT_CPL_NONE || !hasDiff(p->kind, d)) continue;
     /* the disconnect unit of Gen2p2Front (8.2.4): open while dragged above rotv_open */
     if (d == CM_PT_HANGON && p->kind == CM_PT_GEN2P2FRONT && pt->o.gbTrqGB2DL < 0.0 &&
-        fabs(dot(K->hout, y0, K->n)) > p->diff[d].rotvOpen)
+        fabs(sdot(&C->sHout, y0)) > p->diff[d].rotvOpen)
       continue;
     cplSt* q = &cs[nc++];
     memset(q, 0, sizeof *q);
     q->d = d;
     q->kind = c->kind;
-    cplDir(pt, K, d, q->g);
-    q->dw0 = dot(q->g, y0, n);
+    q->g = C->gcpl[d];
+    q->sg = &C->sCpl[d];
+    q->dw0 = sdot(q->sg, y0);
     if (c->kind == CM_PT_CPL_VISCO) {
       /* EQ 31, linearized about the last relative speed: implicit in its slope */
       q->t0 = cm_ptCplVisco(c, q->dw0, &q->s);
@@ -652,7 +693,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     }
     if (facSolve(fac, r, y) < 0) { snprintf(err, nerr, "singular powertrain system"); return -1; }
     int changed = 0;
-    double dw = dot(g, y, n);
+    double dw = sdot(&C->sG, y);
     if (!kd.sat) {
       double t = p->cl.kFP * (pt->phi + dt * dw) + p->cl.dFP * dw;
       if (fabs(t) > kd.cap) { kd.sat = 1; kd.tsat = sgn(t) * kd.cap; changed = 1; }
@@ -666,7 +707,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       if (cs[q].mode == 0) {
         double lamq = y[cs[q].m];
         if (fabs(lamq) > cs[q].cap * (1.0 + 1e-12)) { cs[q].mode = lamq > 0.0 ? 1 : -1; changed = 1; }
-      } else if (dot(cs[q].g, y, n) * cs[q].mode <= 0.0) {
+      } else if (sdot(cs[q].sg, y) * cs[q].mode <= 0.0) {
         cs[q].mode = 0;
         changed = 1;
       }
@@ -686,7 +727,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   double tq[CM_PT_NDIFF] = {0.0, 0.0, 0.0, 0.0};
   for (int q = 0; q < nc; q++) {
     double t;
-    if (cs[q].kind == CM_PT_CPL_VISCO) t = cs[q].t0 + cs[q].s * (dot(cs[q].g, y, n) - cs[q].dw0);
+    if (cs[q].kind == CM_PT_CPL_VISCO) t = cs[q].t0 + cs[q].s * (sdot(cs[q].sg, y) - cs[q].dw0);
     else if (cs[q].mode == 0) t = y[cs[q].m];
     else t = cs[q].mode * cs[q].cap;
     tq[cs[q].d] = t;
@@ -705,7 +746,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   }
 
   /* clutch torque and spring state */
-  double dw = dot(g, y, n);
+  double dw = sdot(&C->sG, y);
   double tkd, tfr;
   if (!kd.sat) {
     tkd = p->cl.kFP * (pt->phi + dt * dw) + p->cl.dFP * dw;
@@ -719,7 +760,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
 
   /* new state */
   double omE1 = y[0];
-  double omC1 = dot(K->c, y, n);
+  double omC1 = sdot(&C->sC, y);
   if (conv) tcl = cv[1] + cv[4] * (omE1 - pt->omE) + cv[5] * (omC1 - pt->omC);
   double omdE = (omE1 - pt->omE) / dt, omdC = (omC1 - pt->omC) / dt;
   double yd[NF];
@@ -732,7 +773,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     double omd = (om1 - pt->om[k]) / dt;
     o->trqB2W[k] = fapp[w0 + k];
     o->trqDrive[k] = in->Iwheel[k] * omd - tau - fapp[w0 + k];
-    outT[k] = o->trqDrive[k] + (hasDiff(p->kind, k / 2) ? p->diff[k / 2].Iout * omd : 0.0);
+    outT[k] = o->trqDrive[k] + (C->hasW[k] ? p->diff[k / 2].Iout * omd : 0.0);
     pt->om[k] = om1;
     pt->rot[k] = wrap2pi(pt->rot[k] + dt * om1);
     if (pt->rot[k] < 0.0) pt->rot[k] += 2.0 * PI;
@@ -743,7 +784,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   pt->omC = omC1;
   pt->rotE = wrap2pi(pt->rotE + dt * omE1);
   pt->rotC = wrap2pi(pt->rotC + dt * omC1);
-  double omGbOut = dot(K->gb, y, n);
+  double omGbOut = sdot(&C->sGb, y);
   pt->rotGbOut = wrap2pi(pt->rotGbOut + dt * omGbOut);
 
   o->engRotv = omE1;
@@ -774,17 +815,17 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   double tin[2];
   for (int ax = 0; ax < 2; ax++) {
     const cmPtDiff* df = &p->diff[ax];
-    pt->tCage[ax] = outT[2 * ax] + outT[2 * ax + 1] + df->Icage * dot(K->cage[ax], yd, n);
+    pt->tCage[ax] = outT[2 * ax] + outT[2 * ax + 1] + df->Icage * sdot(&C->sCage[ax], yd);
     tin[ax] = df->i != 0.0 ? pt->tCage[ax] / df->i : 0.0;
-    o->diffRotvIn[ax] = dot(K->in[ax], y, n);
+    o->diffRotvIn[ax] = sdot(&C->sIn[ax], y);
     o->diffTrqIn[ax] = tin[ax];
     o->cplTrq2B[ax] = -tq[ax];
   }
   if (p->kind == CM_PT_GEN4WD) {
     const cmPtDiff* cd = &p->diff[CM_PT_CDIFF];
-    tin[0] += (cd->IoutF + p->diff[0].Iin) * dot(K->in[0], yd, n);
-    tin[1] += (cd->IoutR + p->diff[1].Iin) * dot(K->in[1], yd, n);
-    pt->tCage[2] = tin[0] + tin[1] + cd->Icage * dot(K->cc, yd, n);
+    tin[0] += (cd->IoutF + p->diff[0].Iin) * sdot(&C->sIn[0], yd);
+    tin[1] += (cd->IoutR + p->diff[1].Iin) * sdot(&C->sIn[1], yd);
+    pt->tCage[2] = tin[0] + tin[1] + cd->Icage * sdot(&C->sCc, yd);
     o->diffRotvIn[2] = omGbOut;
     o->diffTrqIn[2] = o->gbTrqGB2DL;
     o->cplTrq2B[2] = -tq[2];
@@ -793,7 +834,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     o->diffTrqIn[ax] = o->gbTrqGB2DL;
     if (p->kind == CM_PT_GEN2P2FRONT || p->kind == CM_PT_GEN2P2REAR) {
       o->cplTrq2B[CM_PT_HANGON] = -tq[CM_PT_HANGON];
-      o->hangOnDrotv = dot(K->hin, y, n) - dot(K->hout, y, n);
+      o->hangOnDrotv = sdot(&C->sHin, y) - sdot(&C->sHout, y);
     }
   }
   for (int i = 0; i < n; i++)
