@@ -235,6 +235,8 @@ typedef struct cmPtCache {
   /* the same vectors by their non-zero entries */
   cmPtSpv sCage[2], sIn[2], sCc, sHin, sHout, sGb, sC, sG, sCpl[CM_PT_NDIFF];
   int hasW[4];                /* the wheel is an output of a differential of the kind */
+  double IoutW[4];            /* then its output shaft inertia */
+  int ncpl, cplD[CM_PT_NDIFF];  /* the differentials of the kind with a coupling */
   double M[CM_PT_NF][CM_PT_NF];          /* mass matrix */
   int nnz, nzi[CM_PT_NF * CM_PT_NF], nzj[CM_PT_NF * CM_PT_NF]; /* its non-zero entries */
   int a0Ok;                   /* A0 (and the factorizations) built for K, M and the key below */

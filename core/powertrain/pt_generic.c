@@ -145,6 +145,13 @@ static double sdot(const cmPtSpv* a, const double* y) {
   return s;
 }
 
+/* a . (y - y0) / dt, the same terms as a . yd with yd[i] = (y[i] - y0[i]) / dt */
+static double sdotD(const cmPtSpv* a, const double* y, const double* y0, double dt) {
+  double s = 0.0;
+  for (int z = 0; z < a->nz; z++) s += a->v[z] * ((y[a->idx[z]] - y0[a->idx[z]]) / dt);
+  return s;
+}
+
 static double dot(const double* a, const double* b, int n) {
   double s = 0.0;
   for (int i = 0; i < n; i++) s += a[i] * b[i];
@@ -399,7 +406,13 @@ static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
     if (hasDiff(p->kind, d) && p->diff[d].cpl.kind != CM_PT_CPL_NONE) cplDir(pt, K, d, C->gcpl[d]);
     spvSet(&C->sCpl[d], C->gcpl[d], n);
   }
-  for (int k = 0; k < 4; k++) C->hasW[k] = hasDiff(p->kind, k / 2);
+  C->ncpl = 0;
+  for (int d = 0; d < CM_PT_NDIFF; d++)
+    if (hasDiff(p->kind, d) && p->diff[d].cpl.kind != CM_PT_CPL_NONE) C->cplD[C->ncpl++] = d;
+  for (int k = 0; k < 4; k++) {
+    C->hasW[k] = hasDiff(p->kind, k / 2);
+    C->IoutW[k] = p->diff[k / 2].Iout;
+  }
   C->nnz = 0;
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++)
@@ -468,11 +481,13 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   const double dt = in->dt;
   if (!(dt > 0.0) || !isfinite(dt)) { snprintf(err, nerr, "step size must be > 0"); return -1; }
   for (int k = 0; k < 4; k++) {
+    /* x - x is 0 for finite x only */
+    if (in->Iwheel[k] > 0.0 && in->tauTire[k] - in->tauTire[k] == 0.0 &&
+        in->dTauTire[k] - in->dTauTire[k] == 0.0 && in->Tbrake[k] >= 0.0)
+      continue;
     if (!(in->Iwheel[k] > 0.0)) { snprintf(err, nerr, "wheel %d: spin inertia must be > 0", k); return -1; }
-    if (!isfinite(in->tauTire[k]) || !isfinite(in->dTauTire[k]) || !(in->Tbrake[k] >= 0.0)) {
-      snprintf(err, nerr, "wheel %d: tire or brake torque not usable", k);
-      return -1;
-    }
+    snprintf(err, nerr, "wheel %d: tire or brake torque not usable", k);
+    return -1;
   }
   int gearWant = in->gear;
   if (p->gb.kind == CM_PT_GB_AUTO) {
@@ -514,8 +529,8 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   /* coordinates y: E, [C in neutral], wheels; all other shafts from the kinematics */
   const int neutral = pt->gear == 0;
   cmPtCache* C = &pt->cache;
-  if (C->off || !C->kinOk || C->iG != pt->iG || C->neutral != neutral ||
-      memcmp(C->Iw, in->Iwheel, sizeof C->Iw) != 0)
+  if (C->off || !C->kinOk || C->iG != pt->iG || C->neutral != neutral || C->Iw[0] != in->Iwheel[0] ||
+      C->Iw[1] != in->Iwheel[1] || C->Iw[2] != in->Iwheel[2] || C->Iw[3] != in->Iwheel[3])
     buildKinM(pt, pt->iG, neutral, in->Iwheel);
   const kin* K = &C->K;
   const int n = K->n, w0 = K->w0;
@@ -542,9 +557,9 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   /* couplings (8.2.4): generalized force -g_c T along the relative speed g_c . y */
   cplSt cs[CM_PT_NDIFF];
   int nc = 0, visco = 0;
-  for (int d = 0; d < CM_PT_NDIFF; d++) {
+  for (int z = 0; z < C->ncpl; z++) {
+    const int d = C->cplD[z];
     const cmPtCpl* c = &p->diff[d].cpl;
-    if (c->kind == CM_PT_CPL_NONE || !hasDiff(p->kind, d)) continue;
     /* the disconnect unit of Gen2p2Front (8.2.4): open while dragged above rotv_open */
     if (d == CM_PT_HANGON && p->kind == CM_PT_GEN2P2FRONT && pt->o.gbTrqGB2DL < 0.0 &&
         fabs(sdot(&C->sHout, y0)) > p->diff[d].rotvOpen)
@@ -582,7 +597,8 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   double (*A0)[NF] = A0s;
   if (keep) {
     A0 = C->A0;
-    if (!C->a0Ok || C->dt != dt || memcmp(C->dtau, dtau, sizeof dtau) != 0) {
+    if (!C->a0Ok || C->dt != dt || C->dtau[0] != dtau[0] || C->dtau[1] != dtau[1] ||
+        C->dtau[2] != dtau[2] || C->dtau[3] != dtau[3]) {
       baseA0(C, dt, C->A0);
       for (int k = 0; k < 4; k++) C->A0[w0 + k][w0 + k] -= dtau[k];
       C->dt = dt;
@@ -635,11 +651,11 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   /* Coulomb friction: brakes on the wheels, the ignition-off drag on the engine */
   double F[NF];
   int mode[NF];               /* 0 none, +-1 slipping that way, 2 held */
-  for (int i = 0; i < n; i++) { F[i] = 0.0; mode[i] = 0; }
+  for (int i = 0; i < NF; i++) F[i] = 0.0;
   F[0] = dragOff;
   for (int k = 0; k < 4; k++) F[w0 + k] = in->Tbrake[k];
   for (int i = 0; i < n; i++)
-    if (F[i] > 0.0) mode[i] = y0[i] > 0.0 ? 1 : (y0[i] < 0.0 ? -1 : 2);
+    mode[i] = F[i] > 0.0 ? (y0[i] > 0.0 ? 1 : (y0[i] < 0.0 ? -1 : 2)) : 0;
 
   double y[NA], r1[NF], c = 0.0;
   cmPtFac scratch;
@@ -666,15 +682,15 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       }
     }
     double r[NA];
-    for (int i = 0; i < n; i++) r[i] = r1[i];
-    for (int m = n; m < N; m++) r[m] = 0.0;
     for (int i = 0; i < n; i++) {
+      r[i] = r1[i];
       if (mode[i] == 1 || mode[i] == -1) r[i] -= mode[i] * F[i];
-      if (mode[i] == 2) {
+      else if (mode[i] == 2) {
         r[i] = 0.0;
         key |= 1u << i;
       }
     }
+    for (int m = n; m < N; m++) r[m] = 0.0;
     /* the factorization of this active set: kept, or built now */
     cmPtFac* fac = NULL;
     if (keep)
@@ -736,6 +752,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
 
   /* friction torques actually applied */
   double fapp[NF];
+  int bad = 0;
   for (int i = 0; i < n; i++) {
     fapp[i] = 0.0;
     if (mode[i] == 1 || mode[i] == -1) fapp[i] = -mode[i] * F[i];
@@ -743,6 +760,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       fapp[i] = heldNeed(A0, n, c, g, r1, cs, nc, y, i);
       y[i] = 0.0;
     }
+    bad |= !(y[i] - y[i] == 0.0);   /* not finite */
   }
 
   /* clutch torque and spring state */
@@ -763,8 +781,6 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   double omC1 = sdot(&C->sC, y);
   if (conv) tcl = cv[1] + cv[4] * (omE1 - pt->omE) + cv[5] * (omC1 - pt->omC);
   double omdE = (omE1 - pt->omE) / dt, omdC = (omC1 - pt->omC) / dt;
-  double yd[NF];
-  for (int i = 0; i < n; i++) yd[i] = (y[i] - y0[i]) / dt;
   cmPtOut* o = &pt->o;
   double outT[4];             /* torque of the spider gears on each output shaft */
   for (int k = 0; k < 4; k++) {
@@ -773,7 +789,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     double omd = (om1 - pt->om[k]) / dt;
     o->trqB2W[k] = fapp[w0 + k];
     o->trqDrive[k] = in->Iwheel[k] * omd - tau - fapp[w0 + k];
-    outT[k] = o->trqDrive[k] + (C->hasW[k] ? p->diff[k / 2].Iout * omd : 0.0);
+    outT[k] = o->trqDrive[k] + (C->hasW[k] ? C->IoutW[k] * omd : 0.0);
     pt->om[k] = om1;
     pt->rot[k] = wrap2pi(pt->rot[k] + dt * om1);
     if (pt->rot[k] < 0.0) pt->rot[k] += 2.0 * PI;
@@ -815,7 +831,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   double tin[2];
   for (int ax = 0; ax < 2; ax++) {
     const cmPtDiff* df = &p->diff[ax];
-    pt->tCage[ax] = outT[2 * ax] + outT[2 * ax + 1] + df->Icage * sdot(&C->sCage[ax], yd);
+    pt->tCage[ax] = outT[2 * ax] + outT[2 * ax + 1] + df->Icage * sdotD(&C->sCage[ax], y, y0, dt);
     tin[ax] = df->i != 0.0 ? pt->tCage[ax] / df->i : 0.0;
     o->diffRotvIn[ax] = sdot(&C->sIn[ax], y);
     o->diffTrqIn[ax] = tin[ax];
@@ -823,9 +839,9 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   }
   if (p->kind == CM_PT_GEN4WD) {
     const cmPtDiff* cd = &p->diff[CM_PT_CDIFF];
-    tin[0] += (cd->IoutF + p->diff[0].Iin) * sdot(&C->sIn[0], yd);
-    tin[1] += (cd->IoutR + p->diff[1].Iin) * sdot(&C->sIn[1], yd);
-    pt->tCage[2] = tin[0] + tin[1] + cd->Icage * sdot(&C->sCc, yd);
+    tin[0] += (cd->IoutF + p->diff[0].Iin) * sdotD(&C->sIn[0], y, y0, dt);
+    tin[1] += (cd->IoutR + p->diff[1].Iin) * sdotD(&C->sIn[1], y, y0, dt);
+    pt->tCage[2] = tin[0] + tin[1] + cd->Icage * sdotD(&C->sCc, y, y0, dt);
     o->diffRotvIn[2] = omGbOut;
     o->diffTrqIn[2] = o->gbTrqGB2DL;
     o->cplTrq2B[2] = -tq[2];
@@ -837,8 +853,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       o->hangOnDrotv = sdot(&C->sHin, y) - sdot(&C->sHout, y);
     }
   }
-  for (int i = 0; i < n; i++)
-    if (!isfinite(y[i])) { snprintf(err, nerr, "powertrain speeds not finite"); return -1; }
+  if (bad) { snprintf(err, nerr, "powertrain speeds not finite"); return -1; }
   return 0;
 }
 
