@@ -239,6 +239,7 @@ typedef struct cmPtCache {
   int ncpl, cplD[CM_PT_NDIFF];  /* the differentials of the kind with a coupling */
   double M[CM_PT_NF][CM_PT_NF];          /* mass matrix */
   int nnz, nzi[CM_PT_NF * CM_PT_NF], nzj[CM_PT_NF * CM_PT_NF]; /* its non-zero entries */
+  double nzv[CM_PT_NF * CM_PT_NF];
   int a0Ok;                   /* A0 (and the factorizations) built for K, M and the key below */
   double dt, dtau[4];
   double A0[CM_PT_NF][CM_PT_NF];         /* M / dt - dtau on the wheel diagonal */

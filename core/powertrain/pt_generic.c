@@ -418,7 +418,8 @@ static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
     for (int j = 0; j < n; j++)
       if (M[i][j] != 0.0) {
         C->nzi[C->nnz] = i;
-        C->nzj[C->nnz++] = j;
+        C->nzj[C->nnz] = j;
+        C->nzv[C->nnz++] = M[i][j];
       }
   C->iG = iG;
   C->neutral = neutral;
@@ -547,11 +548,8 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   /* base system A0 y = r0: backward Euler with the implicit tire slope (the zero entries of
    * M add nothing to r0) */
   double r0[NF];
-  for (int i = 0; i < n; i++) r0[i] = 0.0;
-  for (int z = 0; z < C->nnz; z++) {
-    int i = C->nzi[z], j = C->nzj[z];
-    r0[i] += C->M[i][j] * y0[j] / dt;
-  }
+  for (int i = 0; i < NF; i++) r0[i] = 0.0;
+  for (int z = 0; z < C->nnz; z++) r0[C->nzi[z]] += C->nzv[z] * y0[C->nzj[z]] / dt;
   r0[0] += tE;
 
   /* couplings (8.2.4): generalized force -g_c T along the relative speed g_c . y */
@@ -654,10 +652,13 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   for (int i = 0; i < NF; i++) F[i] = 0.0;
   F[0] = dragOff;
   for (int k = 0; k < 4; k++) F[w0 + k] = in->Tbrake[k];
-  for (int i = 0; i < n; i++)
+  int anyF = 0;               /* some friction acts (else the mode loops are skipped) */
+  for (int i = 0; i < n; i++) {
     mode[i] = F[i] > 0.0 ? (y0[i] > 0.0 ? 1 : (y0[i] < 0.0 ? -1 : 2)) : 0;
+    anyF |= mode[i];
+  }
 
-  double y[NA], r1[NF], c = 0.0;
+  double y[NA], r1[NF], c = 0.0, dwIt = 0.0;
   cmPtFac scratch;
   for (int it = 0; it < MAXIT; it++) {
     /* clutch terms: T = T0 + c (g . y) on the linear parts, fixed on the saturated ones;
@@ -682,14 +683,18 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       }
     }
     double r[NA];
-    for (int i = 0; i < n; i++) {
-      r[i] = r1[i];
-      if (mode[i] == 1 || mode[i] == -1) r[i] -= mode[i] * F[i];
-      else if (mode[i] == 2) {
-        r[i] = 0.0;
-        key |= 1u << i;
+    if (anyF)
+      for (int i = 0; i < n; i++) {
+        double ri = r1[i];
+        if (mode[i] == 1 || mode[i] == -1) ri -= mode[i] * F[i];
+        else if (mode[i] == 2) {
+          ri = 0.0;
+          key |= 1u << i;
+        }
+        r[i] = ri;
       }
-    }
+    else
+      for (int i = 0; i < NF; i++) r[i] = r1[i];
     for (int m = n; m < N; m++) r[m] = 0.0;
     /* the factorization of this active set: kept, or built now */
     cmPtFac* fac = NULL;
@@ -709,7 +714,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     }
     if (facSolve(fac, r, y) < 0) { snprintf(err, nerr, "singular powertrain system"); return -1; }
     int changed = 0;
-    double dw = sdot(&C->sG, y);
+    double dw = dwIt = sdot(&C->sG, y);
     if (!kd.sat) {
       double t = p->cl.kFP * (pt->phi + dt * dw) + p->cl.dFP * dw;
       if (fabs(t) > kd.cap) { kd.sat = 1; kd.tsat = sgn(t) * kd.cap; changed = 1; }
@@ -728,7 +733,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
         changed = 1;
       }
     }
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; anyF && i < n; i++) {
       if (mode[i] == 1 || mode[i] == -1) {
         if (y[i] * mode[i] <= 0.0) { mode[i] = 2; changed = 1; }
       } else if (mode[i] == 2) {
@@ -751,20 +756,22 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   }
 
   /* friction torques actually applied */
-  double fapp[NF];
-  int bad = 0;
-  for (int i = 0; i < n; i++) {
-    fapp[i] = 0.0;
+  double fapp[NF] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  int held = 0;
+  for (int i = 0; anyF && i < n; i++) {
     if (mode[i] == 1 || mode[i] == -1) fapp[i] = -mode[i] * F[i];
     else if (mode[i] == 2) {
       fapp[i] = heldNeed(A0, n, c, g, r1, cs, nc, y, i);
       y[i] = 0.0;
+      held = 1;
     }
-    bad |= !(y[i] - y[i] == 0.0);   /* not finite */
   }
+  double fin = 0.0;           /* stays 0 while every speed is finite (0 inf, 0 nan: nan) */
+  for (int i = 0; i < n; i++) fin += 0.0 * y[i];
+  const int bad = !(fin == 0.0);
 
-  /* clutch torque and spring state */
-  double dw = sdot(&C->sG, y);
+  /* clutch torque and spring state (the last pass's slip speed unless a row was held) */
+  double dw = held ? sdot(&C->sG, y) : dwIt;
   double tkd, tfr;
   if (!kd.sat) {
     tkd = p->cl.kFP * (pt->phi + dt * dw) + p->cl.dFP * dw;

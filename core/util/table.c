@@ -113,9 +113,14 @@ void cmu_lut1Free(cmuLut1* t) {
 }
 
 double cmu_lut1Eval(const cmuLut1* t, double x, int* hint) {
-  if (t->n < 2) return t->n == 1 ? t->y[0] : NAN;
-  int i = seg(t->x, t->n, x, hint);
-  double w = (x - t->x[i]) / (t->x[i + 1] - t->x[i]);
+  const int n = t->n;
+  if (n < 2) return n == 1 ? t->y[0] : NAN;
+  const double* xs = t->x;
+  int i = hint ? *hint : -1;
+  /* the hinted segment still holds x (findSeg's first answer, without the call) */
+  if (!(i >= 0 && i <= n - 2 && x >= xs[i] && (i == n - 2 || x < xs[i + 1])))
+    i = seg(xs, n, x, hint);
+  double w = (x - xs[i]) / (xs[i + 1] - xs[i]);
   if (t->extrap == CMU_EXTRAP_HOLD) w = clamp01(w);
   return lerp(t->y[i], t->y[i + 1], w);
 }
