@@ -146,58 +146,120 @@ static void modelLoad(const cmKcModel* m, const cmKcLoad* ld, const acc* kin, co
   }
 }
 
+/* Linear / Linear2D (EQ 17-18) evaluated at the model's q1 and added with its signs: the
+ * operations of cm_kcLinearEval + addSigned without the intermediate arrays (Linear: the
+ * d/dq1 term adds s * 0 to a sum that starts at +0, which changes nothing) */
+static void addLinear(const cmKcModel* m, acc* a, double q0, double q1) {
+  const double q1m = m->q1s * q1;
+  if (m->kind == CM_KC_LINEAR2D) {
+    for (int q = 0; q < CM_KC_NQ; q++) {
+      const double* k = m->c[q];
+      a->v[q] += m->s[q] * (k[0] + k[1] * q0 + k[2] * q1m);   /* EQ 18 */
+      a->dv[0][q] += m->s[q] * k[1];
+      a->dv[1][q] += m->s[q] * m->q1s * k[2];
+    }
+  } else {
+    for (int q = 0; q < CM_KC_NQ; q++) {
+      const double* k = m->c[q];
+      a->v[q] += m->s[q] * (k[0] + k[1] * q0);                 /* EQ 17 */
+      a->dv[0][q] += m->s[q] * k[1];
+    }
+  }
+}
+
+/* quantities q0 .. q0 + n - 1 of a chain of one Linear / Linear2D model straight into the
+ * output arrays: the same values as addLinear on a zeroed sum (0 + x, which turns -0 into +0) */
+static inline void linearOut(const cmKcModel* m, int q0i, int n, double q0, double q1m, double* v,
+                      double* d0, double* d1) {
+  if (m->kind == CM_KC_LINEAR2D) {
+    for (int i = 0; i < n; i++) {
+      const int q = q0i + i;
+      const double* k = m->c[q];
+      v[i] = 0.0 + m->s[q] * (k[0] + k[1] * q0 + k[2] * q1m);  /* EQ 18 */
+      d0[i] = 0.0 + m->s[q] * k[1];
+      d1[i] = 0.0 + m->s[q] * m->q1s * k[2];
+    }
+  } else {
+    for (int i = 0; i < n; i++) {
+      const int q = q0i + i;
+      const double* k = m->c[q];
+      v[i] = 0.0 + m->s[q] * (k[0] + k[1] * q0);               /* EQ 17 */
+      d0[i] = 0.0 + m->s[q] * k[1];
+      d1[i] = 0.0;
+    }
+  }
+}
+
 int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
   acc kin, com;
   double v[CM_KC_NQ], dv[2][CM_KC_NQ];
+  const int withCom = load && c->ncom > 0;
+  if (c->nkin == 1 && !withCom &&
+      (c->kin[0]->kind == CM_KC_LINEAR || c->kin[0]->kind == CM_KC_LINEAR2D)) {
+    /* the common chain: one linear kinematics model, no compliance loads */
+    const cmKcModel* m = c->kin[0];
+    const double q1m = m->q1s * q1;
+    linearOut(m, CM_KC_TX, 3, q0, q1m, out->t, out->dt[0], out->dt[1]);
+    linearOut(m, CM_KC_RX, 3, q0, q1m, out->r, out->dr[0], out->dr[1]);
+    linearOut(m, CM_KC_QSPRING, CM_KC_NLEN, q0, q1m, out->l, out->dl[0], out->dl[1]);
+    return 0;
+  }
   memset(&kin, 0, sizeof kin);
-  memset(&com, 0, sizeof com);
-  memset(out, 0, sizeof *out);
   for (int i = 0; i < c->nkin; i++) {
     const cmKcModel* m = c->kin[i];
+    if (m->kind == CM_KC_LINEAR || m->kind == CM_KC_LINEAR2D) {
+      addLinear(m, &kin, q0, q1);
+      continue;
+    }
     if (m->kind == CM_KC_SETZERO) {
       setZero(m, &kin);
       continue;
     }
-    int rc = 0;
-    if (m->kind == CM_KC_MAPNL)
-      rc = cm_kcMapNLEval(m, q0, m->q1s * q1, v, dv);
-    else if (m->kind == CM_KC_LINEAR || m->kind == CM_KC_LINEAR2D)
-      cm_kcLinearEval(m, q0, m->q1s * q1, v, dv);
-    else
-      rc = -1;                                      /* a compliance kind in the Kin chain */
-    if (rc != 0) return -1;
-    addSigned(m, &kin, v, (const double (*)[CM_KC_NQ])dv, m->q1s);
-  }
-  for (int i = 0; i < c->ncom; i++) {
-    const cmKcModel* m = c->com[i];
-    if (m->kind == CM_KC_SETZERO) {
-      setZero(m, &com);
-      continue;
-    }
-    if (!load) continue;
-    double in[CM_KC_NIN], din[2][CM_KC_NIN], inOpp[CM_KC_NIN];
-    modelLoad(m, load, &kin, &com, in, din, inOpp);
-    if (cm_kcComplEval(m, q0, in, (const double (*)[CM_KC_NIN])din, inOpp, v, dv) != 0) {
+    /* MapNL, or a compliance kind in the Kin chain (an error) */
+    if (m->kind != CM_KC_MAPNL || cm_kcMapNLEval(m, q0, m->q1s * q1, v, dv) != 0) {
       memset(out, 0, sizeof *out);
       return -1;
     }
-    addSigned(m, &com, v, (const double (*)[CM_KC_NQ])dv, 1);
+    addSigned(m, &kin, v, (const double (*)[CM_KC_NQ])dv, m->q1s);
   }
-  /* the sum of both chains, split into translations, rotations and lengths */
+  /* compliance: only with loads (without, its models add nothing and SetZero clears zeros) */
+  if (withCom) {
+    memset(&com, 0, sizeof com);
+    for (int i = 0; i < c->ncom; i++) {
+      const cmKcModel* m = c->com[i];
+      if (m->kind == CM_KC_SETZERO) {
+        setZero(m, &com);
+        continue;
+      }
+      double in[CM_KC_NIN], din[2][CM_KC_NIN], inOpp[CM_KC_NIN];
+      modelLoad(m, load, &kin, &com, in, din, inOpp);
+      if (cm_kcComplEval(m, q0, in, (const double (*)[CM_KC_NIN])din, inOpp, v, dv) != 0) {
+        memset(out, 0, sizeof *out);
+        return -1;
+      }
+      addSigned(m, &com, v, (const double (*)[CM_KC_NQ])dv, 1);
+    }
+    for (int q = 0; q < CM_KC_NQ; q++) {
+      kin.v[q] += com.v[q];
+      kin.dv[0][q] += com.dv[0][q];
+      kin.dv[1][q] += com.dv[1][q];
+    }
+  }
+  /* the sum of both chains (kin alone: adding the +0 of an empty compliance sum changes
+   * nothing, a sum that starts at +0 is never -0), split into translations, rotations and
+   * lengths */
   for (int q = 0; q < 3; q++) {
-    out->t[q] = kin.v[q] + com.v[q];
-    out->dt[0][q] = kin.dv[0][q] + com.dv[0][q];
-    out->dt[1][q] = kin.dv[1][q] + com.dv[1][q];
+    out->t[q] = kin.v[q];
+    out->dt[0][q] = kin.dv[0][q];
+    out->dt[1][q] = kin.dv[1][q];
+    out->r[q] = kin.v[3 + q];
+    out->dr[0][q] = kin.dv[0][3 + q];
+    out->dr[1][q] = kin.dv[1][3 + q];
   }
-  for (int q = 3; q < 6; q++) {
-    out->r[q - 3] = kin.v[q] + com.v[q];
-    out->dr[0][q - 3] = kin.dv[0][q] + com.dv[0][q];
-    out->dr[1][q - 3] = kin.dv[1][q] + com.dv[1][q];
-  }
-  for (int q = 6; q < CM_KC_NQ; q++) {
-    out->l[q - 6] = kin.v[q] + com.v[q];
-    out->dl[0][q - 6] = kin.dv[0][q] + com.dv[0][q];
-    out->dl[1][q - 6] = kin.dv[1][q] + com.dv[1][q];
+  for (int q = 0; q < CM_KC_NLEN; q++) {
+    out->l[q] = kin.v[6 + q];
+    out->dl[0][q] = kin.dv[0][6 + q];
+    out->dl[1][q] = kin.dv[1][6 + q];
   }
   return 0;
 }
