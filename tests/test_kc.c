@@ -657,9 +657,59 @@ static void corpus(void) {
   ENSURE(w.nmissing >= 20);           /* the rest name .skc files not in the corpus */
 }
 
+/* a chain of one linear model is evaluated by a short path (kc.c linearOut); with a
+ * SetZero that clears nothing behind it, or compliance loads, the general path runs. Both
+ * must give the same bits, including +0 (not -0) for a zero quantity of a mirrored model,
+ * which is what the sum starting at +0 gives */
+static void linear_paths(void) {
+  static const char* const txt[2] = {
+      demoText, "SuspR.Kin.0.Kind = Linear2D\nSuspR.Kin.0.L.rz = 0.001 0.1 0.2\n"};
+  static const char* const susp[2] = {"SuspF", "SuspR"};
+  for (int t = 0; t < 2; t++)
+    for (int side = CM_KC_LEFT; side <= CM_KC_RIGHT; side++) {
+      cmiDiag dg;
+      cmiFile* f = memFile(txt[t], &dg);
+      cmKcChain c;
+      ENSURE(f);
+      ENSURE(cmi_kcRead(f, NULL, susp[t], side, &c, &dg) == 0);
+      ENSURE(c.nkin == 1 && c.ncom == 0);
+      cmKcModel* sz = cm_kcNew(CM_KC_SETZERO);     /* ncol 0: clears nothing */
+      ENSURE(sz);
+      cmKcChain g = c, h = c;
+      g.kin[g.nkin++] = sz;                        /* general path, kinematics */
+      h.com[h.ncom++] = sz;                        /* general path, compliance with loads */
+      cmKcLoad ld;
+      memset(&ld, 0, sizeof ld);
+      ld.f[2] = 4000.0;
+      const double q[4][2] = {{0.05, 0.01}, {-0.03, -0.02}, {0.0, 0.0}, {0.1, -0.004}};
+      for (int i = 0; i < 4; i++) {
+        cmKcOut o1, o2, o3, o4;
+        ENSURE(cm_kcEval(&c, q[i][0], q[i][1], NULL, &o1) == 0);
+        ENSURE(cm_kcEval(&g, q[i][0], q[i][1], NULL, &o2) == 0);
+        ENSURE(cm_kcEval(&h, q[i][0], q[i][1], &ld, &o3) == 0);
+        ENSURE(cm_kcEval(&c, q[i][0], q[i][1], &ld, &o4) == 0);
+        ENSURE(memcmp(&o1, &o2, sizeof o1) == 0);
+        ENSURE(memcmp(&o1, &o3, sizeof o1) == 0);
+        ENSURE(memcmp(&o1, &o4, sizeof o1) == 0);
+      }
+      if (t == 1) {
+        /* the rear model has ty = 0 0 0: mirrored (s = -1) it is still +0 */
+        cmKcOut o;
+        ENSURE(cm_kcEval(&c, 0.02, 0.01, NULL, &o) == 0);
+        ENSURE(o.t[1] == 0.0 && !signbit(o.t[1]) && !signbit(o.dt[0][1]) && !signbit(o.dt[1][1]));
+        ENSURE(o.r[0] == 0.0 && !signbit(o.r[0]));
+      }
+      cm_kcModelFree(sz);
+      cm_kcFree(&c);
+      cmi_free(f);
+      cmi_diagFree(&dg);
+    }
+}
+
 const cmtTest test_kc[] = {
     {"kc.linear2d_eq18", linear2d_eq18},
     {"kc.mirror_right", mirror_right},
+    {"kc.linear_paths", linear_paths},
     {"kc.chain_sides", chain_sides},
     {"kc.rot_zxy", rot_zxy},
     {"kc.coeffconst", coeffconst},

@@ -1442,6 +1442,135 @@ static void pt_read_unsupported(void) {
   cmi_diagFree(&dg);
 }
 
+/* --- the step's cache (kinematics, mass matrix, factorizations; pt.h cmPtCache) --------- */
+
+/* the same step on two models, one with its cache and one rebuilding everything each step
+ * (cache.off): the kept matrices must never be stale, so both must agree bit for bit */
+static int sameState(const cmPt* a, const cmPt* b) {
+  return memcmp(&a->o, &b->o, sizeof a->o) == 0 && memcmp(a->om, b->om, sizeof a->om) == 0 &&
+         a->omE == b->omE && a->omC == b->omC && a->phi == b->phi && a->iG == b->iG &&
+         memcmp(a->tCage, b->tCage, sizeof a->tCage) == 0;
+}
+
+/* one scripted input set for step i of pt_cache_stale; C: tire slope per wheel. Start in
+ * gear 1 (clutch slips, then sticks), shift to 2 (nFit ramp), neutral, gear 1, brakes that
+ * stop the car (clutch pressed), one wheel held while driven, then each wheel's tire slope and inertia and the step */
+static void staleIn(int i, cmPtIn* in, double C[4]) {
+  in->gear = i < 1500 ? 1 : (i < 2000 ? 2 : (i < 2200 ? 0 : 1));
+  int pressed = (i >= 1450 && i < 1550) || (i >= 1950 && i < 2250) || (i >= 2500 && i < 2700);
+  in->clutch = i < 1000 ? 0.7 - 0.4 * i / 1000.0
+               : (pressed ? 1.0 : (i >= 2700 && i < 2900 ? 0.7 - 0.7 * (i - 2700) / 200.0 : 0.0));
+  in->gas = pressed ? 0.0 : 1.0;
+  /* all four braked to a stop, then the left front wheel alone held while the engine drives
+   * the right one through the open differential */
+  for (int k = 0; k < 4; k++)
+    in->Tbrake[k] = (i >= 2500 && i < 2700) || (i >= 2700 && i < 2900 && k == 0) ? 3000.0 : 0.0;
+  for (int k = 0; k < 4; k++) C[k] = i < 3000 + 20 * k ? 2e5 : 1e5;
+  for (int k = 0; k < 4; k++) in->Iwheel[k] = i < 3100 + 20 * k ? 1.0 : 1.2;
+  in->dt = i < 3200 ? 0.001 : 0.0005;
+}
+
+/* sledStep with a tire slope per wheel */
+static int staleStep(cmPt* pt, cmPtIn* in, sled* s, const double C[4]) {
+  char err[128];
+  for (int k = 0; k < 4; k++) {
+    in->tauTire[k] = -s->R * C[k] * (pt->om[k] * s->R - s->v);
+    in->dTauTire[k] = -s->R * s->R * C[k];
+  }
+  if (cm_ptStep(pt, in, err, sizeof err) != 0) return -1;
+  double fx = 0.0;
+  for (int k = 0; k < 4; k++) fx += C[k] * (pt->om[k] * s->R - s->v);
+  s->v += in->dt * fx / s->m;
+  return 0;
+}
+
+static void pt_cache_stale(void) {
+  cmPtPrm pa, pb;
+  ENSURE(demoPt(&pa) == 0);
+  ENSURE(demoPt(&pb) == 0);
+  cmPt a, b;
+  cm_ptInit(&a, &pa);
+  cm_ptInit(&b, &pb);
+  b.cache.off = 1;
+  cmPtIn in;
+  baseIn(&in);
+  sled sa = {1300.0, 0.3, 2e5, 0.0, 0.0}, sb = sa;
+  int held = 0, stick = 0, slip = 0, neutral = 0, ramp = 0, sat = 0;
+  double C[4];
+  for (int i = 0; i < 3400; i++) {
+    staleIn(i, &in, C);
+    ENSURE(staleStep(&a, &in, &sa, C) == 0);
+    ENSURE(staleStep(&b, &in, &sb, C) == 0);
+    if (!sameState(&a, &b)) {
+      cmt_fail(__FILE__, __LINE__, "step %d: cached %.17g vs rebuilt %.17g (engine speed)", i,
+               a.omE, b.omE);
+      break;
+    }
+    ENSURE(sa.v == sb.v);
+    if (i == 1500 || i == 2300) ENSURE(a.o.engOn);
+    /* the script reaches the states it is meant to */
+    held |= a.o.trqB2W[0] != 0.0 && a.om[0] == 0.0;
+    stick |= a.o.clStick;
+    slip |= !a.o.clStick && a.gear != 0;
+    neutral |= a.gear == 0;
+    ramp |= a.shiftLeft > 0;
+    sat |= a.o.clTrqC2GB != 0.0 && !a.o.clStick;
+    /* a fresh cache in the same state gives the same step */
+    if (i == 1010 || i == 1520 || i == 2100 || i == 2600 || i == 3110) {
+      cmPt f = a;
+      memset(&f.cache, 0, sizeof f.cache);
+      cmPt g = a;
+      cmPtIn in2;
+      double C2[4];
+      baseIn(&in2);
+      staleIn(i + 1, &in2, C2);
+      sled s1 = sa, s2 = sa;
+      ENSURE(staleStep(&f, &in2, &s1, C2) == 0);
+      ENSURE(staleStep(&g, &in2, &s2, C2) == 0);
+      ENSURE(sameState(&f, &g));
+    }
+  }
+  ENSURE(held && stick && slip && neutral && ramp && sat);
+  cm_ptFree(&a);
+  cm_ptFree(&b);
+}
+
+static void pt_cache_trqsens(void) {
+  /* a TrqSensing coupling switching between stick and slip (its multiplier row comes and
+   * goes, another factorization each time): cached = rebuilt, bit for bit, for 3 s */
+  cmPtPrm pa, pb;
+  diffPrm(&pa, CM_PT_CPL_TRQSENS);
+  diffPrm(&pb, CM_PT_CPL_TRQSENS);
+  pa.diff[0].cpl.tbDriven = pb.diff[0].cpl.tbDriven = 3.0;
+  pa.diff[0].cpl.tbDragged = pb.diff[0].cpl.tbDragged = 1.5;
+  cmPt a, b;
+  cm_ptInit(&a, &pa);
+  cm_ptInit(&b, &pb);
+  b.cache.off = 1;
+  double om[4] = {20, 20, 20, 20};
+  cm_ptSetRolling(&a, om, 1);
+  cm_ptSetRolling(&b, om, 1);
+  cmPtIn in;
+  diffIn(&in, 1.0);
+  int modes = 0;
+  for (int i = 0; i < 3000; i++) {
+    /* the left roller's grip alternates: locked while both grip, slipping while one does not */
+    const double C[4] = {(i / 500) % 2 ? 20.0 : 200.0, 200.0, 0.0, 0.0};
+    in.gas = (i / 700) % 2 ? 0.2 : 1.0;
+    rollers(&a, &in, C, 0.0, 1);
+    rollers(&b, &in, C, 0.0, 1);
+    if (!sameState(&a, &b)) {
+      cmt_fail(__FILE__, __LINE__, "step %d: cached and rebuilt differ", i);
+      break;
+    }
+    modes |= 1 << (a.cplMode[0] + 1);
+  }
+  ENSURE(modes & 2);                   /* it stuck */
+  ENSURE(modes & 5);                   /* and slipped */
+  cm_ptFree(&a);
+  cm_ptFree(&b);
+}
+
 const cmtTest test_pt[] = {
     {"pt_engine_map", pt_engine_map},
     {"pt_engine_linear", pt_engine_linear},
@@ -1476,4 +1605,6 @@ const cmtTest test_pt[] = {
     {"pt_read_shift_table", pt_read_shift_table},
     {"pt_read_hangon", pt_read_hangon},
     {"pt_read_unsupported", pt_read_unsupported},
+    {"pt_cache_stale", pt_cache_stale},
+    {"pt_cache_trqsens", pt_cache_trqsens},
     {NULL, NULL}};
