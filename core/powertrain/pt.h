@@ -238,7 +238,8 @@ typedef struct cmPtCache {
   double IoutW[4];            /* then its output shaft inertia */
   int ncpl, cplD[CM_PT_NDIFF];  /* the differentials of the kind with a coupling */
   double M[CM_PT_NF][CM_PT_NF];          /* mass matrix */
-  int nnz, nzi[CM_PT_NF * CM_PT_NF], nzj[CM_PT_NF * CM_PT_NF]; /* its non-zero entries */
+  /* its non-zero entries: row i has nzj/nzv[nzOff[i] .. nzOff[i+1]) */
+  int nnz, nzOff[CM_PT_NF + 1], nzj[CM_PT_NF * CM_PT_NF];
   double nzv[CM_PT_NF * CM_PT_NF];
   int a0Ok;                   /* A0 (and the factorizations) built for K, M and the key below */
   double dt, dtau[4];

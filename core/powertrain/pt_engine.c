@@ -32,8 +32,14 @@ double cm_ptEngineMapHint(const cmPtEngine* e, double om, double gas, int hint[2
     if (e->map.nx < 1) return 0.0;
     return e->ampMap * cmu_mapSecEval(&e->map, n, g, NULL);
   }
-  double td = e->drag.n > 0 ? e->ampDrag * cmu_lut1Eval(&e->drag, n, hint ? &hint[0] : NULL) : 0.0;
-  double tf = e->full.n > 0 ? e->ampFull * cmu_lut1Eval(&e->full, n, hint ? &hint[1] : NULL) : 0.0;
+  double td = 0.0, tf = 0.0;
+  if (hint) {
+    if (e->drag.n > 0) td = e->ampDrag * cmu_lut1EvalHint(&e->drag, n, &hint[0]);
+    if (e->full.n > 0) tf = e->ampFull * cmu_lut1EvalHint(&e->full, n, &hint[1]);
+  } else {
+    if (e->drag.n > 0) td = e->ampDrag * cmu_lut1Eval(&e->drag, n, NULL);
+    if (e->full.n > 0) tf = e->ampFull * cmu_lut1Eval(&e->full, n, NULL);
+  }
   /* 8.3.1: x = TDrag (1 - gas^Exponent) + TFull gas^Exponent (pow(g, 1) is g exactly) */
   double w = g > 0.0 ? (e->exponent == 1.0 ? g : pow(g, e->exponent)) : 0.0;
   return td * (1.0 - w) + tf * w;

@@ -414,13 +414,15 @@ static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
     C->IoutW[k] = p->diff[k / 2].Iout;
   }
   C->nnz = 0;
-  for (int i = 0; i < n; i++)
+  for (int i = 0; i < n; i++) {
+    C->nzOff[i] = C->nnz;
     for (int j = 0; j < n; j++)
       if (M[i][j] != 0.0) {
-        C->nzi[C->nnz] = i;
         C->nzj[C->nnz] = j;
         C->nzv[C->nnz++] = M[i][j];
       }
+  }
+  C->nzOff[n] = C->nnz;
   C->iG = iG;
   C->neutral = neutral;
   memcpy(C->Iw, Iw, sizeof C->Iw);
@@ -548,8 +550,11 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   /* base system A0 y = r0: backward Euler with the implicit tire slope (the zero entries of
    * M add nothing to r0) */
   double r0[NF];
-  for (int i = 0; i < NF; i++) r0[i] = 0.0;
-  for (int z = 0; z < C->nnz; z++) r0[C->nzi[z]] += C->nzv[z] * y0[C->nzj[z]] / dt;
+  for (int i = 0; i < n; i++) {
+    double si = 0.0;
+    for (int z = C->nzOff[i]; z < C->nzOff[i + 1]; z++) si += C->nzv[z] * y0[C->nzj[z]] / dt;
+    r0[i] = si;
+  }
   r0[0] += tE;
 
   /* couplings (8.2.4): generalized force -g_c T along the relative speed g_c . y */
@@ -649,13 +654,18 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   /* Coulomb friction: brakes on the wheels, the ignition-off drag on the engine */
   double F[NF];
   int mode[NF];               /* 0 none, +-1 slipping that way, 2 held */
-  for (int i = 0; i < NF; i++) F[i] = 0.0;
-  F[0] = dragOff;
-  for (int k = 0; k < 4; k++) F[w0 + k] = in->Tbrake[k];
-  int anyF = 0;               /* some friction acts (else the mode loops are skipped) */
-  for (int i = 0; i < n; i++) {
-    mode[i] = F[i] > 0.0 ? (y0[i] > 0.0 ? 1 : (y0[i] < 0.0 ? -1 : 2)) : 0;
-    anyF |= mode[i];
+  /* some friction acts (else the mode loops are skipped and every mode is 0) */
+  const int anyF = dragOff > 0.0 || in->Tbrake[0] > 0.0 || in->Tbrake[1] > 0.0 ||
+                   in->Tbrake[2] > 0.0 || in->Tbrake[3] > 0.0;
+  for (int i = 0; i < NF; i++) {
+    F[i] = 0.0;
+    mode[i] = 0;
+  }
+  if (anyF) {
+    F[0] = dragOff;
+    for (int k = 0; k < 4; k++) F[w0 + k] = in->Tbrake[k];
+    for (int i = 0; i < n; i++)
+      if (F[i] > 0.0) mode[i] = y0[i] > 0.0 ? 1 : (y0[i] < 0.0 ? -1 : 2);
   }
 
   double y[NA], r1[NF], c = 0.0, dwIt = 0.0;
@@ -669,21 +679,24 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     else t0 += kd.tsat;
     if (!fr.sat) c += p->cl.dFric;
     else t0 += fr.tsat;
-    for (int i = 0; i < n; i++) r1[i] = r0[i] - g[i] * t0;
-    /* slipping couplings: a fixed torque; sticking ones: a multiplier and g_c . y = 0 */
+    double r[NA];
     int N = n;
     unsigned key = (unsigned)kd.sat << 6 | (unsigned)fr.sat << 7;
-    for (int q = 0; q < nc; q++) {
-      if (cs[q].kind == CM_PT_CPL_VISCO) continue;
-      if (cs[q].mode != 0)
-        for (int i = 0; i < n; i++) r1[i] -= cs[q].g[i] * cs[q].mode * cs[q].cap;
-      else {
-        cs[q].m = N++;
-        key |= 1u << (8 + cs[q].d);
+    if (!anyF && nc == 0) {
+      /* no friction rows, no couplings: r1 is the right-hand side (and not needed later) */
+      for (int i = 0; i < n; i++) r[i] = r0[i] - g[i] * t0;
+    } else {
+      for (int i = 0; i < n; i++) r1[i] = r0[i] - g[i] * t0;
+      /* slipping couplings: a fixed torque; sticking ones: a multiplier and g_c . y = 0 */
+      for (int q = 0; q < nc; q++) {
+        if (cs[q].kind == CM_PT_CPL_VISCO) continue;
+        if (cs[q].mode != 0)
+          for (int i = 0; i < n; i++) r1[i] -= cs[q].g[i] * cs[q].mode * cs[q].cap;
+        else {
+          cs[q].m = N++;
+          key |= 1u << (8 + cs[q].d);
+        }
       }
-    }
-    double r[NA];
-    if (anyF)
       for (int i = 0; i < n; i++) {
         double ri = r1[i];
         if (mode[i] == 1 || mode[i] == -1) ri -= mode[i] * F[i];
@@ -693,9 +706,8 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
         }
         r[i] = ri;
       }
-    else
-      for (int i = 0; i < NF; i++) r[i] = r1[i];
-    for (int m = n; m < N; m++) r[m] = 0.0;
+      for (int m = n; m < N; m++) r[m] = 0.0;
+    }
     /* the factorization of this active set: kept, or built now */
     cmPtFac* fac = NULL;
     if (keep)
@@ -766,9 +778,8 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       held = 1;
     }
   }
-  double fin = 0.0;           /* stays 0 while every speed is finite (0 inf, 0 nan: nan) */
-  for (int i = 0; i < n; i++) fin += 0.0 * y[i];
-  const int bad = !(fin == 0.0);
+  /* stays 0 while every speed is finite (0 inf, 0 nan: nan); the wheels added below */
+  double fin = 0.0 * y[0] + (neutral ? 0.0 * y[1] : 0.0);
 
   /* clutch torque and spring state (the last pass's slip speed unless a row was held) */
   double dw = held ? sdot(&C->sG, y) : dwIt;
@@ -792,6 +803,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   double outT[4];             /* torque of the spider gears on each output shaft */
   for (int k = 0; k < 4; k++) {
     double om1 = y[w0 + k];
+    fin += 0.0 * om1;
     double tau = in->tauTire[k] + dtau[k] * (om1 - pt->om[k]);
     double omd = (om1 - pt->om[k]) / dt;
     o->trqB2W[k] = fapp[w0 + k];
@@ -860,7 +872,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       o->hangOnDrotv = sdot(&C->sHin, y) - sdot(&C->sHout, y);
     }
   }
-  if (bad) { snprintf(err, nerr, "powertrain speeds not finite"); return -1; }
+  if (!(fin == 0.0)) { snprintf(err, nerr, "powertrain speeds not finite"); return -1; }
   return 0;
 }
 

@@ -120,9 +120,7 @@ double cmu_lut1Eval(const cmuLut1* t, double x, int* hint) {
   /* the hinted segment still holds x (findSeg's first answer, without the call) */
   if (!(i >= 0 && i <= n - 2 && x >= xs[i] && (i == n - 2 || x < xs[i + 1])))
     i = seg(xs, n, x, hint);
-  double w = (x - xs[i]) / (xs[i + 1] - xs[i]);
-  if (t->extrap == CMU_EXTRAP_HOLD) w = clamp01(w);
-  return lerp(t->y[i], t->y[i + 1], w);
+  return cmu_lut1OnSeg(t, i, x);
 }
 
 double cmu_lut1Slope(const cmuLut1* t, double x, int* hint) {

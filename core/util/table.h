@@ -55,6 +55,21 @@ void cmu_lut1Free(cmuLut1* t);
 
 /* y(x); hint may be NULL. NaN in gives NaN out. */
 double cmu_lut1Eval(const cmuLut1* t, double x, int* hint);
+/* y(x) on segment i (x[i] <= x < x[i+1] or an end segment): the interpolation of
+ * cmu_lut1Eval, exact at the nodes */
+static inline double cmu_lut1OnSeg(const cmuLut1* t, int i, double x) {
+  double w = (x - t->x[i]) / (t->x[i + 1] - t->x[i]);
+  if (t->extrap == CMU_EXTRAP_HOLD) w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
+  return (1.0 - w) * t->y[i] + w * t->y[i + 1];
+}
+/* cmu_lut1Eval with a hint (not NULL) for a slowly moving x: the hinted segment is tried
+ * without the call; the same result */
+static inline double cmu_lut1EvalHint(const cmuLut1* t, double x, int* hint) {
+  int i = *hint;
+  if (t->n >= 2 && i >= 0 && i <= t->n - 2 && x >= t->x[i] && (i == t->n - 2 || x < t->x[i + 1]))
+    return cmu_lut1OnSeg(t, i, x);
+  return cmu_lut1Eval(t, x, hint);
+}
 /* dy/dx at x: the slope of the segment holding x (at a node the one to its
  * right, at the last node the last one); 0 where the value is held */
 double cmu_lut1Slope(const cmuLut1* t, double x, int* hint);
