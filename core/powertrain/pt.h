@@ -237,6 +237,7 @@ typedef struct cmPtCache {
   int hasW[4];                /* the wheel is an output of a differential of the kind */
   double IoutW[4];            /* then its output shaft inertia */
   int ncpl, cplD[CM_PT_NDIFF];  /* the differentials of the kind with a coupling */
+  int gbAxle;                 /* the axle whose input shaft is the gearbox output (-1: Gen4WD) */
   double M[CM_PT_NF][CM_PT_NF];          /* mass matrix */
   /* its non-zero entries: row i has nzj/nzv[nzOff[i] .. nzOff[i+1]) */
   int nnz, nzOff[CM_PT_NF + 1], nzj[CM_PT_NF * CM_PT_NF];
@@ -247,6 +248,8 @@ typedef struct cmPtCache {
   int nextFac;
   cmPtFac fac[CM_PT_NFAC];
   int hint[2];                /* engine drag / full load table segments */
+  int lamOk;                  /* lam is the clutch weighting (EQ 38-39) of pedal lamPedal */
+  double lamPedal, lam;
 } cmPtCache;
 
 typedef struct cmPt {

@@ -406,6 +406,7 @@ static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
     if (hasDiff(p->kind, d) && p->diff[d].cpl.kind != CM_PT_CPL_NONE) cplDir(pt, K, d, C->gcpl[d]);
     spvSet(&C->sCpl[d], C->gcpl[d], n);
   }
+  C->gbAxle = p->kind == CM_PT_GEN4WD ? -1 : drivenAxle(p->kind);
   C->ncpl = 0;
   for (int d = 0; d < CM_PT_NDIFF; d++)
     if (hasDiff(p->kind, d) && p->diff[d].cpl.kind != CM_PT_CPL_NONE) C->cplD[C->ncpl++] = d;
@@ -645,7 +646,13 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   }
 
   /* clutch EQ 37-46: friction part (EQ 41-42) and spring-damper part (EQ 45-46) */
-  const double lam = p->cl.kind == CM_PT_CL_CONVERTER ? 1.0 : cm_ptClutchLambda(&p->cl, in->clutch);
+  /* EQ 38-39 only when the pedal moved (NaN never equals: recomputed) */
+  if (C->off || !C->lamOk || !(C->lamPedal == in->clutch)) {
+    C->lamOk = 1;
+    C->lamPedal = in->clutch;
+    C->lam = p->cl.kind == CM_PT_CL_CONVERTER ? 1.0 : cm_ptClutchLambda(&p->cl, in->clutch);
+  }
+  const double lam = C->lam;
   clPart kd = {0, 0.0, (1.0 - lam) * p->cl.trqKd};
   clPart fr = {0, 0.0, (1.0 - lam) * p->cl.trqFric};
   if (!(kd.cap > 0.0)) kd.sat = 1;
@@ -847,12 +854,14 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   o->gbGearNo = pt->gear;
   /* torque into each cage: what its outputs take plus the cage's own inertia (a coupling
    * between the outputs is internal); the centre cage from the axle inputs */
-  double tin[2];
+  double tin[2] = {0.0, 0.0};
   for (int ax = 0; ax < 2; ax++) {
+    if (!C->hasW[2 * ax]) continue;   /* GenFront / GenRear: the other axle has none */
     const cmPtDiff* df = &p->diff[ax];
     pt->tCage[ax] = outT[2 * ax] + outT[2 * ax + 1] + df->Icage * sdotD(&C->sCage[ax], y, y0, dt);
     tin[ax] = df->i != 0.0 ? pt->tCage[ax] / df->i : 0.0;
-    o->diffRotvIn[ax] = sdot(&C->sIn[ax], y);
+    /* the gearbox output is the driven axle's input shaft (the same vector) but for Gen4WD */
+    o->diffRotvIn[ax] = ax == C->gbAxle ? omGbOut : sdot(&C->sIn[ax], y);
     o->diffTrqIn[ax] = tin[ax];
     o->cplTrq2B[ax] = -tq[ax];
   }
