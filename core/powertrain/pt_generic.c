@@ -484,15 +484,21 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   const cmPtEngine* e = &p->eng;
   const double dt = in->dt;
   if (!(dt > 0.0) || !isfinite(dt)) { snprintf(err, nerr, "step size must be > 0"); return -1; }
+  /* all four wheels at once (0 x is 0 for finite x only), the message from the first bad one */
+  int okIn = 1;
+  double finIn = 0.0;
   for (int k = 0; k < 4; k++) {
-    /* x - x is 0 for finite x only */
-    if (in->Iwheel[k] > 0.0 && in->tauTire[k] - in->tauTire[k] == 0.0 &&
-        in->dTauTire[k] - in->dTauTire[k] == 0.0 && in->Tbrake[k] >= 0.0)
-      continue;
-    if (!(in->Iwheel[k] > 0.0)) { snprintf(err, nerr, "wheel %d: spin inertia must be > 0", k); return -1; }
-    snprintf(err, nerr, "wheel %d: tire or brake torque not usable", k);
-    return -1;
+    okIn &= (in->Iwheel[k] > 0.0) & (in->Tbrake[k] >= 0.0);
+    finIn += 0.0 * in->tauTire[k] + 0.0 * in->dTauTire[k];
   }
+  if (!okIn || !(finIn == 0.0))
+    for (int k = 0; k < 4; k++) {
+      if (!(in->Iwheel[k] > 0.0)) { snprintf(err, nerr, "wheel %d: spin inertia must be > 0", k); return -1; }
+      if (!isfinite(in->tauTire[k]) || !isfinite(in->dTauTire[k]) || !(in->Tbrake[k] >= 0.0)) {
+        snprintf(err, nerr, "wheel %d: tire or brake torque not usable", k);
+        return -1;
+      }
+    }
   int gearWant = in->gear;
   if (p->gb.kind == CM_PT_GB_AUTO) {
     /* the selector: D (> 0), N, R; the gearbox picks the gear from the last step's speeds */
