@@ -3,6 +3,7 @@
 #include "trailer/trailer.h"
 
 #include "sim.h"
+#include "vehicle/vhcl_static.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -386,21 +387,57 @@ static void place(cmTrailer* t) {
   for (int i = 0; i < 3; i++) v->s.r[i] = xc[i] - ph[i];
 }
 
-int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
+static void coupleAtRest(void* ud) { hitch(ud, 0.0); }
+
+static void treadOf(int kind, cmTireMF52* mf, cmTireRT* rt, double* st[2]) {
+  st[0] = kind != 0 ? &rt->u : &mf->u;
+  st[1] = kind != 0 ? &rt->v : &mf->v;
+}
+
+/* the horizontal balance at rest, held by the treads (docs/MODELS.md "Trailer", Start):
+ * the trailer's tires roll free (Fx = 0) and carry its yaw moment by an equal lateral force
+ * on each wheel against the hitch; the car's tires take what is left on the car (the hitch's
+ * horizontal force, its own offsets at the new wheel loads): an equal share of the
+ * longitudinal force each, the lateral force and the yaw moment by the two axles. The
+ * increments come from the residual generalized forces of the last evaluation. */
+static void holdTreads(cmTrailer* t) {
+  cmVhcl* tv = &t->v;
   cmVhcl* cv = &t->car->v;
-  double ukeep[CM_VHCL_NU], omkeep[4];
-  memcpy(ukeep, cv->s.u, sizeof ukeep);
-  memcpy(omkeep, cv->s.om, sizeof omkeep);
-  memset(cv->s.u, 0, sizeof cv->s.u);
-  place(t);
+  int nw = 2 * t->nAxle;
+  double lever = 0;
+  for (int k = 0; k < nw; k++) lever += tv->p.wheel[k].pos0[0] - t->hitchPos[0];
+  double dyT = lever != 0 ? -tv->o.f[5] / lever : 0;
+  for (int k = 0; k < nw; k++) {
+    double* st[2], target[2] = {0.0, tv->o.tout[k].F[1] + dyT};
+    treadOf(t->tkind[k], &t->tire[k], &t->trt[k], st);
+    cm_vhclTreadHold(tv, k, st, target);
+    if (t->tkind[k] != 0) t->trt[k].w = t->trt[k].v;
+  }
+  cmCar* c = t->car;
+  double xf = 0.5 * (cv->p.wheel[CM_FL].pos0[0] + cv->p.wheel[CM_FR].pos0[0]);
+  double xr = 0.5 * (cv->p.wheel[CM_RL].pos0[0] + cv->p.wheel[CM_RR].pos0[0]);
+  double f0 = cv->o.f[0], f1 = cv->o.f[1], f5 = cv->o.f[5];
+  /* per wheel: front a, rear b with 2 (a + b) = -f1 and 2 (a xf + b xr) = -f5 */
+  double a = xf != xr ? (f1 * xr - f5) / (2.0 * (xf - xr)) : -0.25 * f1;
+  double b = -0.5 * f1 - a;
+  for (int k = 0; k < 4; k++) {
+    double* st[2], target[2] = {cv->o.tout[k].F[0] - 0.25 * f0, cv->o.tout[k].F[1] + (k < 2 ? a : b)};
+    treadOf(c->tkind[k], &c->tire[k], &c->trt[k], st);
+    cm_vhclTreadHold(cv, k, st, target);
+    if (c->tkind[k] != 0) c->trt[k].w = c->trt[k].v;
+  }
+}
+
+/* the damped steps of car and trailer together until every speed is below tol; the first
+ * nfree steps with free-rolling tires (no longitudinal tread deformation). Returns the
+ * steps taken, or -1 (no settling in maxsteps, EOM failure). */
+static int settlePair(cmTrailer* t, int nfree, int nmin, double tol, int maxsteps) {
+  cmVhcl* cv = &t->car->v;
   double keepC = cv->damp_settle;
   cv->damp_settle = t->v.damp_settle = 20.0;
   int n, ok = 0;
   for (n = 1; n <= maxsteps; n++) {
-    /* first free-rolling wheels: no longitudinal tread deformation builds up while the
-     * pair sinks in (the wheels are held still), so the hitch carries no horizontal
-     * preload; then the tires hold the pair where it is */
-    for (int k = 0; k < 4 && n <= 2000; k++) {
+    for (int k = 0; k < 4 && n <= nfree; k++) {
       t->tire[k].u = t->trt[k].u = 0;
       t->car->tire[k].u = t->car->trt[k].u = 0;
     }
@@ -413,11 +450,71 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
       double b = fabs(cv->s.u[i]) + fabs(cv->o.udot[i]) * cv->dt;
       m = fmax(m, fmax(a, b));
     }
-    if (n > 2100 && m < 5e-5) { ok = 1; break; }
+    if (n >= nmin && m < tol) { ok = 1; break; }
   }
   cv->damp_settle = keepC;
   t->v.damp_settle = 0;
-  if (!ok) {
+  return ok ? n : -1;
+}
+
+/* the static equilibrium of the pair (docs/MODELS.md "Trailer", Start): Newton on the
+ * loaded coordinates of both bodies with the hitch between them, the treads set to hold
+ * the horizontal forces, Newton again for what that changed; until the horizontal
+ * residuals are below 1e-6 of the weight. Returns the Newton iterations or -1. */
+static int staticPair(cmTrailer* t) {
+  cmVhcl* cv = &t->car->v;
+  cmVhcl* tv = &t->v;
+  double fref = (cv->p.mass + tv->p.mass) * cv->p.g;
+  int nst = cm_vhclStaticPair(cv, tv, coupleAtRest, t, 30, 1e-12);
+  for (int round = 0; round < 6 && nst >= 0; round++) {
+    double big = 0;
+    for (int i = 0; i < 6; i += (i == 1 ? 4 : 1))          /* x, y, yaw: f[0], f[1], f[5] */
+      big = fmax(big, fmax(fabs(cv->o.f[i]), fabs(tv->o.f[i])));
+    if (big < 1e-6 * fref) return nst;
+    holdTreads(t);
+    if (t->elasto) wheelLoads(t);
+    int n2 = cm_vhclStaticPair(cv, tv, coupleAtRest, t, 30, 1e-12);
+    nst = n2 < 0 ? n2 : nst + n2;
+  }
+  return -1;
+}
+
+int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
+  cmCar* car = t->car;
+  cmVhcl* cv = &car->v;
+  double ukeep[CM_VHCL_NU], omkeep[4];
+  memcpy(ukeep, cv->s.u, sizeof ukeep);
+  memcpy(omkeep, cv->s.om, sizeof omkeep);
+  /* at rest: no speeds, wheels held (a spinning wheel would slip its tread while Newton
+   * evaluates) */
+  memset(cv->s.u, 0, sizeof cv->s.u);
+  memset(cv->s.om, 0, sizeof cv->s.om);
+  cmVhclState car0 = cv->s;
+  cmTireMF52 mf0[4];
+  cmTireRT rt0[4];
+  memcpy(mf0, car->tire, sizeof mf0);
+  memcpy(rt0, car->trt, sizeof rt0);
+  place(t);
+  t->staticIter = staticPair(t);
+  /* then damped steps for what is left (nothing, when the static solution holds) */
+  int n = t->staticIter >= 0 ? settlePair(t, 0, 10, 5e-5, maxsteps) : -1;
+  if (n < 0) {
+    /* the static solution failed: from the placed start, damped steps alone, first
+     * 2000 with free-rolling tires (the wheels are held still while settling, so a crank
+     * axle sinking in would otherwise pull the hitch with kN), then the tires hold the
+     * pair where it is; the tires creep laterally at standstill, slowly */
+    cv->s = car0;
+    memcpy(car->tire, mf0, sizeof mf0);
+    memcpy(car->trt, rt0, sizeof rt0);
+    for (int k = 0; k < 4; k++) t->tire[k].u = t->tire[k].v = t->trt[k].u = t->trt[k].v = t->trt[k].w = 0;
+    memset(t->v.s.u, 0, sizeof t->v.s.u);
+    memset(t->v.s.q0, 0, sizeof t->v.s.q0);
+    place(t);
+    t->staticIter = -1;
+    n = settlePair(t, 2000, 2101, 5e-5, maxsteps);
+  }
+  t->settleSteps = n;
+  if (n < 0) {
     snprintf(err, nerr, "car and trailer do not settle to a static equilibrium in %d steps", maxsteps);
     return -1;
   }

@@ -123,6 +123,8 @@ typedef struct cmTrailer {
   int nLoad;                         /* TrailerLoad.N (Tr.Load.N.*, N = 0..2) */
   double loadMass[3], loadPos[3][3];
   int stick;                         /* BallFric: the friction holds */
+  int staticIter, settleSteps;       /* start: Newton iterations of the pair (-1: failed,
+                                      * settled by damped steps alone) and damped steps */
   cmCar* car;                        /* the towing car (not owned) */
   int roadHint[4];
   /* quantities */

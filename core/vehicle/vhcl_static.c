@@ -22,8 +22,8 @@ static const int speedOf[NS] = {2, 3, 4, 6, 7, 8, 9};   /* v_z, w_x, w_y, qd0[0.
 
 /* move the state by d along generalized speed j (a position change of d m or d rad) */
 static void moveAlong(cmVhclState* s, const double R[3][3], int j, double d) {
-  if (j == 2) {
-    for (int i = 0; i < 3; i++) s->r[i] += R[i][2] * d;   /* the body z axis in Fr0 */
+  if (j < 3) {
+    for (int i = 0; i < 3; i++) s->r[i] += R[i][j] * d;   /* along a body axis (Fr0) */
   } else if (j == 3 || j == 4) {
     double w[3] = {j == 3 ? d : 0, j == 4 ? d : 0, 0};   /* a turn about the body axis */
     cm_quatTurn(s->quat, w, 1.0);
@@ -38,32 +38,33 @@ static int residual(cmVhcl* c, double r[NS]) {
   return 0;
 }
 
-/* Gaussian elimination with partial pivoting, A x = b in place (b becomes x) */
-static int solve(double A[NS][NS], double b[NS]) {
-  for (int k = 0; k < NS; k++) {
+/* Gaussian elimination with partial pivoting, A x = b in place (b becomes x); A is n x n,
+ * row-major with row stride n */
+static int solve(double* A, int n, double* b) {
+  for (int k = 0; k < n; k++) {
     int p = k;
-    for (int i = k + 1; i < NS; i++)
-      if (fabs(A[i][k]) > fabs(A[p][k])) p = i;
-    if (!(fabs(A[p][k]) > 0)) return -1;
+    for (int i = k + 1; i < n; i++)
+      if (fabs(A[i * n + k]) > fabs(A[p * n + k])) p = i;
+    if (!(fabs(A[p * n + k]) > 0)) return -1;
     if (p != k) {
-      for (int j = 0; j < NS; j++) {
-        double t = A[k][j];
-        A[k][j] = A[p][j];
-        A[p][j] = t;
+      for (int j = 0; j < n; j++) {
+        double t = A[k * n + j];
+        A[k * n + j] = A[p * n + j];
+        A[p * n + j] = t;
       }
       double t = b[k];
       b[k] = b[p];
       b[p] = t;
     }
-    for (int i = k + 1; i < NS; i++) {
-      double m = A[i][k] / A[k][k];
-      for (int j = k; j < NS; j++) A[i][j] -= m * A[k][j];
+    for (int i = k + 1; i < n; i++) {
+      double m = A[i * n + k] / A[k * n + k];
+      for (int j = k; j < n; j++) A[i * n + j] -= m * A[k * n + j];
       b[i] -= m * b[k];
     }
   }
-  for (int k = NS - 1; k >= 0; k--) {
-    for (int j = k + 1; j < NS; j++) b[k] -= A[k][j] * b[j];
-    b[k] /= A[k][k];
+  for (int k = n - 1; k >= 0; k--) {
+    for (int j = k + 1; j < n; j++) b[k] -= A[k * n + j] * b[j];
+    b[k] /= A[k * n + k];
   }
   return 0;
 }
@@ -93,7 +94,7 @@ int cm_vhclStatic(cmVhcl* c, int maxit, double tol) {
       for (int i = 0; i < NS; i++) J[i][j] = (rp[i] - rm[i]) / (2 * h);
     }
     for (int i = 0; i < NS; i++) r[i] = -r[i];
-    if (solve(J, r) < 0) return -1;
+    if (solve(&J[0][0], NS, r) < 0) return -1;
     /* a full Newton step, limited to 5 cm / 0.05 rad so that a bad start cannot jump
      * through a bump stop */
     double lim = 0;
@@ -102,4 +103,105 @@ int cm_vhclStatic(cmVhcl* c, int maxit, double tol) {
     for (int j = 0; j < NS; j++) moveAlong(&c->s, R, speedOf[j], scale * r[j]);
   }
   return -1;
+}
+
+/* ------------------------------------------------------------ two coupled bodies */
+
+#define NP (2 * NS + 2)
+
+/* the loaded coordinates of both bodies: body (0 = a, 1 = b) and speed index of each; a
+ * body with two wheels has no compressions for the absent ones. The second body also moves
+ * along its x and y axes: the coupling holds it there (the first body's horizontal
+ * position is held by its tires and left to the settling) */
+static int pairCoords(cmVhcl* const c[2], int body[NP], int speed[NP]) {
+  int n = 0;
+  for (int b = 0; b < 2; b++) {
+    int nw = c[b]->p.nwheel ? c[b]->p.nwheel : 4;
+    for (int i = 0; b == 1 && i < 2; i++) {
+      body[n] = b;
+      speed[n++] = i;
+    }
+    for (int i = 0; i < NS; i++) {
+      if (speedOf[i] >= 6 + nw) continue;
+      body[n] = b;
+      speed[n++] = speedOf[i];
+    }
+  }
+  return n;
+}
+
+static int pairResidual(cmVhcl* const c[2], cmVhclCouple couple, void* ud, int n, const int body[],
+                        const int speed[], double r[]) {
+  couple(ud);
+  if (cm_vhclEval(c[0]) < 0 || cm_vhclEval(c[1]) < 0) return -1;
+  for (int i = 0; i < n; i++) r[i] = c[body[i]]->o.f[speed[i]];
+  return 0;
+}
+
+int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, void* ud, int maxit, double tol) {
+  cmVhcl* const c[2] = {a, b};
+  int body[NP], speed[NP];
+  int n = pairCoords(c, body, speed);
+  double fref = 0;
+  for (int k = 0; k < 2; k++) {
+    memset(c[k]->s.u, 0, sizeof c[k]->s.u);
+    int nw = c[k]->p.nwheel ? c[k]->p.nwheel : 4;
+    fref += c[k]->p.mass * c[k]->p.g;
+    for (int w = 0; w < nw; w++) fref += c[k]->p.wheel[w].mass * c[k]->p.g;
+  }
+  const double h = 1e-6;
+  for (int it = 0; it < maxit; it++) {
+    double r[NP];
+    if (pairResidual(c, couple, ud, n, body, speed, r) < 0) return -1;
+    double big = 0;
+    for (int i = 0; i < n; i++) big = fabs(r[i]) > big ? fabs(r[i]) : big;
+    if (big < tol * fref) return it;
+    double J[NP * NP], R[2][3][3];
+    cmVhclState s0[2] = {a->s, b->s};
+    for (int k = 0; k < 2; k++) memcpy(R[k], c[k]->o.R, sizeof R[k]);
+    for (int j = 0; j < n; j++) {
+      double rp[NP], rm[NP];
+      cmVhcl* m = c[body[j]];
+      moveAlong(&m->s, R[body[j]], speed[j], h);
+      if (pairResidual(c, couple, ud, n, body, speed, rp) < 0) return -1;
+      m->s = s0[body[j]];
+      moveAlong(&m->s, R[body[j]], speed[j], -h);
+      if (pairResidual(c, couple, ud, n, body, speed, rm) < 0) return -1;
+      m->s = s0[body[j]];
+      for (int i = 0; i < n; i++) J[i * n + j] = (rp[i] - rm[i]) / (2 * h);
+    }
+    for (int i = 0; i < n; i++) r[i] = -r[i];
+    if (solve(J, n, r) < 0) return -1;
+    double lim = 0;
+    for (int i = 0; i < n; i++) lim = fabs(r[i]) > lim ? fabs(r[i]) : lim;
+    double scale = lim > 0.05 ? 0.05 / lim : 1;
+    for (int j = 0; j < n; j++) moveAlong(&c[body[j]]->s, R[body[j]], speed[j], scale * r[j]);
+  }
+  return -1;
+}
+
+/* the tread deformations that make tire k's forces at rest the targets: at rest a tire's
+ * force is a function of its deformation states alone (the relaxation states of EQ 190/191
+ * do not move with Vcx = Vs = 0), so a secant-free Newton on each state in turn, with its
+ * slope by a forward difference, a few passes for the coupling of the two */
+void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target[2]) {
+  cmTireIn in = c->o.tin[k];
+  if (!(in.fz > 0)) return;
+  for (int pass = 0; pass < 3; pass++) {
+    for (int d = 0; d < 2; d++) {
+      for (int it = 0; it < 4; it++) {
+        cmTireOut o;
+        double x0 = *st[d], h = 1e-6;
+        c->h.tire(c->h.ud, k, &in, &o);
+        double f0 = o.F[d] - target[d];
+        *st[d] = x0 + h;
+        c->h.tire(c->h.ud, k, &in, &o);
+        double slope = (o.F[d] - target[d] - f0) / h;
+        *st[d] = x0;
+        if (!(fabs(slope) > 0) || fabs(f0) < 1e-9) break;
+        double x = x0 - f0 / slope;
+        *st[d] = fabs(x) < 0.05 ? x : x0;   /* a tread deformation, never more than 5 cm */
+      }
+    }
+  }
 }

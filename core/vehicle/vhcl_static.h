@@ -12,4 +12,17 @@
  * singular Jacobian, or a hook failed). */
 int cm_vhclStatic(cmVhcl* c, int maxit, double tol);
 
+/* two bodies joined by a coupling (a car and its trailer): couple(ud) sets both bodies'
+ * external forces (in.ext*) from both positions; it is called before each evaluation.
+ * Newton on the loaded coordinates of both bodies together (a body with two wheels has
+ * five), until every one of them is below tol * (the total weight of both). All speeds
+ * set to zero; returns the iterations taken, or -1 as cm_vhclStatic. */
+typedef void (*cmVhclCouple)(void* ud);
+int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, void* ud, int maxit, double tol);
+
+/* tire k's tread deformation states (st[0] longitudinal, st[1] lateral, those of its
+ * model) set so that its forces at rest (o.tin[k], FrH) are target[0], target[1]; a
+ * deformation never beyond 5 cm. The contact input is the last evaluation's. */
+void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target[2]);
+
 #endif
