@@ -622,6 +622,79 @@ static void tSemiTrailing(void) {
   trigFree(&r);
 }
 
+/* ------------------------------------------------------- static coupled start */
+
+/* The coupled start is the static solution (docs/MODELS.md "Trailer", Start): at rest the
+ * hitch carries what the moments about the trailer's contact line give, the trailer's
+ * tires roll free (no horizontal hitch force), the car's axles carry its weight and the
+ * hitch load by the moments about its rear contact line - all from the masses and the
+ * settled positions, here by hand - and the damped steps after it are few. Nothing
+ * accelerates at the start. */
+static double axleX(const cmVhcl* v, int k0) { return 0.5 * (v->o.P0[k0][0] + v->o.P0[k0 + 1][0]); }
+
+/* the sum of m g (x - x0) over the body and the wheels of a vehicle, Fr0 */
+static double gravityMoment(const cmVhcl* v, int nw, double x0) {
+  double R[3][3];
+  cm_quatToMat(v->s.quat, R);
+  double xc = v->s.r[0] + R[0][0] * v->p.com[0] + R[0][1] * v->p.com[1] + R[0][2] * v->p.com[2];
+  double M = v->p.mass * v->p.g * (xc - x0);
+  for (int k = 0; k < nw; k++) M += v->p.wheel[k].mass * v->p.g * (v->o.wc0[k][0] - x0);
+  return M;
+}
+
+static void tStaticStart(void) {
+  TRig r;
+  ENSURE(trig(&r, 0, 0, NULL) == 0);
+  cmTrailer* t = r.t;
+  const cmVhcl* v = &t->v;
+  const cmVhcl* cv = &r.car->v;
+  double g = v->p.g;
+  /* the trailer: moments about its contact line; its weight on hitch and wheels */
+  double xP = axleX(v, 0), Wt = (v->p.mass + v->p.wheel[0].mass + v->p.wheel[1].mass) * g;
+  double Fz = t->hitchF0[2], Fzexp = gravityMoment(v, 2, xP) / (t->hitchT[0] - xP);
+  double wexp = 0.5 * (Wt - Fzexp);
+  /* the car: moments about its rear contact line with the hitch load at its hitch point */
+  double xf = axleX(cv, CM_FL), xr = axleX(cv, CM_RL);
+  double Wc = cv->p.mass * g;
+  for (int k = 0; k < 4; k++) Wc += cv->p.wheel[k].mass * g;
+  double front = cv->o.fz[CM_FL] + cv->o.fz[CM_FR], rear = cv->o.fz[CM_RL] + cv->o.fz[CM_RR];
+  double fexp = (gravityMoment(cv, 4, xr) + Fzexp * (t->carHitchT[0] - xr)) / (xf - xr);
+  double rexp = Wc + Fzexp - fexp;
+  if (verbose())
+    printf("\n    Newton %d iterations, %d damped steps; hitch %.3f N (moments %.3f N), Fx %.2g N, Fy %.2g N;"
+           "\n    trailer wheels %.2f %.2f N (%.2f N); car axles %.2f %.2f N (moments %.2f %.2f N)\n",
+           t->staticIter, t->settleSteps, Fz, Fzexp, t->hitchF0[0], t->hitchF0[1], v->o.fz[0], v->o.fz[1],
+           wexp, front, rear, fexp, rexp);
+  ENSURE(t->staticIter >= 0 && t->staticIter <= 40);  /* the static solution, not the fallback */
+  ENSURE(t->settleSteps >= 1 && t->settleSteps <= 20);
+  ENSURE(Fz > 100);
+  ENSURE_NEAR(Fz, Fzexp, 0.005 * Fzexp);
+  ENSURE(fabs(t->hitchF0[0]) < 1.0 && fabs(t->hitchF0[1]) < 1.0);
+  for (int k = 0; k < 2; k++) ENSURE_NEAR(v->o.fz[k], wexp, 0.005 * wexp);
+  ENSURE_NEAR(front, fexp, 0.005 * fexp);
+  ENSURE_NEAR(rear, rexp, 0.005 * rexp);
+  /* and it is at rest: no body or suspension accelerates (m/s^2, rad/s^2) */
+  double acc = 0;
+  for (int i = 0; i < CM_VHCL_NU; i++) acc = fmax(acc, fmax(fabs(v->o.udot[i]), fabs(cv->o.udot[i])));
+  if (verbose()) printf("    largest acceleration at the start %.3g\n", acc);
+  ENSURE(acc < 1e-3);
+  trigFree(&r);
+  /* the hitch kinds, the compliance and a tandem start the same way */
+  const char* const trap[] = {"Hitch.Kind", "Trapez", "Hitch.Trapez.ab", "0.25", "Hitch.Trapez.b1", "0.15",
+                              "Hitch.Trapez.b2", "0.35", NULL};
+  const char* const fric[] = {"Hitch.Kind", "BallFric", "Hitch.Fric.myH", "0.4", "Hitch.Fric.myG", "0.3",
+                              "Hitch.Fric.FNorm", "40000", NULL};
+  const char* const elas[] = {"Susp.ElastoActive", "1", "Elasto.FrontLeft.rz", "0 1e-6 0 0 0 0",
+                              "Elasto.FrontRight.rz", "0 1e-6 0 0 0 0", NULL};
+  const char* const* sets[] = {trap, fric, elas, TWIN};
+  for (int i = 0; i < 4; i++) {
+    ENSURE(trig(&r, 0, 0, sets[i]) == 0);
+    if (verbose()) printf("    variant %d: Newton %d, %d damped steps\n", i, r.t->staticIter, r.t->settleSteps);
+    ENSURE(r.t->staticIter >= 0 && r.t->settleSteps <= 20);
+    trigFree(&r);
+  }
+}
+
 const cmtTest test_trailer[] = {
     {"kinematics", tKinematics},
     {"hitch_torques", tHitchTorque},
@@ -636,5 +709,6 @@ const cmtTest test_trailer[] = {
     {"twin_axle", tTwinAxle},
     {"ref_point", tRefPoint},
     {"semi_trailing_arm", tSemiTrailing},
+    {"static_coupled_start", tStaticStart},
     {NULL, NULL},
 };

@@ -520,7 +520,10 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
   }
   /* both move off at the car's initial speed, horizontally along their headings (the
    * settled bodies are pitched a little: a speed along Fr1 x would start them bouncing),
-   * wheels rolling */
+   * wheels rolling, and the treads of both relaxed (a rolling tire carries no standstill
+   * deformation; the car's own start does the same). A pair that starts at rest keeps
+   * them: it stays in the static equilibrium. */
+  int rolling = ukeep[0] != 0;
   memset(t->v.s.u, 0, sizeof t->v.s.u);
   memset(cv->s.u, 0, sizeof cv->s.u);
   memcpy(cv->s.om, omkeep, sizeof omkeep);
@@ -534,8 +537,12 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
     double re = t->tkind[k] != 0 ? t->trt[k].p->kinRollRadius
                                  : cm_tireMF52Re(&t->tcoef[k], t->v.o.fz[k]);
     t->v.s.om[k] = re > 0 ? ukeep[0] / re : 0;
+  }
+  for (int k = 0; k < 4 && rolling; k++) {
     t->tire[k].u = t->tire[k].v = 0;
     t->trt[k].u = t->trt[k].v = t->trt[k].w = 0;
+    car->tire[k].u = car->tire[k].v = 0;
+    car->trt[k].u = car->trt[k].v = car->trt[k].w = 0;
   }
   hitch(t, 0.0);
   if (cm_vhclEval(&t->v) < 0 || cm_vhclEval(cv) < 0) {
