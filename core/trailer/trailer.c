@@ -457,26 +457,20 @@ static int settlePair(cmTrailer* t, int nfree, int nmin, double tol, int maxstep
   return ok ? n : -1;
 }
 
-/* the static equilibrium of the pair (docs/MODELS.md "Trailer", Start): Newton on the
- * loaded coordinates of both bodies with the hitch between them, the treads set to hold
- * the horizontal forces, Newton again for what that changed; until the horizontal
- * residuals are below 1e-6 of the weight. Returns the Newton iterations or -1. */
-static int staticPair(cmTrailer* t) {
-  cmVhcl* cv = &t->car->v;
-  cmVhcl* tv = &t->v;
-  double fref = (cv->p.mass + tv->p.mass) * cv->p.g;
-  int nst = cm_vhclStaticPair(cv, tv, coupleAtRest, t, 30, 1e-12);
-  for (int round = 0; round < 6 && nst >= 0; round++) {
-    double big = 0;
-    for (int i = 0; i < 6; i += (i == 1 ? 4 : 1))          /* x, y, yaw: f[0], f[1], f[5] */
-      big = fmax(big, fmax(fabs(cv->o.f[i]), fabs(tv->o.f[i])));
-    if (big < 1e-6 * fref) return nst;
-    holdTreads(t);
-    if (t->elasto) wheelLoads(t);
-    int n2 = cm_vhclStaticPair(cv, tv, coupleAtRest, t, 30, 1e-12);
-    nst = n2 < 0 ? n2 : nst + n2;
-  }
-  return -1;
+/* between the Newton passes of the pair's statics (docs/MODELS.md "Trailer", Start): done
+ * when the horizontal residuals (x, y, yaw: f[0], f[1], f[5]) of both bodies are below 1e-6
+ * of the weight, else the treads take them and the compliance its new loads */
+static int holdPass(void* ud) {
+  cmTrailer* t = ud;
+  const cmVhcl* cv = &t->car->v;
+  const cmVhcl* tv = &t->v;
+  double fref = (cv->p.mass + tv->p.mass) * cv->p.g, big = 0;
+  for (int i = 0; i < 6; i += (i == 1 ? 4 : 1))
+    big = fmax(big, fmax(fabs(cv->o.f[i]), fabs(tv->o.f[i])));
+  if (big < 1e-6 * fref) return 0;
+  holdTreads(t);
+  if (t->elasto) wheelLoads(t);
+  return 1;
 }
 
 int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
@@ -495,7 +489,7 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
   memcpy(mf0, car->tire, sizeof mf0);
   memcpy(rt0, car->trt, sizeof rt0);
   place(t);
-  t->staticIter = staticPair(t);
+  t->staticIter = cm_vhclStaticPair(cv, &t->v, coupleAtRest, holdPass, t, 80, 1e-12);
   /* then damped steps for what is left (nothing, when the static solution holds) */
   int n = t->staticIter >= 0 ? settlePair(t, 0, 10, 5e-5, maxsteps) : -1;
   if (n < 0) {

@@ -138,7 +138,8 @@ static int pairResidual(cmVhcl* const c[2], cmVhclCouple couple, void* ud, int n
   return 0;
 }
 
-int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, void* ud, int maxit, double tol) {
+int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, cmVhclHold hold, void* ud, int maxit,
+                      double tol) {
   cmVhcl* const c[2] = {a, b};
   int body[NP], speed[NP];
   int n = pairCoords(c, body, speed);
@@ -150,31 +151,48 @@ int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, void* ud, int m
     for (int w = 0; w < nw; w++) fref += c[k]->p.wheel[w].mass * c[k]->p.g;
   }
   const double h = 1e-6;
+  double J[NP * NP], R[2][3][3], prev = HUGE_VAL;
+  int haveJ = 0, rounds = 0, cut = 0;
   for (int it = 0; it < maxit; it++) {
     double r[NP];
     if (pairResidual(c, couple, ud, n, body, speed, r) < 0) return -1;
     double big = 0;
     for (int i = 0; i < n; i++) big = fabs(r[i]) > big ? fabs(r[i]) : big;
-    if (big < tol * fref) return it;
-    double J[NP * NP], R[2][3][3];
-    cmVhclState s0[2] = {a->s, b->s};
-    for (int k = 0; k < 2; k++) memcpy(R[k], c[k]->o.R, sizeof R[k]);
-    for (int j = 0; j < n; j++) {
-      double rp[NP], rm[NP];
-      cmVhcl* m = c[body[j]];
-      moveAlong(&m->s, R[body[j]], speed[j], h);
-      if (pairResidual(c, couple, ud, n, body, speed, rp) < 0) return -1;
-      m->s = s0[body[j]];
-      moveAlong(&m->s, R[body[j]], speed[j], -h);
-      if (pairResidual(c, couple, ud, n, body, speed, rm) < 0) return -1;
-      m->s = s0[body[j]];
-      for (int i = 0; i < n; i++) J[i * n + j] = (rp[i] - rm[i]) / (2 * h);
+    if (big < tol * fref) {
+      int more = hold && rounds < 8 ? hold(ud) : 0;
+      if (more <= 0) return more < 0 ? -1 : it;
+      rounds++;
+      prev = HUGE_VAL;
+      continue;
     }
+    /* the Jacobian once, again only when a full step did not shrink the residual to a
+     * quarter (chord Newton: the loaded coordinates are nearly linear, a Jacobian costs
+     * 2 n evaluations of both bodies; a step cut to 5 cm says nothing about it) */
+    if (!haveJ || (!cut && big > 0.25 * prev)) {
+      cmVhclState s0[2] = {a->s, b->s};
+      for (int k = 0; k < 2; k++) memcpy(R[k], c[k]->o.R, sizeof R[k]);
+      for (int j = 0; j < n; j++) {
+        double rp[NP], rm[NP];
+        cmVhcl* m = c[body[j]];
+        moveAlong(&m->s, R[body[j]], speed[j], h);
+        if (pairResidual(c, couple, ud, n, body, speed, rp) < 0) return -1;
+        m->s = s0[body[j]];
+        moveAlong(&m->s, R[body[j]], speed[j], -h);
+        if (pairResidual(c, couple, ud, n, body, speed, rm) < 0) return -1;
+        m->s = s0[body[j]];
+        for (int i = 0; i < n; i++) J[i * n + j] = (rp[i] - rm[i]) / (2 * h);
+      }
+      haveJ = 1;
+    }
+    prev = big;
+    double A[NP * NP];
+    memcpy(A, J, sizeof(double) * (size_t)(n * n));
     for (int i = 0; i < n; i++) r[i] = -r[i];
-    if (solve(J, n, r) < 0) return -1;
+    if (solve(A, n, r) < 0) return -1;
     double lim = 0;
     for (int i = 0; i < n; i++) lim = fabs(r[i]) > lim ? fabs(r[i]) : lim;
     double scale = lim > 0.05 ? 0.05 / lim : 1;
+    cut = scale < 1;
     for (int j = 0; j < n; j++) moveAlong(&c[body[j]]->s, R[body[j]], speed[j], scale * r[j]);
   }
   return -1;

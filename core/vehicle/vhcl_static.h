@@ -15,10 +15,16 @@ int cm_vhclStatic(cmVhcl* c, int maxit, double tol);
 /* two bodies joined by a coupling (a car and its trailer): couple(ud) sets both bodies'
  * external forces (in.ext*) from both positions; it is called before each evaluation.
  * Newton on the loaded coordinates of both bodies together (a body with two wheels has
- * five), until every one of them is below tol * (the total weight of both). All speeds
- * set to zero; returns the iterations taken, or -1 as cm_vhclStatic. */
+ * five; the second body also along its x and y, which the coupling holds), until every
+ * one of them is below tol * (the total weight of both), with one Jacobian as long as it
+ * serves. Then hold(ud) (may be NULL), called at the converged state just evaluated, may
+ * change what the positions do not carry (the treads' horizontal forces) and return 1 for
+ * another Newton pass (at most 8), 0 when done, -1 on failure. All speeds set to zero;
+ * returns the iterations taken, or -1 as cm_vhclStatic. */
 typedef void (*cmVhclCouple)(void* ud);
-int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, void* ud, int maxit, double tol);
+typedef int (*cmVhclHold)(void* ud);
+int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, cmVhclHold hold, void* ud, int maxit,
+                      double tol);
 
 /* tire k's tread deformation states (st[0] longitudinal, st[1] lateral, those of its
  * model) set so that its forces at rest (o.tin[k], FrH) are target[0], target[1]; a
