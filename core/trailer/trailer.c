@@ -133,10 +133,11 @@ static void matTVec(double r[3], const double M[3][3], const double a[3]) {
   for (int i = 0; i < 3; i++) r[i] = M[0][i] * a[0] + M[1][i] * a[1] + M[2][i] * a[2];
 }
 
-/* position and velocity (Fr0) of a point p (Fr1) of a body, and its angular velocity (Fr0) */
-static void pointState(const cmVhclState* s, const double p[3], double x[3], double v[3], double w[3]) {
-  double R[3][3], vb[3];
-  cm_quatToMat(s->quat, R);
+/* position and velocity (Fr0) of a point p (Fr1) of a body with the rotation R (Fr1 -> Fr0,
+ * of s->quat), and its angular velocity (Fr0) */
+static void pointState(const cmVhclState* s, const double R[3][3], const double p[3], double x[3], double v[3],
+                       double w[3]) {
+  double vb[3];
   const double* u = s->u;
   vb[0] = u[0] + u[4] * p[2] - u[5] * p[1];
   vb[1] = u[1] + u[5] * p[0] - u[3] * p[2];
@@ -166,12 +167,12 @@ static double wrapPi(double a) {
  * With b2 > b1 the bars meet ahead of the car's joints: the trailer turns about that
  * virtual pivot. Force on the trailer F at its coupling point with the torque T about it,
  * the car's torque Tc about its hitch point. */
-static void trapez(cmTrailer* t, double back, const double dp[3], const double dv[3], double F[3],
-                   double T[3], double Tc[3]) {
+static void trapez(cmTrailer* t, const double Rt[3][3], double back, const double dp[3], const double dv[3],
+                   double F[3], double T[3], double Tc[3]) {
   const cmHitchPrm* h = &t->hitch;
   double xc[3], vc[3], wc[3], xt[3], vt[3], wt[3];
-  pointState(&t->car->v.s, t->carHitch, xc, vc, wc);
-  pointState(&t->v.s, t->hitchPos, xt, vt, wt);
+  pointState(&t->car->v.s, t->Rcar, t->carHitch, xc, vc, wc);
+  pointState(&t->v.s, Rt, t->hitchPos, xt, vt, wt);
   for (int i = 0; i < 3; i++) {
     xc[i] -= back * vc[i];
     F[i] = T[i] = Tc[i] = 0;
@@ -182,8 +183,8 @@ static void trapez(cmTrailer* t, double back, const double dp[3], const double d
     double pa[3] = {t->carHitch[0] + 0.5 * h->ab, t->carHitch[1] + s * 0.5 * h->b1, t->carHitch[2]};
     double pb[3] = {t->hitchPos[0] - 0.5 * h->ab, t->hitchPos[1] + s * 0.5 * h->b2, t->hitchPos[2]};
     double xa[3], va[3], xb[3], vb[3], w[3];
-    pointState(&t->car->v.s, pa, xa, va, w);
-    pointState(&t->v.s, pb, xb, vb, w);
+    pointState(&t->car->v.s, t->Rcar, pa, xa, va, w);
+    pointState(&t->v.s, Rt, pb, xb, vb, w);
     double d[3], len = 0, rate = 0;
     for (int i = 0; i < 3; i++) {
       xa[i] -= back * va[i];
@@ -214,17 +215,19 @@ static void trapez(cmTrailer* t, double back, const double dp[3], const double d
  * both points are compared at the same time - else the car runs dt v ahead (2 cm at
  * 72 km/h) and the trailer's coupling sits that far inside the car's ball. */
 static void hitch(cmTrailer* t, double back) {
-  double xc[3], vc[3], wc[3], xt[3], vt[3], wt[3], dp[3], dv[3], dw[3], F[3], T[3];
-  pointState(&t->car->v.s, t->carHitch, xc, vc, wc);
+  double xc[3], vc[3], wc[3], xt[3], vt[3], wt[3], dp[3], dv[3], dw[3], F[3], T[3], R[3][3];
+  cm_quatToMat(t->car->v.s.quat, t->Rcar);    /* the car does not move before outputs() */
+  cm_quatToMat(t->v.s.quat, R);
+  pointState(&t->car->v.s, t->Rcar, t->carHitch, xc, vc, wc);
   for (int i = 0; i < 3; i++) xc[i] -= back * vc[i];
-  pointState(&t->v.s, t->hitchPos, xt, vt, wt);
+  pointState(&t->v.s, R, t->hitchPos, xt, vt, wt);
   for (int i = 0; i < 3; i++) {
     dp[i] = xc[i] - xt[i];
     dv[i] = vc[i] - vt[i];
     dw[i] = wt[i] - wc[i];
   }
   double Tc[3];
-  if (t->hitch.kind == CM_HITCH_TRAPEZ) trapez(t, back, dp, dv, F, T, Tc);
+  if (t->hitch.kind == CM_HITCH_TRAPEZ) trapez(t, R, back, dp, dv, F, T, Tc);
   else {
     cm_hitchForce(&t->hitch, dp, dv, dw, t->v.dt, F, T, &t->stick);
     for (int i = 0; i < 3; i++) Tc[i] = -T[i];
@@ -248,8 +251,6 @@ static void hitch(cmTrailer* t, double back) {
   }
   memcpy(ti->extP, t->hitchPos, sizeof ti->extP);
   memcpy(ci->extP, t->carHitch, sizeof ci->extP);
-  double R[3][3];
-  cm_quatToMat(t->v.s.quat, R);
   matTVec(t->hitchF1, R, F);
   matTVec(t->hitchT1, R, T);
   t->dist = sqrt(dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2]);
@@ -338,11 +339,9 @@ static void outputs(cmTrailer* t) {
   t->sideslip = (t->vx == 0 && t->vy == 0) ? 0 : atan2(t->vy, fabs(t->vx));
   t->sideslip2 = t->sideslip < 0 ? t->sideslip + 2 * M_PI : t->sideslip;
   t->sideslipVel = t->v.dt > 0 ? (t->sideslip - prev) / t->v.dt : 0;
-  t->dyaw = wrapPi(t->yaw - yawOf(t->car->v.s.quat));
+  t->dyaw = wrapPi(t->yaw - t->car->yaw);      /* the car's outputs are this cycle's */
   t->dyawrate = t->yawrate - t->car->v.s.u[5];
-  double Rc[3][3];
-  cm_quatToMat(t->car->v.s.quat, Rc);
-  matTVec(t->carHitchF1, Rc, t->carHitchF0);
+  matTVec(t->carHitchF1, t->Rcar, t->carHitchF0);
   if (t->car->road) cm_roadToST(t->car->road, t->tx, t->ty, &t->sRoad, &t->tRoad, &t->sHint);
   else {
     t->sRoad = t->tx;
@@ -365,8 +364,9 @@ static void place(cmTrailer* t) {
     za += w->pos0[2] / nw;
     zw += (w->R0 - mtot * v->p.g / nw / w->cz) / nw;
   }
-  double xc[3], vc[3], wc[3];
-  pointState(&t->car->v.s, t->carHitch, xc, vc, wc);
+  double xc[3], vc[3], wc[3], Rc[3][3];
+  cm_quatToMat(t->car->v.s.quat, Rc);
+  pointState(&t->car->v.s, Rc, t->carHitch, xc, vc, wc);
   double dx = t->hitchPos[0] - xa, dz = t->hitchPos[2] - za, target = xc[2] - zw;
   double th = 0;                      /* z_h - z_a = -sin(th) dx + cos(th) dz (pitch th) */
   for (int i = 0; i < 30; i++) {
@@ -543,15 +543,19 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
     snprintf(err, nerr, "the mass matrix is not positive definite");
     return -1;
   }
-  outputs(t);
   cm_carUpdateOutputs(t->car);
+  outputs(t);
   return 0;
 }
 
 int cm_trailerStep(cmTrailer* t, double dt, char* err, size_t nerr) {
   t->v.dt = dt;
   hitch(t, dt);
-  t->fbrake = cm_trBrakeStep(&t->brk, t->fbrake, t->fpush, dt);
+  if (dt != t->brkDt) {
+    t->brkDt = dt;
+    t->brkAlpha = cm_trBrakeAlpha(&t->brk, dt);
+  }
+  t->fbrake = cm_trBrakeStep(&t->brk, t->fbrake, t->fpush, t->brkAlpha);
   brakeTorques(t);
   memcpy(t->v.in.wind, t->car->v.in.wind, sizeof t->v.in.wind);
   if (cm_vhclStep(&t->v) < 0) {

@@ -86,8 +86,11 @@ typedef struct cmTrBrakePrm {
 } cmTrBrakePrm;
 
 /* EQ of 11.7: target = ratio (F_push - Fmin) for F_push > Fmin else 0, first order
- * delay with time constant delay (exact step); returns the new brake force [N] */
-double cm_trBrakeStep(const cmTrBrakePrm* b, double fb, double fpush, double dt);
+ * delay with time constant delay, stepped exactly: fb += (target - fb) alpha with
+ * alpha = cm_trBrakeAlpha(b, dt) = 1 - exp(-dt / delay) (1 without a delay); returns the
+ * new brake force [N] */
+double cm_trBrakeAlpha(const cmTrBrakePrm* b, double dt);
+double cm_trBrakeStep(const cmTrBrakePrm* b, double fb, double fpush, double alpha);
 /* the brake torque on one of nw wheels of radius R0 spinning at om for the total force fb */
 double cm_trBrakeTorque(const cmTrBrakePrm* b, double fb, int nw, double R0, double om);
 
@@ -123,6 +126,8 @@ typedef struct cmTrailer {
   int nLoad;                         /* TrailerLoad.N (Tr.Load.N.*, N = 0..2) */
   double loadMass[3], loadPos[3][3];
   int stick;                         /* BallFric: the friction holds */
+  double Rcar[3][3];                 /* the car's rotation this cycle (hitch, outputs) */
+  double brkDt, brkAlpha;            /* the brake's delay factor for the step brkDt */
   int staticIter, settleSteps;       /* start: Newton iterations of the pair (-1: failed,
                                       * settled by damped steps alone) and damped steps */
   cmCar* car;                        /* the towing car (not owned) */

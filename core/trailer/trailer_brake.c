@@ -3,11 +3,15 @@
 
 #include <math.h>
 
-double cm_trBrakeStep(const cmTrBrakePrm* b, double fb, double fpush, double dt) {
+double cm_trBrakeAlpha(const cmTrBrakePrm* b, double dt) {
+  return b->delay > 0 ? 1.0 - exp(-dt / b->delay) : 1.0;
+}
+
+double cm_trBrakeStep(const cmTrBrakePrm* b, double fb, double fpush, double alpha) {
   if (b->kind == CM_TRBRAKE_NONE) return 0.0;
   double target = fpush > b->fmin ? b->ratio * (fpush - b->fmin) : 0.0;
   if (!(b->delay > 0)) return target;
-  return fb + (target - fb) * (1.0 - exp(-dt / b->delay));
+  return fb + (target - fb) * alpha;
 }
 
 double cm_trBrakeTorque(const cmTrBrakePrm* b, double fb, int nw, double R0, double om) {

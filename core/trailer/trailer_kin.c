@@ -69,12 +69,16 @@ void cm_trKinEval(const cmTrKin* k, double q0, cmKcOut* o) {
     o->dt[0][2] = (e[0] * Rd[1] - e[1] * Rd[0]) / k->rho;
     /* Z-X-Y cardan angles of A (A[2][1] = sin rx, A[2][0] = -cos rx sin ry, ...) */
     double sx = fmax(-1.0, fmin(1.0, A[2][1]));
-    o->r[0] = asin(sx);
+    /* a crank about the y axis without design camber and toe keeps rx = rz = 0: the zero
+     * cases without the library calls, with the same values (asin, sin of +-0 = +-0, cos
+     * of it 1, atan2(+-0, x > 0) = +-0) */
+    int rx0 = sx == 0, rz0 = A[0][1] == 0 && A[1][1] > 0;
+    o->r[0] = rx0 ? sx : asin(sx);
     o->r[1] = atan2(-A[2][0], A[2][2]);
-    o->r[2] = atan2(-A[0][1], A[1][1]);
+    o->r[2] = rz0 ? -A[0][1] : atan2(-A[0][1], A[1][1]);
     /* angle rates for the angular velocity e / rho per unit q0: the inverse of
      * om = (cz drx - sz cx dry, sz drx + cz cx dry, sx dry + drz) */
-    double cx = cos(o->r[0]), cz = cos(o->r[2]), sz = sin(o->r[2]);
+    double cx = rx0 ? 1.0 : cos(o->r[0]), cz = rz0 ? 1.0 : cos(o->r[2]), sz = rz0 ? o->r[2] : sin(o->r[2]);
     double om[3] = {e[0] / k->rho, e[1] / k->rho, e[2] / k->rho};
     double drx = cz * om[0] + sz * om[1];
     double dry = (-sz * om[0] + cz * om[1]) / cx;
