@@ -1,4 +1,5 @@
-/* vhcl_static.c - the car's static equilibrium by Newton's method (see vhcl_static.h).
+/* vhcl_static.c - the static equilibrium of a car, or of a car and its trailer, by Newton's
+ * method (see vhcl_static.h).
  *
  * At rest (all speeds zero) the generalized forces f of cm_vhclEval are a function of the
  * position alone: gravity, springs, stabilizers, buffers and the tires' radial springs.
@@ -200,8 +201,9 @@ int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, cmVhclHold hold
 
 /* the tread deformations that make tire k's forces at rest the targets: at rest a tire's
  * force is a function of its deformation states alone (the relaxation states of EQ 190/191
- * do not move with Vcx = Vs = 0), so a secant-free Newton on each state in turn, with its
- * slope by a forward difference, a few passes for the coupling of the two */
+ * do not move with Vcx = Vs = 0): Newton on each state in turn with its slope by a forward
+ * difference, three passes for the coupling of the two (the car's pre-stress, for any
+ * vehicle's tire hook) */
 void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target[2]) {
   cmTireIn in = c->o.tin[k];
   if (!(in.fz > 0)) return;

@@ -1,5 +1,6 @@
 /* vhcl_static.h - the car's static equilibrium before t = 0, by Newton's method on the
- * coordinates gravity loads (body height, roll, pitch, the four wheel compressions).
+ * coordinates gravity loads (body height, roll, pitch, the four wheel compressions); the
+ * same for a car and its trailer together, and the tread pre-stress of one tire.
  * Replaces most of the damped settling (cm_vhclSettle), which then only damps the
  * horizontal motion the tire offsets cause. */
 #ifndef CMSIM_VHCL_STATIC_H
