@@ -173,15 +173,12 @@ int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, cmVhclHold hold
       cmVhclState s0[2] = {a->s, b->s};
       for (int k = 0; k < 2; k++) memcpy(R[k], c[k]->o.R, sizeof R[k]);
       for (int j = 0; j < n; j++) {
-        double rp[NP], rm[NP];
+        double rp[NP];
         cmVhcl* m = c[body[j]];
         moveAlong(&m->s, R[body[j]], speed[j], h);
         if (pairResidual(c, couple, ud, n, body, speed, rp) < 0) return -1;
         m->s = s0[body[j]];
-        moveAlong(&m->s, R[body[j]], speed[j], -h);
-        if (pairResidual(c, couple, ud, n, body, speed, rm) < 0) return -1;
-        m->s = s0[body[j]];
-        for (int i = 0; i < n; i++) J[i * n + j] = (rp[i] - rm[i]) / (2 * h);
+        for (int i = 0; i < n; i++) J[i * n + j] = (rp[i] - r[i]) / h;
       }
       haveJ = 1;
     }
@@ -218,7 +215,7 @@ void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target
         c->h.tire(c->h.ud, k, &in, &o);
         double slope = (o.F[d] - target[d] - f0) / h;
         *st[d] = x0;
-        if (!(fabs(slope) > 0) || fabs(f0) < 1e-9) break;
+        if (!(fabs(slope) > 0) || fabs(f0) < 1e-6) break;
         double x = x0 - f0 / slope;
         *st[d] = fabs(x) < 0.05 ? x : x0;   /* a tread deformation, never more than 5 cm */
       }
