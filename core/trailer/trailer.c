@@ -3,6 +3,7 @@
 #include "trailer/trailer.h"
 
 #include "sim.h"
+#include "vehicle/vhcl_static.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -132,10 +133,11 @@ static void matTVec(double r[3], const double M[3][3], const double a[3]) {
   for (int i = 0; i < 3; i++) r[i] = M[0][i] * a[0] + M[1][i] * a[1] + M[2][i] * a[2];
 }
 
-/* position and velocity (Fr0) of a point p (Fr1) of a body, and its angular velocity (Fr0) */
-static void pointState(const cmVhclState* s, const double p[3], double x[3], double v[3], double w[3]) {
-  double R[3][3], vb[3];
-  cm_quatToMat(s->quat, R);
+/* position and velocity (Fr0) of a point p (Fr1) of a body with the rotation R (Fr1 -> Fr0,
+ * of s->quat), and its angular velocity (Fr0) */
+static void pointState(const cmVhclState* s, const double R[3][3], const double p[3], double x[3], double v[3],
+                       double w[3]) {
+  double vb[3];
   const double* u = s->u;
   vb[0] = u[0] + u[4] * p[2] - u[5] * p[1];
   vb[1] = u[1] + u[5] * p[0] - u[3] * p[2];
@@ -165,12 +167,12 @@ static double wrapPi(double a) {
  * With b2 > b1 the bars meet ahead of the car's joints: the trailer turns about that
  * virtual pivot. Force on the trailer F at its coupling point with the torque T about it,
  * the car's torque Tc about its hitch point. */
-static void trapez(cmTrailer* t, double back, const double dp[3], const double dv[3], double F[3],
-                   double T[3], double Tc[3]) {
+static void trapez(cmTrailer* t, const double Rt[3][3], double back, const double dp[3], const double dv[3],
+                   double F[3], double T[3], double Tc[3]) {
   const cmHitchPrm* h = &t->hitch;
   double xc[3], vc[3], wc[3], xt[3], vt[3], wt[3];
-  pointState(&t->car->v.s, t->carHitch, xc, vc, wc);
-  pointState(&t->v.s, t->hitchPos, xt, vt, wt);
+  pointState(&t->car->v.s, t->Rcar, t->carHitch, xc, vc, wc);
+  pointState(&t->v.s, Rt, t->hitchPos, xt, vt, wt);
   for (int i = 0; i < 3; i++) {
     xc[i] -= back * vc[i];
     F[i] = T[i] = Tc[i] = 0;
@@ -181,8 +183,8 @@ static void trapez(cmTrailer* t, double back, const double dp[3], const double d
     double pa[3] = {t->carHitch[0] + 0.5 * h->ab, t->carHitch[1] + s * 0.5 * h->b1, t->carHitch[2]};
     double pb[3] = {t->hitchPos[0] - 0.5 * h->ab, t->hitchPos[1] + s * 0.5 * h->b2, t->hitchPos[2]};
     double xa[3], va[3], xb[3], vb[3], w[3];
-    pointState(&t->car->v.s, pa, xa, va, w);
-    pointState(&t->v.s, pb, xb, vb, w);
+    pointState(&t->car->v.s, t->Rcar, pa, xa, va, w);
+    pointState(&t->v.s, Rt, pb, xb, vb, w);
     double d[3], len = 0, rate = 0;
     for (int i = 0; i < 3; i++) {
       xa[i] -= back * va[i];
@@ -213,17 +215,19 @@ static void trapez(cmTrailer* t, double back, const double dp[3], const double d
  * both points are compared at the same time - else the car runs dt v ahead (2 cm at
  * 72 km/h) and the trailer's coupling sits that far inside the car's ball. */
 static void hitch(cmTrailer* t, double back) {
-  double xc[3], vc[3], wc[3], xt[3], vt[3], wt[3], dp[3], dv[3], dw[3], F[3], T[3];
-  pointState(&t->car->v.s, t->carHitch, xc, vc, wc);
+  double xc[3], vc[3], wc[3], xt[3], vt[3], wt[3], dp[3], dv[3], dw[3], F[3], T[3], R[3][3];
+  cm_quatToMat(t->car->v.s.quat, t->Rcar);    /* the car does not move before outputs() */
+  cm_quatToMat(t->v.s.quat, R);
+  pointState(&t->car->v.s, t->Rcar, t->carHitch, xc, vc, wc);
   for (int i = 0; i < 3; i++) xc[i] -= back * vc[i];
-  pointState(&t->v.s, t->hitchPos, xt, vt, wt);
+  pointState(&t->v.s, R, t->hitchPos, xt, vt, wt);
   for (int i = 0; i < 3; i++) {
     dp[i] = xc[i] - xt[i];
     dv[i] = vc[i] - vt[i];
     dw[i] = wt[i] - wc[i];
   }
   double Tc[3];
-  if (t->hitch.kind == CM_HITCH_TRAPEZ) trapez(t, back, dp, dv, F, T, Tc);
+  if (t->hitch.kind == CM_HITCH_TRAPEZ) trapez(t, R, back, dp, dv, F, T, Tc);
   else {
     cm_hitchForce(&t->hitch, dp, dv, dw, t->v.dt, F, T, &t->stick);
     for (int i = 0; i < 3; i++) Tc[i] = -T[i];
@@ -247,8 +251,6 @@ static void hitch(cmTrailer* t, double back) {
   }
   memcpy(ti->extP, t->hitchPos, sizeof ti->extP);
   memcpy(ci->extP, t->carHitch, sizeof ci->extP);
-  double R[3][3];
-  cm_quatToMat(t->v.s.quat, R);
   matTVec(t->hitchF1, R, F);
   matTVec(t->hitchT1, R, T);
   t->dist = sqrt(dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2]);
@@ -337,11 +339,9 @@ static void outputs(cmTrailer* t) {
   t->sideslip = (t->vx == 0 && t->vy == 0) ? 0 : atan2(t->vy, fabs(t->vx));
   t->sideslip2 = t->sideslip < 0 ? t->sideslip + 2 * M_PI : t->sideslip;
   t->sideslipVel = t->v.dt > 0 ? (t->sideslip - prev) / t->v.dt : 0;
-  t->dyaw = wrapPi(t->yaw - yawOf(t->car->v.s.quat));
+  t->dyaw = wrapPi(t->yaw - t->car->yaw);      /* the car's outputs are this cycle's */
   t->dyawrate = t->yawrate - t->car->v.s.u[5];
-  double Rc[3][3];
-  cm_quatToMat(t->car->v.s.quat, Rc);
-  matTVec(t->carHitchF1, Rc, t->carHitchF0);
+  matTVec(t->carHitchF1, t->Rcar, t->carHitchF0);
   if (t->car->road) cm_roadToST(t->car->road, t->tx, t->ty, &t->sRoad, &t->tRoad, &t->sHint);
   else {
     t->sRoad = t->tx;
@@ -364,8 +364,9 @@ static void place(cmTrailer* t) {
     za += w->pos0[2] / nw;
     zw += (w->R0 - mtot * v->p.g / nw / w->cz) / nw;
   }
-  double xc[3], vc[3], wc[3];
-  pointState(&t->car->v.s, t->carHitch, xc, vc, wc);
+  double xc[3], vc[3], wc[3], Rc[3][3];
+  cm_quatToMat(t->car->v.s.quat, Rc);
+  pointState(&t->car->v.s, Rc, t->carHitch, xc, vc, wc);
   double dx = t->hitchPos[0] - xa, dz = t->hitchPos[2] - za, target = xc[2] - zw;
   double th = 0;                      /* z_h - z_a = -sin(th) dx + cos(th) dz (pitch th) */
   for (int i = 0; i < 30; i++) {
@@ -386,21 +387,57 @@ static void place(cmTrailer* t) {
   for (int i = 0; i < 3; i++) v->s.r[i] = xc[i] - ph[i];
 }
 
-int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
+static void coupleAtRest(void* ud) { hitch(ud, 0.0); }
+
+static void treadOf(int kind, cmTireMF52* mf, cmTireRT* rt, double* st[2]) {
+  st[0] = kind != 0 ? &rt->u : &mf->u;
+  st[1] = kind != 0 ? &rt->v : &mf->v;
+}
+
+/* the horizontal balance at rest, held by the treads (docs/MODELS.md "Trailer", Start):
+ * the trailer's tires roll free (Fx = 0) and carry its yaw moment by an equal lateral force
+ * on each wheel against the hitch; the car's tires take what is left on the car (the hitch's
+ * horizontal force, its own offsets at the new wheel loads): an equal share of the
+ * longitudinal force each, the lateral force and the yaw moment by the two axles. The
+ * increments come from the residual generalized forces of the last evaluation. */
+static void holdTreads(cmTrailer* t) {
+  cmVhcl* tv = &t->v;
   cmVhcl* cv = &t->car->v;
-  double ukeep[CM_VHCL_NU], omkeep[4];
-  memcpy(ukeep, cv->s.u, sizeof ukeep);
-  memcpy(omkeep, cv->s.om, sizeof omkeep);
-  memset(cv->s.u, 0, sizeof cv->s.u);
-  place(t);
+  int nw = 2 * t->nAxle;
+  double lever = 0;
+  for (int k = 0; k < nw; k++) lever += tv->p.wheel[k].pos0[0] - t->hitchPos[0];
+  double dyT = lever != 0 ? -tv->o.f[5] / lever : 0;
+  for (int k = 0; k < nw; k++) {
+    double* st[2], target[2] = {0.0, tv->o.tout[k].F[1] + dyT};
+    treadOf(t->tkind[k], &t->tire[k], &t->trt[k], st);
+    cm_vhclTreadHold(tv, k, st, target);
+    if (t->tkind[k] != 0) t->trt[k].w = t->trt[k].v;
+  }
+  cmCar* c = t->car;
+  double xf = 0.5 * (cv->p.wheel[CM_FL].pos0[0] + cv->p.wheel[CM_FR].pos0[0]);
+  double xr = 0.5 * (cv->p.wheel[CM_RL].pos0[0] + cv->p.wheel[CM_RR].pos0[0]);
+  double f0 = cv->o.f[0], f1 = cv->o.f[1], f5 = cv->o.f[5];
+  /* per wheel: front a, rear b with 2 (a + b) = -f1 and 2 (a xf + b xr) = -f5 */
+  double a = xf != xr ? (f1 * xr - f5) / (2.0 * (xf - xr)) : -0.25 * f1;
+  double b = -0.5 * f1 - a;
+  for (int k = 0; k < 4; k++) {
+    double* st[2], target[2] = {cv->o.tout[k].F[0] - 0.25 * f0, cv->o.tout[k].F[1] + (k < 2 ? a : b)};
+    treadOf(c->tkind[k], &c->tire[k], &c->trt[k], st);
+    cm_vhclTreadHold(cv, k, st, target);
+    if (c->tkind[k] != 0) c->trt[k].w = c->trt[k].v;
+  }
+}
+
+/* the damped steps of car and trailer together until every speed is below tol; the first
+ * nfree steps with free-rolling tires (no longitudinal tread deformation). Returns the
+ * steps taken, or -1 (no settling in maxsteps, EOM failure). */
+static int settlePair(cmTrailer* t, int nfree, int nmin, double tol, int maxsteps) {
+  cmVhcl* cv = &t->car->v;
   double keepC = cv->damp_settle;
   cv->damp_settle = t->v.damp_settle = 20.0;
   int n, ok = 0;
   for (n = 1; n <= maxsteps; n++) {
-    /* first free-rolling wheels: no longitudinal tread deformation builds up while the
-     * pair sinks in (the wheels are held still), so the hitch carries no horizontal
-     * preload; then the tires hold the pair where it is */
-    for (int k = 0; k < 4 && n <= 2000; k++) {
+    for (int k = 0; k < 4 && n <= nfree; k++) {
       t->tire[k].u = t->trt[k].u = 0;
       t->car->tire[k].u = t->car->trt[k].u = 0;
     }
@@ -413,17 +450,74 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
       double b = fabs(cv->s.u[i]) + fabs(cv->o.udot[i]) * cv->dt;
       m = fmax(m, fmax(a, b));
     }
-    if (n > 2100 && m < 5e-5) { ok = 1; break; }
+    if (n >= nmin && m < tol) { ok = 1; break; }
   }
   cv->damp_settle = keepC;
   t->v.damp_settle = 0;
-  if (!ok) {
+  return ok ? n : -1;
+}
+
+/* between the Newton passes of the pair's statics (docs/MODELS.md "Trailer", Start): done
+ * when the horizontal residuals (x, y, yaw: f[0], f[1], f[5]) of both bodies are below 1e-6
+ * of the weight, else the treads take them and the compliance its new loads */
+static int holdPass(void* ud) {
+  cmTrailer* t = ud;
+  const cmVhcl* cv = &t->car->v;
+  const cmVhcl* tv = &t->v;
+  double fref = (cv->p.mass + tv->p.mass) * cv->p.g, big = 0;
+  for (int i = 0; i < 6; i += (i == 1 ? 4 : 1))
+    big = fmax(big, fmax(fabs(cv->o.f[i]), fabs(tv->o.f[i])));
+  if (big < 1e-6 * fref) return 0;
+  holdTreads(t);
+  if (t->elasto) wheelLoads(t);
+  return 1;
+}
+
+int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
+  cmCar* car = t->car;
+  cmVhcl* cv = &car->v;
+  double ukeep[CM_VHCL_NU], omkeep[4];
+  memcpy(ukeep, cv->s.u, sizeof ukeep);
+  memcpy(omkeep, cv->s.om, sizeof omkeep);
+  /* at rest: no speeds, wheels held (a spinning wheel would slip its tread while Newton
+   * evaluates) */
+  memset(cv->s.u, 0, sizeof cv->s.u);
+  memset(cv->s.om, 0, sizeof cv->s.om);
+  cmVhclState car0 = cv->s;
+  cmTireMF52 mf0[4];
+  cmTireRT rt0[4];
+  memcpy(mf0, car->tire, sizeof mf0);
+  memcpy(rt0, car->trt, sizeof rt0);
+  place(t);
+  t->staticIter = cm_vhclStaticPair(cv, &t->v, coupleAtRest, holdPass, t, 80, 1e-12);
+  /* then damped steps for what is left (nothing, when the static solution holds) */
+  int n = t->staticIter >= 0 ? settlePair(t, 0, 10, 5e-5, maxsteps) : -1;
+  if (n < 0) {
+    /* the static solution failed: from the placed start, damped steps alone, first
+     * 2000 with free-rolling tires (the wheels are held still while settling, so a crank
+     * axle sinking in would otherwise pull the hitch with kN), then the tires hold the
+     * pair where it is; the tires creep laterally at standstill, slowly */
+    cv->s = car0;
+    memcpy(car->tire, mf0, sizeof mf0);
+    memcpy(car->trt, rt0, sizeof rt0);
+    for (int k = 0; k < 4; k++) t->tire[k].u = t->tire[k].v = t->trt[k].u = t->trt[k].v = t->trt[k].w = 0;
+    memset(t->v.s.u, 0, sizeof t->v.s.u);
+    memset(t->v.s.q0, 0, sizeof t->v.s.q0);
+    place(t);
+    t->staticIter = -1;
+    n = settlePair(t, 2000, 2101, 5e-5, maxsteps);
+  }
+  t->settleSteps = n;
+  if (n < 0) {
     snprintf(err, nerr, "car and trailer do not settle to a static equilibrium in %d steps", maxsteps);
     return -1;
   }
   /* both move off at the car's initial speed, horizontally along their headings (the
    * settled bodies are pitched a little: a speed along Fr1 x would start them bouncing),
-   * wheels rolling */
+   * wheels rolling, and the treads of both relaxed (a rolling tire carries no standstill
+   * deformation; the car's own start does the same). A pair that starts at rest keeps
+   * them: it stays in the static equilibrium. */
+  int rolling = ukeep[0] != 0;
   memset(t->v.s.u, 0, sizeof t->v.s.u);
   memset(cv->s.u, 0, sizeof cv->s.u);
   memcpy(cv->s.om, omkeep, sizeof omkeep);
@@ -437,23 +531,31 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
     double re = t->tkind[k] != 0 ? t->trt[k].p->kinRollRadius
                                  : cm_tireMF52Re(&t->tcoef[k], t->v.o.fz[k]);
     t->v.s.om[k] = re > 0 ? ukeep[0] / re : 0;
+  }
+  for (int k = 0; k < 4 && rolling; k++) {
     t->tire[k].u = t->tire[k].v = 0;
     t->trt[k].u = t->trt[k].v = t->trt[k].w = 0;
+    car->tire[k].u = car->tire[k].v = 0;
+    car->trt[k].u = car->trt[k].v = car->trt[k].w = 0;
   }
   hitch(t, 0.0);
   if (cm_vhclEval(&t->v) < 0 || cm_vhclEval(cv) < 0) {
     snprintf(err, nerr, "the mass matrix is not positive definite");
     return -1;
   }
-  outputs(t);
   cm_carUpdateOutputs(t->car);
+  outputs(t);
   return 0;
 }
 
 int cm_trailerStep(cmTrailer* t, double dt, char* err, size_t nerr) {
   t->v.dt = dt;
   hitch(t, dt);
-  t->fbrake = cm_trBrakeStep(&t->brk, t->fbrake, t->fpush, dt);
+  if (dt != t->brkDt) {
+    t->brkDt = dt;
+    t->brkAlpha = cm_trBrakeAlpha(&t->brk, dt);
+  }
+  t->fbrake = cm_trBrakeStep(&t->brk, t->fbrake, t->fpush, t->brkAlpha);
   brakeTorques(t);
   memcpy(t->v.in.wind, t->car->v.in.wind, sizeof t->v.in.wind);
   if (cm_vhclStep(&t->v) < 0) {
