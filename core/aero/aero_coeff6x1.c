@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/fastatan2.h"
+
 #define RAD2DEG (180.0 / 3.14159265358979323846)
 
 int cm_aeroInit(cmAero* a, const double pos[3], double area, double lref, const double* tab,
@@ -79,7 +81,7 @@ void cm_aeroEval(const cmAero* a, const double vres[3], double rho, cmAeroOut* o
   double ux = -vres[0], uy = -vres[1];
   double v2 = ux * ux + uy * uy;
   out->vinf = sqrt(v2);
-  out->tau = v2 > 0.0 ? atan2(uy, ux) : 0.0;
+  out->tau = v2 > 0.0 ? cmu_atan2(uy, ux) : 0.0;
   double taudeg = out->tau * RAD2DEG;
   for (int k = 0; k < CMA_NCOEFF; k++) {
     out->coef[k] = a->c[k].n > 0 ? cmu_lut1Eval(&a->c[k], taudeg, &out->hint[k]) : 0.0;

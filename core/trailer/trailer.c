@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/fastatan2.h"
+
 static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
 
 /* ------------------------------------------------------------------ hooks */
@@ -151,7 +153,7 @@ static void pointState(const cmVhclState* s, const double R[3][3], const double 
 static double yawOf(const double q[4]) {
   double R[3][3];
   cm_quatToMat(q, R);
-  return atan2(R[1][0], R[0][0]);
+  return cmu_atan2(R[1][0], R[0][0]);
 }
 
 static double wrapPi(double a) {
@@ -283,9 +285,9 @@ static void outputs(cmTrailer* t) {
   t->ay = o->a1[1];
   t->az = o->a1[2];
   t->yawrate = s->u[5];
-  t->yaw = atan2(R[1][0], R[0][0]);
+  t->yaw = cmu_atan2(R[1][0], R[0][0]);
   t->pitch = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
-  t->roll = atan2(R[2][1], R[2][2]);
+  t->roll = cmu_atan2(R[2][1], R[2][2]);
   for (int k = 0; k < 4; k++) {
     t->Fx[k] = o->tout[k].F[0];
     t->Fy[k] = o->tout[k].F[1];
@@ -336,7 +338,7 @@ static void outputs(cmTrailer* t) {
   t->atHori = t->comA[0] * cy + t->comA[1] * sy;
   t->alHori = -t->comA[0] * sy + t->comA[1] * cy;
   double prev = t->sideslip;
-  t->sideslip = (t->vx == 0 && t->vy == 0) ? 0 : atan2(t->vy, fabs(t->vx));
+  t->sideslip = (t->vx == 0 && t->vy == 0) ? 0 : cmu_atan2(t->vy, fabs(t->vx));
   t->sideslip2 = t->sideslip < 0 ? t->sideslip + 2 * M_PI : t->sideslip;
   t->sideslipVel = t->v.dt > 0 ? (t->sideslip - prev) / t->v.dt : 0;
   t->dyaw = wrapPi(t->yaw - t->car->yaw);      /* the car's outputs are this cycle's */

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/fastatan2.h"
+
 static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
 
 /* ------------------------------------------------------------------ hooks */
@@ -330,10 +332,10 @@ static void outputs(cmCar* c) {
   c->rollvel = s->u[3];
   c->pitchvel = s->u[4];
   c->yawrate = s->u[5];
-  c->yaw = atan2(R[1][0], R[0][0]);
+  c->yaw = cmu_atan2(R[1][0], R[0][0]);
   c->pitch = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
-  c->roll = atan2(R[2][1], R[2][2]);
-  c->sideslip = (c->vx == 0 && c->vy == 0) ? 0 : atan2(c->vy, fabs(c->vx));
+  c->roll = cmu_atan2(R[2][1], R[2][2]);
+  c->sideslip = (c->vx == 0 && c->vy == 0) ? 0 : cmu_atan2(c->vy, fabs(c->vx));
   for (int k = 0; k < 4; k++) {
     c->Fx[k] = o->tout[k].F[0];
     c->Fy[k] = o->tout[k].F[1];
