@@ -365,7 +365,8 @@ int cm_vhclEval(cmVhcl* c) {
     double ny = dot(n, ey);
     for (int i = 0; i < 3; i++) d[i] = -(n[i] - ny * ey[i]);
     double dn = norm(d);
-    for (int i = 0; i < 3; i++) d[i] /= dn;
+    dn = 1.0 / dn;
+    for (int i = 0; i < 3; i++) d[i] *= dn;
     /* centre to the road plane along d: n.(W + s d - (x, y, zr)) = 0 */
     double nd = dot(n, d), hw = n0[2] * (wc0[2] - zr);
     double dist = nd < -1e-9 ? -hw / nd : 1e9;
@@ -379,7 +380,8 @@ int cm_vhclEval(cmVhcl* c) {
     double xH[3], yH[3];
     cross(xH, ey, n);
     double nx = norm(xH);
-    for (int i = 0; i < 3; i++) xH[i] /= nx;
+    nx = 1.0 / nx;
+    for (int i = 0; i < 3; i++) xH[i] *= nx;
     cross(yH, n, xH);
     /* velocity of the contact point */
     double vP[3], wxr[3];
@@ -424,9 +426,9 @@ int cm_vhclEval(cmVhcl* c) {
     memcpy(o->Ftire1[k], Fk1, sizeof Fk1);
     /* Kane terms of the carrier: F - m a_rem, T - I al_rem - om x I om */
     double arem[3], alrem[3], Iom[3], gyr[3], Fc[3], Tc[3], tmp[3];
-    cross(arem, w, cdot);
-    cross(tmp, w, vk);
-    for (int i = 0; i < 3; i++) arem[i] += tmp[i] + kc->dt[1][i] * in->qdd1[k];
+    for (int i = 0; i < 3; i++) tmp[i] = cdot[i] + vk[i];
+    cross(arem, w, tmp);                     /* w x cdot + w x vk */
+    for (int i = 0; i < 3; i++) arem[i] += kc->dt[1][i] * in->qdd1[k];
     cross(alrem, w, omr);
     axpy(alrem, in->qdd1[k], b1);
     matVec(Iom, Ik, omk);
