@@ -44,6 +44,8 @@ typedef struct Seg {
   double z0;                   /* centerline height at the start */
   double k0, dk;               /* curvature at the start and dk/ds */
   double hs;                   /* clothoid node spacing */
+  double invLen, kmax;         /* 1 / len; the largest |curvature| on the segment */
+  double dslope, dcamber;      /* slope and camber change per metre */
   int node0, nnode;            /* clothoid nodes node0 .. node0 + nnode - 1 (both ends) */
 } Seg;
 
@@ -373,6 +375,10 @@ int cm_roadBuild(const cmRoadSeg* seg, int n, const cmRoadOrigin* org, double gr
       g->len = d->length;
     }
     double c, sn;
+    g->invLen = 1.0 / g->len;
+    g->kmax = fmax(fabs(g->k0), fabs(segCurv(g, g->len)));
+    g->dslope = (d->slope1 - d->slope0) * g->invLen;
+    g->dcamber = (d->camber1 - d->camber0) * g->invLen;
     segPos(r, g, g->len, &x, &y, &c, &sn);
     h = segHeading(g, g->len);
     z += g->len * (d->slope0 + 0.5 * (d->slope1 - d->slope0));
@@ -553,8 +559,7 @@ static int hintOk(const cmRoad* r, int i, const Proj* p) {
   if (p->clamp < 0 && i > 0) return 0;
   if (p->clamp > 0 && i < r->n - 1) return 0;
   double band = (p->t >= 0 ? g->d.wl + g->d.ml : g->d.wr + g->d.mr) + HINT_BAND;
-  double kmax = fmax(fabs(g->k0), fabs(segCurv(g, g->len)));
-  if (kmax * fabs(p->t) >= 0.9) return 0;
+  if (g->kmax * fabs(p->t) >= 0.9) return 0;
   return fabs(p->t) <= band;
 }
 
@@ -636,11 +641,10 @@ static double height(const cmRoad* r, const Seg* g, double s, double t, double* 
   double el = d->wl + d->ml, er = d->wr + d->mr;
   int intt = t >= -er && t <= el;
   double tc = t < -er ? -er : t > el ? el : t;
-  double f = u / g->len;
-  double dq = (d->camber1 - d->camber0) / g->len;
-  double slope = d->slope0 + (d->slope1 - d->slope0) * f;
+  double dq = g->dcamber;
+  double slope = d->slope0 + g->dslope * u;
   double q = d->camber0 + dq * u;
-  double zc = g->z0 + u * (d->slope0 + 0.5 * (d->slope1 - d->slope0) * f);
+  double zc = g->z0 + u * (d->slope0 + 0.5 * g->dslope * u);
   if (dzds) *dzds = ins ? slope + dq * tc : 0.0;
   if (dzdt) *dzdt = intt ? q : 0.0;
   return zc + q * tc;
