@@ -46,6 +46,33 @@ static void static_loads(void) {
   rigFree(&r);
 }
 
+/* free wheels at rest (neutral, no brake): the tread's low-speed damping made the explicit
+ * spin step alternate and grow (factor -2.4 a step: +-2 kN of Fx and +-0.4 rad/s from one
+ * step to the next, found on a parked trailer); cm_vhclSpinInertia takes the tire slope
+ * implicitly where it must. Now no step changes a tire force by more than 200 N (measured
+ * 68 N: a small chatter is left, docs/MODELS.md), and the wheels roll with the car (the MF
+ * force offsets let it creep slowly) */
+static void free_wheels_at_rest(void) {
+  const char* tset[] = {"DrivMan.Init.Velocity", "0", "DrivMan.Init.GearNo", "0", NULL};
+  Rig r;
+  ENSURE(rig(&r, NULL, tset) == 0);
+  cmCar* c = r.car;
+  double fx0[4] = {0, 0, 0, 0}, dmax = 0, wmax = 0;
+  for (int i = 0; i < 2000; i++) {
+    ENSURE(cm_simStep(r.sim) == CM_SIM_RUNNING);
+    for (int k = 0; k < 4; k++) {
+      if (i >= 1000 && fabs(c->Fx[k] - fx0[k]) > dmax) dmax = fabs(c->Fx[k] - fx0[k]);
+      if (i >= 1000 && fabs(c->wspd[k]) > wmax) wmax = fabs(c->wspd[k]);
+      fx0[k] = c->Fx[k];
+    }
+  }
+  ENSURE(dmax < 200.0);
+  ENSURE(wmax < 0.1);
+  ENSURE(fabs(c->vx) < 0.03);
+  for (int k = 0; k < 4; k++) ENSURE_NEAR(c->wspd[k] * 0.3, c->vx, 0.005);   /* rolling with it */
+  rigFree(&r);
+}
+
 /* compliance in the car (spec 5.4): a toe (rz) coefficient on the vertical wheel-centre
  * force, CoeffConstFr1, left parameters projected to the right (rz mirrors). At rest the
  * wheel-centre force is the static wheel load, so the toe change of each front wheel is
@@ -259,6 +286,7 @@ static void road_friction(void) {
 const cmtTest test_car[] = {
     {"car.road_friction", road_friction},
     {"car.static_loads", static_loads},
+    {"car.free_wheels_at_rest", free_wheels_at_rest},
     {"car.compliance_static", compliance_static},
     {"car.compliance_cornering", compliance_cornering},
     {"car.compliance_braking", compliance_braking},

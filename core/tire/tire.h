@@ -40,6 +40,8 @@ typedef struct cmTireOut {
   double fx0, fy0;  /* pure-slip forces before the combined-slip weighting [N] */
   double mz0;       /* pure-slip aligning torque, EQ 133 [Nm] */
   double mzGyr;     /* gyroscopic couple EQ 198 (included in T[2]) [Nm] */
+  double dFxdOm;    /* dFx/d omega of this step [N s] where the wheel spin must take it
+                     * implicitly (below the low-speed damping's speed), else 0 */
 } cmTireOut;
 
 #endif

@@ -258,7 +258,7 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
   cm_tireSlip(in, m, re, t->cfg.vMinSlip, t->cfg.vMinAlpha, &sl);
   double vx = sl.vx, vr = sl.vr, vsx = sl.vsx, vsy = sl.vsy, ax = sl.ax;
   double kappa = sl.kappa, alpha = sl.alpha;
-  double kappaT = kappa, alphaT = alpha, dvdt = 0, tanAlphaT = sl.tanAlpha;
+  double kappaT = kappa, alphaT = alpha, dvdt = 0, tanAlphaT = sl.tanAlpha, dFxdOm = 0, kxkLow = 0;
 
   if (t->cfg.transient && in->dt > 0 && fz > 0 && fz0 > 0) {
     double dfz = (fz - fz0) / fz0;                                        /* EQ 95 */
@@ -274,6 +274,10 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
       /* EQ 194, with the low-speed damping below VXLOW (tire_slip.h) */
       double vlow = c->VXLOW > 0 ? c->VXLOW : 1.0;
       kappaT = cm_tireKappaLag(t->u, u0, sk, ax, vlow, h);
+      if (ax < vlow) {   /* for the implicit spin step: dkappa'/domega, the force slope below */
+        kxkLow = fz * (c->PKX1 + c->PKX2 * dfz) * exp(c->PKX3 * dfz) * c->LKX; /* EQ 113 */
+        dFxdOm = cm_tireKappaLagDOm(re, sk, ax, vlow, h);
+      }
     }
     if (sa > MF_EPS) {
       double v0 = t->v;
@@ -289,6 +293,13 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
   double cosBr;
   /* cos(alpha') = cos(atan tan alpha') = 1/sqrt(1 + tan^2 alpha'), EQ 135/149/175/181 */
   steady(c, &p, cosAtan(tanAlphaT), out, &cosBr);
+  if (dFxdOm > 0) {
+    /* the force's slope in kappa' as the secant Fx / kappa' from the origin, at most the
+     * slip stiffness Kxk: Kxk in the linear range, small once the tire slides (there the
+     * explicit step is stable, and Kxk would act as a false spin inertia at a launch) */
+    double ka = fabs(kappaT), sec = ka * kxkLow > fabs(out->F[0]) ? fabs(out->F[0]) / ka : kxkLow;
+    dFxdOm *= sec;
+  }
   out->mzGyr = 0;
   if (t->cfg.transient && fz > 0) {
     double mzg = c->QTZ1 * c->LGYR * c->MBELT * vr * dvdt * cosBr;       /* EQ 198, EQ 199 */
@@ -297,4 +308,5 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
   }
   cm_tireSlipOut(&sl, m, re, t->u, t->v, out);
   out->mzGyr *= m;
+  out->dFxdOm = dFxdOm;
 }

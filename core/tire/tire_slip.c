@@ -38,6 +38,13 @@ double cm_tireKappaLag(double u, double u0, double sigma, double ax, double vlow
   return k;
 }
 
+double cm_tireKappaLagDOm(double re, double sigma, double ax, double vlow, double h) {
+  if (!(ax < vlow)) return 0.0;
+  /* u = (u0 - h (vx - re omega)) / (1 + h ax / sigma) */
+  double dudom = h * re / (1 + h * ax / sigma);
+  return dudom / sigma * (1 + CM_TIRE_TAULOW * (1 - ax / vlow) / h);
+}
+
 void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v, cmTireOut* out) {
   out->slipSS = s->kappa;
   out->alphaSS = m * s->alpha;

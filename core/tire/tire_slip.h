@@ -37,6 +37,13 @@ double cm_tireLagLat(double v, double vsy, double ax, double sigma, double h);
  * the deformation before the step h. */
 #define CM_TIRE_TAULOW 0.05   /* [s] */
 double cm_tireKappaLag(double u, double u0, double sigma, double ax, double vlow, double h);
+/* d kappa'/d omega of that step (cm_tireLagLong, then cm_tireKappaLag) below vlow, 0 at and
+ * above it. The damping term makes the tread's answer to the spin stiff at rest: a spin step
+ * explicit in the tire force is unstable once h re^2 Kxk TAULOW / (sigma I) > 2 (a trailer's
+ * 0.8 kg m^2 wheel: ~3, its spin alternated and doubled each step); the spin integrators
+ * (vhcl_eom.c, the powertrain's dTauTire) take this slope implicitly. Above vlow the explicit
+ * step is stable (the lag alone: h^2 re^2 Kxk / (sigma I) ~ 0.05). */
+double cm_tireKappaLagDOm(double re, double sigma, double ax, double vlow, double h);
 
 /* the interface outputs of the slip, and the lateral outputs mirrored back by m */
 void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v, cmTireOut* out);

@@ -106,6 +106,8 @@ static int hookSpin(void* ud, const double tau[4], double dt, double om[4]) {
     in.tauTire[k] = tau[k];
     in.Tbrake[k] = c->trqB[k];
     in.Iwheel[k] = c->v.p.wheel[k].Ispin;
+    /* the tire slope as far as the wheel's own spin step needs it (cm_vhclSpinInertia) */
+    in.dTauTire[k] = -(cm_vhclSpinInertia(in.Iwheel[k], c->v.o.dTauSpin[k], dt) - in.Iwheel[k]) / dt;
   }
   in.gas = c->dmGas ? *c->dmGas : 0.0;
   in.clutch = c->dmClutch ? *c->dmClutch : 0.0;

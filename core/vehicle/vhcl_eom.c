@@ -420,6 +420,12 @@ int cm_vhclEval(cmVhcl* c) {
     memcpy(o->Mtire1[k], Tk1, sizeof Tk1);
     double tau = dot(Tk1, ey);
     o->tauSpin[k] = tau;
+    o->dTauSpin[k] = 0.0;
+    if (to->dFxdOm != 0.0) {          /* the lever of Fx about the axis, (rel1 x xH).ey */
+      double lx[3];
+      cross(lx, rel1, xH);
+      o->dTauSpin[k] = fmin(0.0, dot(lx, ey) * to->dFxdOm);
+    }
     /* what the carrier feels: the rest of the tire torque, and the reaction of drive and
      * brake about the axis (the applied brake torque is found in cm_vhclStep) */
     axpy(Tk1, -tau, ey);
@@ -463,7 +469,13 @@ static double wrapTurn(double x) {
   return fmod(x, turn);
 }
 
-/* the brake as Coulomb friction on the spin: it stops the wheel but never reverses it */
+double cm_vhclSpinInertia(double I, double dtau, double dt) {
+  double ii = -dt * dtau;
+  return ii > I ? ii : I;
+}
+
+/* the brake as Coulomb friction on the spin: it stops the wheel but never reverses it.
+ * I: the spin inertia of cm_vhclSpinInertia */
 static double spinUpdate(double om, double dt, double I, double tau, double Tbrake) {
   double om1 = om + dt * tau / I;
   double dmax = dt * Tbrake / I;
@@ -489,7 +501,8 @@ int cm_vhclStep(cmVhcl* c) {
     double om = s->om[k];
     if (!usePt) {
       double tau = c->o.tauSpin[k] + c->in.Tdrive[k];
-      om = spinUpdate(s->om[k], dt, c->p.wheel[k].Ispin, tau, c->in.Tbrake[k]);
+      om = spinUpdate(s->om[k], dt, cm_vhclSpinInertia(c->p.wheel[k].Ispin, c->o.dTauSpin[k], dt), tau,
+                      c->in.Tbrake[k]);
     }
     if (c->damp_settle > 0) om = 0;
     s->om[k] = om;

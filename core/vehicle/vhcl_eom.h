@@ -116,6 +116,8 @@ typedef struct cmVhclOut {
   double Mtire1[4][3];        /* its torque about the wheel centre (contact force's lever and
                                * the tire torques, the spin axis included), Fr1 [Nm] */
   double tauSpin[4];          /* tire torque about the wheel axis [Nm] */
+  double dTauSpin[4];         /* its slope d tauSpin / d omega (<= 0) where the tire asks for
+                               * an implicit spin step (cmTireOut.dFxdOm), else 0 [Nm s] */
   double Faero[3], Maero[3];  /* Fr1 */
   double ekin, epot;          /* kinetic and gravity potential energy [J] (tires' spring extra) */
   double etire;               /* tire radial spring energy [J] */
@@ -142,6 +144,15 @@ int cm_vhclStep(cmVhcl* c);
 /* settle to static equilibrium: heavily damped steps, then all speeds zero;
  * returns the number of steps, or -1 if it did not settle in maxsteps */
 int cm_vhclSettle(cmVhcl* c, int maxsteps, double tol);
+
+/* the inertia the wheel spin step uses with the tire torque's slope dtau = dtau/domega <= 0
+ * (cmVhclOut.dTauSpin): explicit in the tire torque, the step's factor on a spin deviation
+ * is 1 + dt dtau / I - monotone while that is >= 0, alternating and growing below -1 (a
+ * wheel at rest on the tread's low-speed damping: -2.4). Linearly implicit,
+ * (I - dt c dtau) dom = dt (tau - brake), with the part c just enough to keep the factor
+ * >= 0: the inertia max(I, -dt dtau). Where the explicit step is monotone nothing changes;
+ * beyond, the spin mode settles in one step (docs/MODELS.md). */
+double cm_vhclSpinInertia(double I, double dtau, double dt);
 
 /* the full mass matrix of the last evaluation (for tests and diagnostics) */
 void cm_vhclMassMatrix(const cmVhcl* c, double M[CM_VHCL_NU][CM_VHCL_NU]);

@@ -2,7 +2,8 @@
 # test_engine_start.sh - DrivMan's Kl50 starts the car's engine (A.4 -> 8.3): a TestRun whose
 # first maneuver says "Kl50=0" (no automatic start) stands with the engine off, the second
 # maneuver cranks it for 2 s, and it then idles at the vehicle file's nIdle (the idle speed
-# controller of DemoCar, ECU.ISCtrl) within 2 %
+# controller of DemoCar, ECU.ISCtrl) within 2 %; parked (the park brake: free wheels would let
+# the MF force offsets SVx creep the car, docs/MODELS.md "The wheel spin step at low speed")
 . tests/cli/lib.sh
 mkdir -p "$TMP/p/Data/TestRun"
 cat > "$TMP/p/Data/TestRun/KlStart" <<'TR'
@@ -14,10 +15,12 @@ DrivMan.Init.GearNo = 0
 DrivMan.nDMan = 2
 DrivMan.0.TimeLimit = 1
 DrivMan.0.LongDyn = Manual
+DrivMan.0.BrakePark = 1 0 0 abs
 DrivMan.0.Cmds:
 	Kl50=0
 DrivMan.1.TimeLimit = 6
 DrivMan.1.LongDyn = Manual
+DrivMan.1.BrakePark = 1 0 0 abs
 DrivMan.1.Cmds:
 	Kl50=1
 	Time=2 Kl50=0
