@@ -1571,6 +1571,55 @@ static void pt_cache_trqsens(void) {
   cm_ptFree(&b);
 }
 
+static void pt_cache_visco(void) {
+  /* Visco couplings keep A0 while their slope stays (one table segment): cached = rebuilt
+   * while the speed difference crosses the 10 rad/s node of the table both ways, and while
+   * the hang-on Visco of a Gen2p2Front disconnects (dragged) and connects (driven) */
+  static const double tab[] = {0, 0, 10, 100, 50, 200};
+  for (int hang = 0; hang <= 1; hang++) {
+    cmPtPrm pa, pb;
+    cmPtPrm* pp[2] = {&pa, &pb};
+    for (int m = 0; m < 2; m++) {
+      if (hang) {
+        hangonPrm(pp[m], CM_PT_GEN2P2FRONT, CM_PT_CPL_VISCO);
+        pp[m]->diff[CM_PT_HANGON].rotvOpen = 10.0;
+        cmu_lut1InitPairs(&pp[m]->diff[CM_PT_HANGON].cpl.trq, tab, 3, CMU_EXTRAP_HOLD);
+      } else {
+        diffPrm(pp[m], CM_PT_CPL_VISCO);
+        cmu_lut1InitPairs(&pp[m]->diff[0].cpl.trq, tab, 3, CMU_EXTRAP_HOLD);
+        pp[m]->diff[0].cpl.amp = 2.0;
+      }
+    }
+    cmPt a, b;
+    cm_ptInit(&a, &pa);
+    cm_ptInit(&b, &pb);
+    b.cache.off = 1;
+    double om[4] = {25, 25, 20, 20};
+    cm_ptSetRolling(&a, om, 1);
+    cm_ptSetRolling(&b, om, 1);
+    cmPtIn in;
+    diffIn(&in, 1.0);
+    int seen = 0;
+    for (int i = 0; i < 3000; i++) {
+      const double C[4] = {hang ? 200.0 : 20.0, 200.0, hang ? 20.0 : 0.0, hang ? 20.0 : 0.0};
+      in.gas = (i / 400) % 2 ? 0.0 : 1.0;
+      rollers(&a, &in, C, 25.0, 1);
+      rollers(&b, &in, C, 25.0, 1);
+      if (!sameState(&a, &b)) {
+        cmt_fail(__FILE__, __LINE__, "hang-on %d, step %d: cached and rebuilt differ", hang, i);
+        break;
+      }
+      double dw = hang ? a.o.hangOnDrotv : a.om[1] - a.om[0];
+      int on = !hang || a.o.cplTrq2B[CM_PT_HANGON] != 0.0;
+      seen |= !on ? 8 : (fabs(dw) > 10.0 ? 2 : (fabs(dw) > 1e-3 ? 1 : 4));
+    }
+    if (hang) ENSURE((seen & 8) && (seen & 3));       /* disconnected and coupled */
+    else ENSURE((seen & 3) == 3);                     /* both segments */
+    cm_ptFree(&a);
+    cm_ptFree(&b);
+  }
+}
+
 const cmtTest test_pt[] = {
     {"pt_engine_map", pt_engine_map},
     {"pt_engine_linear", pt_engine_linear},
@@ -1607,4 +1656,5 @@ const cmtTest test_pt[] = {
     {"pt_read_unsupported", pt_read_unsupported},
     {"pt_cache_stale", pt_cache_stale},
     {"pt_cache_trqsens", pt_cache_trqsens},
+    {"pt_cache_visco", pt_cache_visco},
     {NULL, NULL}};

@@ -244,7 +244,9 @@ typedef struct cmPtCache {
   double nzv[CM_PT_NF * CM_PT_NF];
   int a0Ok;                   /* A0 (and the factorizations) built for K, M and the key below */
   double dt, dtau[4];
-  double A0[CM_PT_NF][CM_PT_NF];         /* M / dt - dtau on the wheel diagonal */
+  unsigned cplOn;             /* the couplings in the step (bit d) */
+  double vS[CM_PT_NDIFF];     /* Visco slopes */
+  double A0[CM_PT_NF][CM_PT_NF];         /* M / dt - dtau on the wheel diagonal + Visco */
   int nextFac;
   cmPtFac fac[CM_PT_NFAC];
   int hint[2];                /* engine drag / full load table segments */

@@ -566,7 +566,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
 
   /* couplings (8.2.4): generalized force -g_c T along the relative speed g_c . y */
   cplSt cs[CM_PT_NDIFF];
-  int nc = 0, visco = 0;
+  int nc = 0;
   for (int z = 0; z < C->ncpl; z++) {
     const int d = C->cplD[z];
     const cmPtCpl* c = &p->diff[d].cpl;
@@ -584,7 +584,6 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     if (c->kind == CM_PT_CPL_VISCO) {
       /* EQ 31, linearized about the last relative speed: implicit in its slope */
       q->t0 = cm_ptCplVisco(c, q->dw0, &q->s);
-      visco = 1;
     } else if (c->kind == CM_PT_CPL_LOCKED) {
       q->cap = HUGE_VAL;
       q->mode = 0;
@@ -597,22 +596,32 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     }
   }
 
-  /* the converter and Visco slopes change A0 every step; else A0 and the factorizations of
-   * the system are kept while M, dt and the tire slopes stay */
+  /* the converter's slopes change A0 every step; else A0 and the factorizations of the
+   * system are kept while M, dt, the tire slopes and the Visco slopes (constant within a
+   * segment of the table) stay, and the same couplings take part */
   const int conv = p->cl.kind == CM_PT_CL_CONVERTER;
-  const int keep = !conv && !visco && !C->off;
+  const int keep = !conv && !C->off;
   double dtau[4];
   for (int k = 0; k < 4; k++) dtau[k] = in->dTauTire[k] < 0.0 ? in->dTauTire[k] : 0.0;
   double A0s[NF][NF];
   double (*A0)[NF] = A0s;
+  int a0New = !keep;          /* A0 assembled in this step (else the kept one is used) */
   if (keep) {
     A0 = C->A0;
+    unsigned cplOn = 0;
+    int vsame = 1;
+    for (int q = 0; q < nc; q++) {
+      cplOn |= 1u << cs[q].d;
+      if (cs[q].kind == CM_PT_CPL_VISCO) vsame &= C->vS[cs[q].d] == cs[q].s;
+    }
     if (!C->a0Ok || C->dt != dt || C->dtau[0] != dtau[0] || C->dtau[1] != dtau[1] ||
-        C->dtau[2] != dtau[2] || C->dtau[3] != dtau[3]) {
+        C->dtau[2] != dtau[2] || C->dtau[3] != dtau[3] || C->cplOn != cplOn || !vsame) {
       baseA0(C, dt, C->A0);
-      for (int k = 0; k < 4; k++) C->A0[w0 + k][w0 + k] -= dtau[k];
+      a0New = 1;
       C->dt = dt;
       memcpy(C->dtau, dtau, sizeof dtau);
+      C->cplOn = cplOn;
+      for (int q = 0; q < nc; q++) C->vS[cs[q].d] = cs[q].s;
       C->a0Ok = 1;
       for (int f = 0; f < CM_PT_NFAC; f++) C->fac[f].used = 0;
     }
@@ -640,13 +649,14 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     }
   }
   for (int k = 0; k < 4; k++) {
-    if (!keep) A0[w0 + k][w0 + k] -= dtau[k];
+    if (a0New) A0[w0 + k][w0 + k] -= dtau[k];
     r0[w0 + k] += in->tauTire[k] - dtau[k] * pt->om[k];
   }
   for (int q = 0; q < nc; q++) {
     if (cs[q].kind != CM_PT_CPL_VISCO) continue;
     for (int i = 0; i < n; i++) {
-      for (int j = 0; j < n; j++) A0[i][j] += cs[q].s * cs[q].g[i] * cs[q].g[j];
+      if (a0New)
+        for (int j = 0; j < n; j++) A0[i][j] += cs[q].s * cs[q].g[i] * cs[q].g[j];
       r0[i] -= cs[q].g[i] * (cs[q].t0 - cs[q].s * cs[q].dw0);
     }
   }
