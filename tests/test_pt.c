@@ -1620,6 +1620,37 @@ static void pt_cache_visco(void) {
   }
 }
 
+static void pt_cache_converter(void) {
+  /* converter + automatic gearbox (A0 from the kept M / dt plus the converter's slopes each
+   * step): cached = rebuilt through up shifts and a change of the step size */
+  cmPtPrm pa, pb;
+  ENSURE(autoPt(&pa) == 0);
+  ENSURE(autoPt(&pb) == 0);
+  cmPt a, b;
+  cm_ptInit(&a, &pa);
+  cm_ptInit(&b, &pb);
+  b.cache.off = 1;
+  cmPtIn in;
+  baseIn(&in);
+  in.gear = 1;
+  in.gas = 1.0;
+  sled sa = {1300.0, 0.3, 2e5, 0.0, 0.0}, sb = sa;
+  int top = 0;
+  for (int i = 0; i < 12000; i++) {
+    in.dt = i < 9000 ? 0.001 : 0.0005;
+    ENSURE(sledStep(&a, &in, &sa) == 0);
+    ENSURE(sledStep(&b, &in, &sb) == 0);
+    if (!sameState(&a, &b)) {
+      cmt_fail(__FILE__, __LINE__, "step %d: cached and rebuilt differ", i);
+      break;
+    }
+    if (a.gear > top) top = a.gear;
+  }
+  ENSURE(top >= 2);
+  cm_ptFree(&a);
+  cm_ptFree(&b);
+}
+
 const cmtTest test_pt[] = {
     {"pt_engine_map", pt_engine_map},
     {"pt_engine_linear", pt_engine_linear},
@@ -1657,4 +1688,5 @@ const cmtTest test_pt[] = {
     {"pt_cache_stale", pt_cache_stale},
     {"pt_cache_trqsens", pt_cache_trqsens},
     {"pt_cache_visco", pt_cache_visco},
+    {"pt_cache_converter", pt_cache_converter},
     {NULL, NULL}};

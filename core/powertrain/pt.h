@@ -244,12 +244,15 @@ typedef struct cmPtCache {
   double nzv[CM_PT_NF * CM_PT_NF];
   int a0Ok;                   /* A0 (and the factorizations) built for K, M and the key below */
   double dt, dtau[4];
+  int mdtOk;                  /* Mdt = M / mdtDt (for the converter's A0 of each step) */
+  double mdtDt, Mdt[CM_PT_NF][CM_PT_NF];
   unsigned cplOn;             /* the couplings in the step (bit d) */
   double vS[CM_PT_NDIFF];     /* Visco slopes */
   double A0[CM_PT_NF][CM_PT_NF];         /* M / dt - dtau on the wheel diagonal + Visco */
   int nextFac;
   cmPtFac fac[CM_PT_NFAC];
   int hint[2];                /* engine drag / full load table segments */
+  int cvHint[2];              /* converter k_E / mue table segments */
   int lamOk;                  /* lam is the clutch weighting (EQ 38-39) of pedal lamPedal */
   double lamPedal, lam;
 } cmPtCache;
@@ -296,6 +299,8 @@ double cm_ptClutchLambda(const cmPtClutch* c, double pedal);
 /* converter torques (EQ 47-48): pump torque T_in taken from the engine, turbine torque
  * *tout given to the gearbox input, at speeds win, wout */
 double cm_ptConverter(const cmPtClutch* c, double win, double wout, double* tout);
+/* the same with the caller's table segment hints (int[2]: k_E, mue; same result) */
+double cm_ptConverterHint(const cmPtClutch* c, double win, double wout, double* tout, int hint[2]);
 void cm_ptClutchFree(cmPtClutch* c);
 /* automatic gearbox: the gear for the selector sel (> 0 drive, 0 neutral, < 0 reverse),
  * the gear in force cur, the reference speed ref [rad/s], gas, and whether a shift is

@@ -16,19 +16,24 @@ double cm_ptClutchLambda(const cmPtClutch* c, double pedal) {
 }
 
 double cm_ptConverter(const cmPtClutch* c, double win, double wout, double* tout) {
+  return cm_ptConverterHint(c, win, wout, tout, NULL);
+}
+
+double cm_ptConverterHint(const cmPtClutch* c, double win, double wout, double* tout, int hint[2]) {
+  int* hk = hint ? &hint[0] : NULL;
   *tout = 0.0;
   if (!(fabs(win) > 1e-3) && !(fabs(wout) > 1e-3)) return 0.0;
   if (fabs(wout) <= fabs(win)) {
     /* EQ 47-48: pump torque from the engine, the turbine gets mue times it */
     double s = wout / win;
-    double tin = c->adjust * cmu_lut1Eval(&c->kE, s, NULL) * win * fabs(win);
-    *tout = cmu_lut1Eval(&c->mue, s, NULL) * tin;
+    double tin = c->adjust * cmu_lut1Eval(&c->kE, s, hk) * win * fabs(win);
+    *tout = cmu_lut1Eval(&c->mue, s, hint ? &hint[1] : NULL) * tin;
     return tin;
   }
   /* overrun (s > 1, read as the converter driven backwards): the turbine pumps with
    * k_E(1 / s) w_out^2 and the torque passes without multiplication */
   double s = win / wout;
-  double t = c->adjust * cmu_lut1Eval(&c->kE, s, NULL) * wout * fabs(wout);
+  double t = c->adjust * cmu_lut1Eval(&c->kE, s, hk) * wout * fabs(wout);
   *tout = -t;
   return -t;
 }

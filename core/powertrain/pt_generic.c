@@ -429,6 +429,7 @@ static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
   memcpy(C->Iw, Iw, sizeof C->Iw);
   C->kinOk = 1;
   C->a0Ok = 0;
+  C->mdtOk = 0;
 }
 
 /* A = M / dt */
@@ -627,7 +628,13 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     }
   } else {
     C->a0Ok = 0;
-    baseA0(C, dt, A0s);
+    /* M / dt kept (the converter's terms are added to a copy each step) */
+    if (C->off || !C->mdtOk || C->mdtDt != dt) {
+      baseA0(C, dt, C->Mdt);
+      C->mdtOk = 1;
+      C->mdtDt = dt;
+    }
+    memcpy(A0s, C->Mdt, sizeof A0s);
   }
   /* converter (EQ 47-48), linearized about the last step's speeds (implicit in both slopes,
    * by differences): the pump torque brakes the engine, the turbine drives C */
@@ -635,10 +642,11 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   if (conv) {
     double wE = pt->omE, wC = pt->omC, hE = 1e-6 * (1.0 + fabs(wE)), hC = 1e-6 * (1.0 + fabs(wC));
     double to1, to2;
-    cv[0] = cm_ptConverter(&p->cl, wE, wC, &cv[1]);
-    cv[2] = (cm_ptConverter(&p->cl, wE + hE, wC, &to1) - cv[0]) / hE;
+    int* h = C->cvHint;
+    cv[0] = cm_ptConverterHint(&p->cl, wE, wC, &cv[1], h);
+    cv[2] = (cm_ptConverterHint(&p->cl, wE + hE, wC, &to1, h) - cv[0]) / hE;
     cv[4] = (to1 - cv[1]) / hE;
-    cv[3] = (cm_ptConverter(&p->cl, wE, wC + hC, &to2) - cv[0]) / hC;
+    cv[3] = (cm_ptConverterHint(&p->cl, wE, wC + hC, &to2, h) - cv[0]) / hC;
     cv[5] = (to2 - cv[1]) / hC;
     for (int j = 0; j < n; j++) A0[0][j] += cv[2] * e0[j] + cv[3] * K->c[j];
     r0[0] += -cv[0] + cv[2] * wE + cv[3] * wC;
