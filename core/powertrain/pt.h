@@ -214,12 +214,11 @@ typedef struct cmPtFac {
   unsigned key;               /* the active set (held rows, clutch parts, sticking couplings) */
   int N, singular;
   int piv[CM_PT_NA];
-  double LU[CM_PT_NA][CM_PT_NA];
-  /* the non-zero multipliers of column c: lRow/lVal[lOff[c] .. lOff[c+1]); the non-zero
-   * entries right of the diagonal of row r: uCol/uVal[uOff[r] .. uOff[r+1]) */
-  int lOff[CM_PT_NA + 1], uOff[CM_PT_NA + 1];
-  int lRow[CM_PT_NA * (CM_PT_NA - 1) / 2], uCol[CM_PT_NA * (CM_PT_NA - 1) / 2];
-  double lVal[CM_PT_NA * (CM_PT_NA - 1) / 2], uVal[CM_PT_NA * (CM_PT_NA - 1) / 2];
+  /* the solve as operations on the right-hand side b: opB >= 0: b[opA] -= opM b[opB];
+   * -1: b[opA] /= opM; <= -2: swap b[opA] and b[-2 - opB] */
+  int nop;
+  int opA[CM_PT_NA * (CM_PT_NA + 1)], opB[CM_PT_NA * (CM_PT_NA + 1)];
+  double opM[CM_PT_NA * (CM_PT_NA + 1)];
 } cmPtFac;
 
 /* what the step's linear system depends on besides the speeds, built when it changes (a
@@ -249,7 +248,7 @@ typedef struct cmPtCache {
   unsigned cplOn;             /* the couplings in the step (bit d) */
   double vS[CM_PT_NDIFF];     /* Visco slopes */
   double A0[CM_PT_NF][CM_PT_NF];         /* M / dt - dtau on the wheel diagonal + Visco */
-  int nextFac;
+  int nextFac, lastFac;
   cmPtFac fac[CM_PT_NFAC];
   int hint[2];                /* engine drag / full load table segments */
   int cvHint[2];              /* converter k_E / mue table segments */

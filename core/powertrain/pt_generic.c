@@ -265,34 +265,36 @@ static void facBuild(double A[NA][NA], int n, cmPtFac* f) {
       A[r][c] = m;
     }
   }
-  int nl = 0, nu = 0;
-  for (int r = 0; r < n; r++) {
-    for (int k = 0; k < n; k++) f->LU[r][k] = A[r][k];
-    f->lOff[r] = nl;
-    for (int i = r + 1; i < n; i++)
-      if (A[i][r] != 0.0) { f->lRow[nl] = i; f->lVal[nl++] = A[i][r]; }
-    f->uOff[r] = nu;
-    for (int k = r + 1; k < n; k++)
-      if (A[r][k] != 0.0) { f->uCol[nu] = k; f->uVal[nu++] = A[r][k]; }
+  /* the solve as a list of operations on the right-hand side, in the order of elimination
+   * and back substitution: swap, b[a] -= m b[c] (a non-zero multiplier or upper entry),
+   * b[a] /= diagonal */
+  int z = 0;
+  for (int c = 0; c < n; c++) {
+    if (f->piv[c] != c) { f->opA[z] = c; f->opB[z] = -2 - f->piv[c]; f->opM[z++] = 0.0; }
+    for (int i = c + 1; i < n; i++)
+      if (A[i][c] != 0.0) { f->opA[z] = i; f->opB[z] = c; f->opM[z++] = A[i][c]; }
   }
-  f->lOff[n] = nl;
-  f->uOff[n] = nu;
+  for (int r = n - 1; r >= 0; r--) {
+    for (int k = r + 1; k < n; k++)
+      if (A[r][k] != 0.0) { f->opA[z] = r; f->opB[z] = k; f->opM[z++] = A[r][k]; }
+    f->opA[z] = r;
+    f->opB[z] = -1;
+    f->opM[z++] = A[r][r];
+  }
+  f->nop = z;
 }
 
-/* solve with a factorization (b destroyed): 0, or -1 if it is singular */
-static int facSolve(const cmPtFac* f, double b[NA], double x[NA]) {
-  const int n = f->N;
+/* solve with a factorization, in place (b: the right-hand side, then the solution). The
+ * operations of eliminating A and b together and substituting back, in their order, less
+ * those with a zero factor (a zero multiplier is skipped there too; a zero upper entry could
+ * only turn a -0 into +0): 0, or -1 if the system is singular */
+static int facSolve(const cmPtFac* f, double b[NA]) {
   if (f->singular) return -1;
-  for (int c = 0; c < n; c++) {
-    int piv = f->piv[c];
-    if (piv != c) { double t = b[c]; b[c] = b[piv]; b[piv] = t; }
-    for (int z = f->lOff[c]; z < f->lOff[c + 1]; z++) b[f->lRow[z]] -= f->lVal[z] * b[c];
-  }
-  /* back substitution over the non-zero entries (a zero one could only turn a -0 into +0) */
-  for (int r = n - 1; r >= 0; r--) {
-    double s = b[r];
-    for (int z = f->uOff[r]; z < f->uOff[r + 1]; z++) s -= f->uVal[z] * x[f->uCol[z]];
-    x[r] = s / f->LU[r][r];
+  for (int z = 0; z < f->nop; z++) {
+    const int a = f->opA[z], c = f->opB[z];
+    if (c >= 0) b[a] -= f->opM[z] * b[c];
+    else if (c == -1) b[a] /= f->opM[z];
+    else { double t = b[a]; b[a] = b[-2 - c]; b[-2 - c] = t; }
   }
   return 0;
 }
@@ -710,7 +712,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     else t0 += kd.tsat;
     if (!fr.sat) c += p->cl.dFric;
     else t0 += fr.tsat;
-    double r[NA];
+    double* r = y;             /* the right-hand side, solved in place */
     int N = n;
     unsigned key = (unsigned)kd.sat << 6 | (unsigned)fr.sat << 7;
     if (!anyF && nc == 0) {
@@ -741,11 +743,15 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     }
     /* the factorization of this active set: kept, or built now */
     cmPtFac* fac = NULL;
-    if (keep)
-      for (int f = 0; f < CM_PT_NFAC; f++)
-        if (C->fac[f].used && C->fac[f].key == key) { fac = &C->fac[f]; break; }
+    if (keep) {
+      if (C->fac[C->lastFac].used && C->fac[C->lastFac].key == key) fac = &C->fac[C->lastFac];
+      else
+        for (int f = 0; f < CM_PT_NFAC; f++)
+          if (C->fac[f].used && C->fac[f].key == key) { fac = &C->fac[f]; C->lastFac = f; break; }
+    }
     if (!fac) {
       if (keep) {
+        C->lastFac = C->nextFac;
         fac = &C->fac[C->nextFac];
         C->nextFac = (C->nextFac + 1) % CM_PT_NFAC;
       } else {
@@ -755,7 +761,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       fac->key = key;
       fac->used = 1;
     }
-    if (facSolve(fac, r, y) < 0) { snprintf(err, nerr, "singular powertrain system"); return -1; }
+    if (facSolve(fac, r) < 0) { snprintf(err, nerr, "singular powertrain system"); return -1; }
     int changed = 0;
     double dw = dwIt = sdot(&C->sG, y);
     if (!kd.sat) {
