@@ -22,7 +22,9 @@
  * the clutch spring-damper and an optional tire slope dTauTire are implicit, brakes and the
  * engine's ignition-off drag are Coulomb friction solved by an active set (a wheel can be held
  * at rest), the clutch torque limits by saturation. Stable at 1 ms for any clutch stiffness;
- * no allocation in cm_ptStep. docs/MODELS.md has the equations and readings.
+ * no allocation in cm_ptStep. The kinematics, mass matrix and factorizations of the system
+ * are kept between calls while their inputs stay (cmPtCache; same results bit for bit).
+ * docs/MODELS.md has the equations and readings.
  *
  * Sign conventions: speeds positive rolling forward; tauTire is the torque of the tire force
  * about the wheel axis (negative when the road resists forward rolling, as vhcl_eom's
