@@ -106,6 +106,41 @@ static void lut1_hint(void) {
   cmu_lut1Free(&t);
 }
 
+/* cmu_lut1EvalHint (inline, table.h) gives cmu_lut1Eval's bits for any hint, both modes,
+ * on nodes, between them, outside, with a one-point table, and keeps the hint valid */
+static void lut1_eval_hint(void) {
+  enum { N = 12 };
+  double x[N], y[N];
+  for (int i = 0; i < N; i++) {
+    x[i] = 0.5 * i * i - 3.0;
+    y[i] = cos(0.9 * i) * 10.0;
+  }
+  for (int mode = 0; mode < 2; mode++) {
+    cmuLut1 t;
+    ENSURE(cmu_lut1Init(&t, x, y, N, mode ? CMU_EXTRAP_LINEAR : CMU_EXTRAP_HOLD) == CMU_LUT_OK);
+    unsigned s = 7;
+    int hint = 3;
+    for (int k = 0; k < 3000; k++) {
+      /* a slow walk with jumps, now and then exactly on a node */
+      double q = k % 97 == 0 ? x[k % N] : -10.0 + 80.0 * rnd(&s);
+      if (k % 3) q = 0.25 * k - 12.0 - (double)(k / 300) * 30.0;
+      int h0 = k % 11 == 0 ? -5 : (k % 13 == 0 ? 99 : hint);
+      hint = h0;
+      double a = cmu_lut1EvalHint(&t, q, &hint), b = cmu_lut1Eval(&t, q, NULL);
+      ENSURE(memcmp(&a, &b, sizeof a) == 0);
+      ENSURE(hint >= 0 && hint <= N - 2);
+      if (!mode) ENSURE_NEAR(a, refHold(x, y, N, q), 1e-12);
+    }
+    cmu_lut1Free(&t);
+  }
+  static const double x1 = 2.0, y1 = 5.5;
+  cmuLut1 c;
+  ENSURE(cmu_lut1Init(&c, &x1, &y1, 1, CMU_EXTRAP_HOLD) == CMU_LUT_OK);
+  int h = 0;
+  ENSURE(cmu_lut1EvalHint(&c, 3.0, &h) == 5.5);
+  cmu_lut1Free(&c);
+}
+
 static void lut1_slope(void) {
   cmuLut1 h, l;
   ENSURE(cmu_lut1Init(&h, X3, Y3, 3, CMU_EXTRAP_HOLD) == CMU_LUT_OK);
@@ -444,6 +479,7 @@ const cmtTest test_table[] = {
     {"table.lut1_extrap", lut1_extrap},
     {"table.lut1_const", lut1_const},
     {"table.lut1_hint", lut1_hint},
+    {"table.lut1_eval_hint", lut1_eval_hint},
     {"table.lut1_slope", lut1_slope},
     {"table.lut1_order", lut1_order},
     {"table.lut1_bridge", lut1_bridge},
