@@ -209,8 +209,9 @@ typedef struct cmPtSpv {
 } cmPtSpv;
 
 /* one Gauss elimination with partial pivoting of the step's system for one active set,
- * kept for the right-hand sides of later steps: the row swaps, the multipliers (below the
- * diagonal) and the upper triangle */
+ * kept for the right-hand sides of later steps as what it does to a right-hand side, in
+ * order: the row swaps, the non-zero multipliers, then the back substitution with the
+ * non-zero upper entries and the diagonal (at most NA swaps + 2 x 45 entries + NA) */
 typedef struct cmPtFac {
   int used;
   unsigned key;               /* the active set (held rows, clutch parts, sticking couplings) */
