@@ -306,6 +306,14 @@ static double wrap2pi(double x) {
   return fmod(x, TWOPI);
 }
 
+/* fmod(x, 2 pi), then + 2 pi if negative: [0, 2 pi) */
+static double wrapPos(double x) {
+  if (x >= 0.0 && x < TWOPI) return x;
+  double r = wrap2pi(x);
+  if (r < 0.0) r += 2.0 * PI;
+  return r;
+}
+
 static double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
 /* one clutch part of EQ 41-46: linear (stick) or saturated at +-cap */
@@ -554,7 +562,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   y0[0] = pt->omE;
   if (neutral) y0[1] = pt->omC;
   for (int k = 0; k < 4; k++) y0[w0 + k] = pt->om[k];
-  const double e0[NF] = {1.0, 0, 0, 0, 0, 0};
+  static const double e0[NF] = {1.0, 0, 0, 0, 0, 0};
   const double* g = K->g;
 
   /* base system A0 y = r0: backward Euler with the implicit tire slope (the zero entries of
@@ -847,8 +855,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     o->trqDrive[k] = in->Iwheel[k] * omd - tau - fapp[w0 + k];
     outT[k] = o->trqDrive[k] + (C->hasW[k] ? C->IoutW[k] * omd : 0.0);
     pt->om[k] = om1;
-    pt->rot[k] = wrap2pi(pt->rot[k] + dt * om1);
-    if (pt->rot[k] < 0.0) pt->rot[k] += 2.0 * PI;
+    pt->rot[k] = wrapPos(pt->rot[k] + dt * om1);
     o->rotv[k] = om1;
     o->rot[k] = pt->rot[k];
   }
