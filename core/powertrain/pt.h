@@ -255,6 +255,7 @@ typedef struct cmPtCache {
   cmPtFac fac[CM_PT_NFAC];
   int hint[2];                /* engine drag / full load table segments */
   int cvHint[2];              /* converter k_E / mue table segments */
+  int cplHint[CM_PT_NDIFF];   /* Visco Trq_drotv table segments */
   int lamOk;                  /* lam is the clutch weighting (EQ 38-39) of pedal lamPedal */
   double lamPedal, lam;
 } cmPtCache;
@@ -320,6 +321,8 @@ int cm_ptCplKindOf(const char* name);
 int cm_ptCplMountOf(const char* name, int centre);
 /* Visco torque amp f(dw) and its slope d/d dw (>= 0) */
 double cm_ptCplVisco(const cmPtCpl* c, double dw, double* slope);
+/* the same with the caller's table segment hint (may be NULL; same result) */
+double cm_ptCplViscoHint(const cmPtCpl* c, double dw, double* slope, int* hint);
 /* TrqSensing locking ratio of EQ 35 for a cage torque of that sign: (TB - 1) / (TB + 1) */
 double cm_ptCplLockRatio(const cmPtCpl* c, double tcage);
 void cm_ptCplFree(cmPtCpl* c);

@@ -26,17 +26,21 @@ int cm_ptCplMountOf(const char* name, int centre) {
 }
 
 double cm_ptCplVisco(const cmPtCpl* c, double dw, double* slope) {
+  return cm_ptCplViscoHint(c, dw, slope, NULL);
+}
+
+double cm_ptCplViscoHint(const cmPtCpl* c, double dw, double* slope, int* hint) {
   /* EQ 31: T = f(dw). A table given for dw >= 0 only is read as odd: T(-dw) = -T(dw) */
   double s = 0.0, t = 0.0;
   if (c->trq.n >= 1) {
     if (c->trq.x[0] >= 0.0) {
       double a = fabs(dw);
-      t = cmu_lut1Eval(&c->trq, a, NULL);
-      s = cmu_lut1Slope(&c->trq, a, NULL);
+      t = cmu_lut1Eval(&c->trq, a, hint);
+      s = cmu_lut1Slope(&c->trq, a, hint);
       if (dw < 0.0) t = -t;
     } else {
-      t = cmu_lut1Eval(&c->trq, dw, NULL);
-      s = cmu_lut1Slope(&c->trq, dw, NULL);
+      t = cmu_lut1Eval(&c->trq, dw, hint);
+      s = cmu_lut1Slope(&c->trq, dw, hint);
     }
   }
   if (slope) *slope = s > 0.0 ? c->amp * s : 0.0;

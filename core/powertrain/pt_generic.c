@@ -594,7 +594,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     q->dw0 = sdot(q->sg, y0);
     if (c->kind == CM_PT_CPL_VISCO) {
       /* EQ 31, linearized about the last relative speed: implicit in its slope */
-      q->t0 = cm_ptCplVisco(c, q->dw0, &q->s);
+      q->t0 = cm_ptCplViscoHint(c, q->dw0, &q->s, &C->cplHint[d]);
     } else if (c->kind == CM_PT_CPL_LOCKED) {
       q->cap = HUGE_VAL;
       q->mode = 0;
