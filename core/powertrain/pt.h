@@ -22,7 +22,9 @@
  * the clutch spring-damper and an optional tire slope dTauTire are implicit, brakes and the
  * engine's ignition-off drag are Coulomb friction solved by an active set (a wheel can be held
  * at rest), the clutch torque limits by saturation. Stable at 1 ms for any clutch stiffness;
- * no allocation in cm_ptStep. docs/MODELS.md has the equations and readings.
+ * no allocation in cm_ptStep. The kinematics, mass matrix and factorizations of the system
+ * are kept between calls while their inputs stay (cmPtCache; same results bit for bit).
+ * docs/MODELS.md has the equations and readings.
  *
  * Sign conventions: speeds positive rolling forward; tauTire is the torque of the tire force
  * about the wheel axis (negative when the road resists forward rolling, as vhcl_eom's
@@ -207,19 +209,19 @@ typedef struct cmPtSpv {
 } cmPtSpv;
 
 /* one Gauss elimination with partial pivoting of the step's system for one active set,
- * kept for the right-hand sides of later steps: the row swaps, the multipliers (below the
- * diagonal) and the upper triangle */
+ * kept for the right-hand sides of later steps as what it does to a right-hand side, in
+ * order: the row swaps, the non-zero multipliers, then the back substitution with the
+ * non-zero upper entries and the diagonal (at most NA swaps + 2 x 45 entries + NA) */
 typedef struct cmPtFac {
   int used;
   unsigned key;               /* the active set (held rows, clutch parts, sticking couplings) */
   int N, singular;
   int piv[CM_PT_NA];
-  double LU[CM_PT_NA][CM_PT_NA];
-  /* the non-zero multipliers of column c: lRow/lVal[lOff[c] .. lOff[c+1]); the non-zero
-   * entries right of the diagonal of row r: uCol/uVal[uOff[r] .. uOff[r+1]) */
-  int lOff[CM_PT_NA + 1], uOff[CM_PT_NA + 1];
-  int lRow[CM_PT_NA * (CM_PT_NA - 1) / 2], uCol[CM_PT_NA * (CM_PT_NA - 1) / 2];
-  double lVal[CM_PT_NA * (CM_PT_NA - 1) / 2], uVal[CM_PT_NA * (CM_PT_NA - 1) / 2];
+  /* the solve as operations on the right-hand side b: opB >= 0: b[opA] -= opM b[opB];
+   * -1: b[opA] /= opM; <= -2: swap b[opA] and b[-2 - opB] */
+  int nop;
+  int opA[CM_PT_NA * (CM_PT_NA + 1)], opB[CM_PT_NA * (CM_PT_NA + 1)];
+  double opM[CM_PT_NA * (CM_PT_NA + 1)];
 } cmPtFac;
 
 /* what the step's linear system depends on besides the speeds, built when it changes (a
@@ -244,10 +246,16 @@ typedef struct cmPtCache {
   double nzv[CM_PT_NF * CM_PT_NF];
   int a0Ok;                   /* A0 (and the factorizations) built for K, M and the key below */
   double dt, dtau[4];
-  double A0[CM_PT_NF][CM_PT_NF];         /* M / dt - dtau on the wheel diagonal */
-  int nextFac;
+  int mdtOk;                  /* Mdt = M / mdtDt (for the converter's A0 of each step) */
+  double mdtDt, Mdt[CM_PT_NF][CM_PT_NF];
+  unsigned cplOn;             /* the couplings in the step (bit d) */
+  double vS[CM_PT_NDIFF];     /* Visco slopes */
+  double A0[CM_PT_NF][CM_PT_NF];         /* M / dt - dtau on the wheel diagonal + Visco */
+  int nextFac, lastFac;
   cmPtFac fac[CM_PT_NFAC];
   int hint[2];                /* engine drag / full load table segments */
+  int cvHint[2];              /* converter k_E / mue table segments */
+  int cplHint[CM_PT_NDIFF];   /* Visco Trq_drotv table segments */
   int lamOk;                  /* lam is the clutch weighting (EQ 38-39) of pedal lamPedal */
   double lamPedal, lam;
 } cmPtCache;
@@ -294,6 +302,8 @@ double cm_ptClutchLambda(const cmPtClutch* c, double pedal);
 /* converter torques (EQ 47-48): pump torque T_in taken from the engine, turbine torque
  * *tout given to the gearbox input, at speeds win, wout */
 double cm_ptConverter(const cmPtClutch* c, double win, double wout, double* tout);
+/* the same with the caller's table segment hints (int[2]: k_E, mue; same result) */
+double cm_ptConverterHint(const cmPtClutch* c, double win, double wout, double* tout, int hint[2]);
 void cm_ptClutchFree(cmPtClutch* c);
 /* automatic gearbox: the gear for the selector sel (> 0 drive, 0 neutral, < 0 reverse),
  * the gear in force cur, the reference speed ref [rad/s], gas, and whether a shift is
@@ -311,6 +321,8 @@ int cm_ptCplKindOf(const char* name);
 int cm_ptCplMountOf(const char* name, int centre);
 /* Visco torque amp f(dw) and its slope d/d dw (>= 0) */
 double cm_ptCplVisco(const cmPtCpl* c, double dw, double* slope);
+/* the same with the caller's table segment hint (may be NULL; same result) */
+double cm_ptCplViscoHint(const cmPtCpl* c, double dw, double* slope, int* hint);
 /* TrqSensing locking ratio of EQ 35 for a cage torque of that sign: (TB - 1) / (TB + 1) */
 double cm_ptCplLockRatio(const cmPtCpl* c, double tcage);
 void cm_ptCplFree(cmPtCpl* c);

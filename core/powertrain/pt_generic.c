@@ -265,34 +265,36 @@ static void facBuild(double A[NA][NA], int n, cmPtFac* f) {
       A[r][c] = m;
     }
   }
-  int nl = 0, nu = 0;
-  for (int r = 0; r < n; r++) {
-    for (int k = 0; k < n; k++) f->LU[r][k] = A[r][k];
-    f->lOff[r] = nl;
-    for (int i = r + 1; i < n; i++)
-      if (A[i][r] != 0.0) { f->lRow[nl] = i; f->lVal[nl++] = A[i][r]; }
-    f->uOff[r] = nu;
-    for (int k = r + 1; k < n; k++)
-      if (A[r][k] != 0.0) { f->uCol[nu] = k; f->uVal[nu++] = A[r][k]; }
+  /* the solve as a list of operations on the right-hand side, in the order of elimination
+   * and back substitution: swap, b[a] -= m b[c] (a non-zero multiplier or upper entry),
+   * b[a] /= diagonal */
+  int z = 0;
+  for (int c = 0; c < n; c++) {
+    if (f->piv[c] != c) { f->opA[z] = c; f->opB[z] = -2 - f->piv[c]; f->opM[z++] = 0.0; }
+    for (int i = c + 1; i < n; i++)
+      if (A[i][c] != 0.0) { f->opA[z] = i; f->opB[z] = c; f->opM[z++] = A[i][c]; }
   }
-  f->lOff[n] = nl;
-  f->uOff[n] = nu;
+  for (int r = n - 1; r >= 0; r--) {
+    for (int k = r + 1; k < n; k++)
+      if (A[r][k] != 0.0) { f->opA[z] = r; f->opB[z] = k; f->opM[z++] = A[r][k]; }
+    f->opA[z] = r;
+    f->opB[z] = -1;
+    f->opM[z++] = A[r][r];
+  }
+  f->nop = z;
 }
 
-/* solve with a factorization (b destroyed): 0, or -1 if it is singular */
-static int facSolve(const cmPtFac* f, double b[NA], double x[NA]) {
-  const int n = f->N;
+/* solve with a factorization, in place (b: the right-hand side, then the solution). The
+ * operations of eliminating A and b together and substituting back, in their order, less
+ * those with a zero factor (a zero multiplier is skipped there too; a zero upper entry could
+ * only turn a -0 into +0): 0, or -1 if the system is singular */
+static int facSolve(const cmPtFac* f, double b[NA]) {
   if (f->singular) return -1;
-  for (int c = 0; c < n; c++) {
-    int piv = f->piv[c];
-    if (piv != c) { double t = b[c]; b[c] = b[piv]; b[piv] = t; }
-    for (int z = f->lOff[c]; z < f->lOff[c + 1]; z++) b[f->lRow[z]] -= f->lVal[z] * b[c];
-  }
-  /* back substitution over the non-zero entries (a zero one could only turn a -0 into +0) */
-  for (int r = n - 1; r >= 0; r--) {
-    double s = b[r];
-    for (int z = f->uOff[r]; z < f->uOff[r + 1]; z++) s -= f->uVal[z] * x[f->uCol[z]];
-    x[r] = s / f->LU[r][r];
+  for (int z = 0; z < f->nop; z++) {
+    const int a = f->opA[z], c = f->opB[z];
+    if (c >= 0) b[a] -= f->opM[z] * b[c];
+    else if (c == -1) b[a] /= f->opM[z];
+    else { double t = b[a]; b[a] = b[-2 - c]; b[-2 - c] = t; }
   }
   return 0;
 }
@@ -302,6 +304,14 @@ static double wrap2pi(double x) {
   if (x > -TWOPI && x < TWOPI) return x;
   if (x >= TWOPI && x < 2.0 * TWOPI) return x - TWOPI;   /* Sterbenz: exact */
   return fmod(x, TWOPI);
+}
+
+/* fmod(x, 2 pi), then + 2 pi if negative: [0, 2 pi) */
+static double wrapPos(double x) {
+  if (x >= 0.0 && x < TWOPI) return x;
+  double r = wrap2pi(x);
+  if (r < 0.0) r += 2.0 * PI;
+  return r;
 }
 
 static double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
@@ -429,6 +439,7 @@ static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
   memcpy(C->Iw, Iw, sizeof C->Iw);
   C->kinOk = 1;
   C->a0Ok = 0;
+  C->mdtOk = 0;
 }
 
 /* A = M / dt */
@@ -551,7 +562,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   y0[0] = pt->omE;
   if (neutral) y0[1] = pt->omC;
   for (int k = 0; k < 4; k++) y0[w0 + k] = pt->om[k];
-  const double e0[NF] = {1.0, 0, 0, 0, 0, 0};
+  static const double e0[NF] = {1.0, 0, 0, 0, 0, 0};
   const double* g = K->g;
 
   /* base system A0 y = r0: backward Euler with the implicit tire slope (the zero entries of
@@ -566,7 +577,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
 
   /* couplings (8.2.4): generalized force -g_c T along the relative speed g_c . y */
   cplSt cs[CM_PT_NDIFF];
-  int nc = 0, visco = 0;
+  int nc = 0;
   for (int z = 0; z < C->ncpl; z++) {
     const int d = C->cplD[z];
     const cmPtCpl* c = &p->diff[d].cpl;
@@ -583,8 +594,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     q->dw0 = sdot(q->sg, y0);
     if (c->kind == CM_PT_CPL_VISCO) {
       /* EQ 31, linearized about the last relative speed: implicit in its slope */
-      q->t0 = cm_ptCplVisco(c, q->dw0, &q->s);
-      visco = 1;
+      q->t0 = cm_ptCplViscoHint(c, q->dw0, &q->s, &C->cplHint[d]);
     } else if (c->kind == CM_PT_CPL_LOCKED) {
       q->cap = HUGE_VAL;
       q->mode = 0;
@@ -597,28 +607,44 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     }
   }
 
-  /* the converter and Visco slopes change A0 every step; else A0 and the factorizations of
-   * the system are kept while M, dt and the tire slopes stay */
+  /* the converter's slopes change A0 every step; else A0 and the factorizations of the
+   * system are kept while M, dt, the tire slopes and the Visco slopes (constant within a
+   * segment of the table) stay, and the same couplings take part */
   const int conv = p->cl.kind == CM_PT_CL_CONVERTER;
-  const int keep = !conv && !visco && !C->off;
+  const int keep = !conv && !C->off;
   double dtau[4];
   for (int k = 0; k < 4; k++) dtau[k] = in->dTauTire[k] < 0.0 ? in->dTauTire[k] : 0.0;
   double A0s[NF][NF];
   double (*A0)[NF] = A0s;
+  int a0New = !keep;          /* A0 assembled in this step (else the kept one is used) */
   if (keep) {
     A0 = C->A0;
+    unsigned cplOn = 0;
+    int vsame = 1;
+    for (int q = 0; q < nc; q++) {
+      cplOn |= 1u << cs[q].d;
+      if (cs[q].kind == CM_PT_CPL_VISCO) vsame &= C->vS[cs[q].d] == cs[q].s;
+    }
     if (!C->a0Ok || C->dt != dt || C->dtau[0] != dtau[0] || C->dtau[1] != dtau[1] ||
-        C->dtau[2] != dtau[2] || C->dtau[3] != dtau[3]) {
+        C->dtau[2] != dtau[2] || C->dtau[3] != dtau[3] || C->cplOn != cplOn || !vsame) {
       baseA0(C, dt, C->A0);
-      for (int k = 0; k < 4; k++) C->A0[w0 + k][w0 + k] -= dtau[k];
+      a0New = 1;
       C->dt = dt;
       memcpy(C->dtau, dtau, sizeof dtau);
+      C->cplOn = cplOn;
+      for (int q = 0; q < nc; q++) C->vS[cs[q].d] = cs[q].s;
       C->a0Ok = 1;
       for (int f = 0; f < CM_PT_NFAC; f++) C->fac[f].used = 0;
     }
   } else {
     C->a0Ok = 0;
-    baseA0(C, dt, A0s);
+    /* M / dt kept (the converter's terms are added to a copy each step) */
+    if (C->off || !C->mdtOk || C->mdtDt != dt) {
+      baseA0(C, dt, C->Mdt);
+      C->mdtOk = 1;
+      C->mdtDt = dt;
+    }
+    memcpy(A0s, C->Mdt, sizeof A0s);
   }
   /* converter (EQ 47-48), linearized about the last step's speeds (implicit in both slopes,
    * by differences): the pump torque brakes the engine, the turbine drives C */
@@ -626,10 +652,11 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   if (conv) {
     double wE = pt->omE, wC = pt->omC, hE = 1e-6 * (1.0 + fabs(wE)), hC = 1e-6 * (1.0 + fabs(wC));
     double to1, to2;
-    cv[0] = cm_ptConverter(&p->cl, wE, wC, &cv[1]);
-    cv[2] = (cm_ptConverter(&p->cl, wE + hE, wC, &to1) - cv[0]) / hE;
+    int* h = C->cvHint;
+    cv[0] = cm_ptConverterHint(&p->cl, wE, wC, &cv[1], h);
+    cv[2] = (cm_ptConverterHint(&p->cl, wE + hE, wC, &to1, h) - cv[0]) / hE;
     cv[4] = (to1 - cv[1]) / hE;
-    cv[3] = (cm_ptConverter(&p->cl, wE, wC + hC, &to2) - cv[0]) / hC;
+    cv[3] = (cm_ptConverterHint(&p->cl, wE, wC + hC, &to2, h) - cv[0]) / hC;
     cv[5] = (to2 - cv[1]) / hC;
     for (int j = 0; j < n; j++) A0[0][j] += cv[2] * e0[j] + cv[3] * K->c[j];
     r0[0] += -cv[0] + cv[2] * wE + cv[3] * wC;
@@ -640,13 +667,14 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     }
   }
   for (int k = 0; k < 4; k++) {
-    if (!keep) A0[w0 + k][w0 + k] -= dtau[k];
+    if (a0New) A0[w0 + k][w0 + k] -= dtau[k];
     r0[w0 + k] += in->tauTire[k] - dtau[k] * pt->om[k];
   }
   for (int q = 0; q < nc; q++) {
     if (cs[q].kind != CM_PT_CPL_VISCO) continue;
     for (int i = 0; i < n; i++) {
-      for (int j = 0; j < n; j++) A0[i][j] += cs[q].s * cs[q].g[i] * cs[q].g[j];
+      if (a0New)
+        for (int j = 0; j < n; j++) A0[i][j] += cs[q].s * cs[q].g[i] * cs[q].g[j];
       r0[i] -= cs[q].g[i] * (cs[q].t0 - cs[q].s * cs[q].dw0);
     }
   }
@@ -692,7 +720,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     else t0 += kd.tsat;
     if (!fr.sat) c += p->cl.dFric;
     else t0 += fr.tsat;
-    double r[NA];
+    double* r = y;             /* the right-hand side, solved in place */
     int N = n;
     unsigned key = (unsigned)kd.sat << 6 | (unsigned)fr.sat << 7;
     if (!anyF && nc == 0) {
@@ -723,11 +751,15 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     }
     /* the factorization of this active set: kept, or built now */
     cmPtFac* fac = NULL;
-    if (keep)
-      for (int f = 0; f < CM_PT_NFAC; f++)
-        if (C->fac[f].used && C->fac[f].key == key) { fac = &C->fac[f]; break; }
+    if (keep) {
+      if (C->fac[C->lastFac].used && C->fac[C->lastFac].key == key) fac = &C->fac[C->lastFac];
+      else
+        for (int f = 0; f < CM_PT_NFAC; f++)
+          if (C->fac[f].used && C->fac[f].key == key) { fac = &C->fac[f]; C->lastFac = f; break; }
+    }
     if (!fac) {
       if (keep) {
+        C->lastFac = C->nextFac;
         fac = &C->fac[C->nextFac];
         C->nextFac = (C->nextFac + 1) % CM_PT_NFAC;
       } else {
@@ -737,7 +769,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
       fac->key = key;
       fac->used = 1;
     }
-    if (facSolve(fac, r, y) < 0) { snprintf(err, nerr, "singular powertrain system"); return -1; }
+    if (facSolve(fac, r) < 0) { snprintf(err, nerr, "singular powertrain system"); return -1; }
     int changed = 0;
     double dw = dwIt = sdot(&C->sG, y);
     if (!kd.sat) {
@@ -823,8 +855,7 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
     o->trqDrive[k] = in->Iwheel[k] * omd - tau - fapp[w0 + k];
     outT[k] = o->trqDrive[k] + (C->hasW[k] ? C->IoutW[k] * omd : 0.0);
     pt->om[k] = om1;
-    pt->rot[k] = wrap2pi(pt->rot[k] + dt * om1);
-    if (pt->rot[k] < 0.0) pt->rot[k] += 2.0 * PI;
+    pt->rot[k] = wrapPos(pt->rot[k] + dt * om1);
     o->rotv[k] = om1;
     o->rot[k] = pt->rot[k];
   }
