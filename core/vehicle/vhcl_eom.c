@@ -469,11 +469,6 @@ static double wrapTurn(double x) {
   return fmod(x, turn);
 }
 
-double cm_vhclSpinInertia(double I, double dtau, double dt) {
-  double ii = -dt * dtau;
-  return ii > I ? ii : I;
-}
-
 /* the brake as Coulomb friction on the spin: it stops the wheel but never reverses it.
  * I: the spin inertia of cm_vhclSpinInertia */
 static double spinUpdate(double om, double dt, double I, double tau, double Tbrake) {

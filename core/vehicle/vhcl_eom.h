@@ -152,7 +152,10 @@ int cm_vhclSettle(cmVhcl* c, int maxsteps, double tol);
  * (I - dt c dtau) dom = dt (tau - brake), with the part c just enough to keep the factor
  * >= 0: the inertia max(I, -dt dtau). Where the explicit step is monotone nothing changes;
  * beyond, the spin mode settles in one step (docs/MODELS.md). */
-double cm_vhclSpinInertia(double I, double dtau, double dt);
+static inline double cm_vhclSpinInertia(double I, double dtau, double dt) {
+  double ii = -dt * dtau;
+  return ii > I ? ii : I;
+}
 
 /* the full mass matrix of the last evaluation (for tests and diagnostics) */
 void cm_vhclMassMatrix(const cmVhcl* c, double M[CM_VHCL_NU][CM_VHCL_NU]);
