@@ -412,7 +412,7 @@ static void holdTreads(cmTrailer* t) {
   for (int k = 0; k < nw; k++) {
     double* st[2], target[2] = {0.0, tv->o.tout[k].F[1] + dyT};
     treadOf(t->tkind[k], &t->tire[k], &t->trt[k], st);
-    cm_vhclTreadHold(tv, k, st, target);
+    cm_vhclTreadHold(tv, k, st, target, 1e-6);
     if (t->tkind[k] != 0) t->trt[k].w = t->trt[k].v;
   }
   cmCar* c = t->car;
@@ -425,7 +425,7 @@ static void holdTreads(cmTrailer* t) {
   for (int k = 0; k < 4; k++) {
     double* st[2], target[2] = {cv->o.tout[k].F[0] - 0.25 * f0, cv->o.tout[k].F[1] + (k < 2 ? a : b)};
     treadOf(c->tkind[k], &c->tire[k], &c->trt[k], st);
-    cm_vhclTreadHold(cv, k, st, target);
+    cm_vhclTreadHold(cv, k, st, target, 1e-6);
     if (c->tkind[k] != 0) c->trt[k].w = c->trt[k].v;
   }
 }

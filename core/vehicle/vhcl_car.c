@@ -395,34 +395,14 @@ static int brakes(cmCar* c) {
 }
 
 /* the tread deformation (relaxation states) of wheel k that makes its tire's Fx and Fy
- * zero at rest: a parked car's tires carry their zero-slip offsets (S_Vx, S_Vy, ply-steer)
- * in the tread instead of creeping until the tread springs hold them, which the damped
- * settling would otherwise have to wait for (its slowest part). Two secant iterations
- * per direction on the tire model itself, the other direction held; at rest the model's
- * states do not move, so each evaluation only reads them. */
+ * the targets at rest: a parked car's tires carry their zero-slip offsets (S_Vx, S_Vy,
+ * ply-steer) in the tread instead of creeping until the tread springs hold them, which the
+ * damped settling would otherwise have to wait for (its slowest part) */
 static void tirePrestress(cmCar* c, int k, const double target[2]) {
-  cmTireIn in = c->v.o.tin[k];
   double* st[2];
   if (c->tkind[k] != 0) { st[0] = &c->trt[k].u; st[1] = &c->trt[k].v; }
   else { st[0] = &c->tire[k].u; st[1] = &c->tire[k].v; }
-  if (!(in.fz > 0)) return;
-  for (int pass = 0; pass < 3; pass++) {
-    for (int d = 0; d < 2; d++) {
-      for (int it = 0; it < 4; it++) {
-        cmTireOut o;
-        double x0 = *st[d], h = 1e-6;
-        hookTire(c, k, &in, &o);
-        double f0 = o.F[d] - target[d];
-        *st[d] = x0 + h;
-        hookTire(c, k, &in, &o);
-        double slope = (o.F[d] - target[d] - f0) / h;
-        *st[d] = x0;
-        if (!(fabs(slope) > 0) || fabs(f0) < 1e-9) break;
-        double x = x0 - f0 / slope;
-        *st[d] = fabs(x) < 0.05 ? x : x0;   /* a tread deformation, never more than 5 cm */
-      }
-    }
-  }
+  cm_vhclTreadHold(&c->v, k, st, target, 1e-9);
   if (c->tkind[k] != 0) c->trt[k].w = c->trt[k].v;
 }
 

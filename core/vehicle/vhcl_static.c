@@ -201,7 +201,7 @@ int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, cmVhclHold hold
  * do not move with Vcx = Vs = 0): Newton on each state in turn with its slope by a forward
  * difference, three passes for the coupling of the two (the car's pre-stress, for any
  * vehicle's tire hook) */
-void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target[2]) {
+void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target[2], double tol) {
   cmTireIn in = c->o.tin[k];
   if (!(in.fz > 0)) return;
   for (int pass = 0; pass < 3; pass++) {
@@ -215,7 +215,7 @@ void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target
         c->h.tire(c->h.ud, k, &in, &o);
         double slope = (o.F[d] - target[d] - f0) / h;
         *st[d] = x0;
-        if (!(fabs(slope) > 0) || fabs(f0) < 1e-6) break;
+        if (!(fabs(slope) > 0) || fabs(f0) < tol) break;
         double x = x0 - f0 / slope;
         *st[d] = fabs(x) < 0.05 ? x : x0;   /* a tread deformation, never more than 5 cm */
       }

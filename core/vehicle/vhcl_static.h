@@ -28,8 +28,8 @@ int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, cmVhclHold hold
                       double tol);
 
 /* tire k's tread deformation states (st[0] longitudinal, st[1] lateral, those of its
- * model) set so that its forces at rest (o.tin[k], FrH) are target[0], target[1]; a
- * deformation never beyond 5 cm. The contact input is the last evaluation's. */
-void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target[2]);
+ * model) set so that its forces at rest (o.tin[k], FrH) are target[0], target[1] within
+ * tol [N]; a deformation never beyond 5 cm. The contact input is the last evaluation's. */
+void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target[2], double tol);
 
 #endif
