@@ -1484,14 +1484,23 @@ static int staleStep(cmPt* pt, cmPtIn* in, sled* s, const double C[4]) {
   return 0;
 }
 
+/* a cached powertrain and its rebuild-every-step twin (cache.off), rolling at om if given */
+static void cachedPair(cmPt* a, cmPt* b, const cmPtPrm* pa, const cmPtPrm* pb, const double* om) {
+  cm_ptInit(a, pa);
+  cm_ptInit(b, pb);
+  b->cache.off = 1;
+  if (om) {
+    cm_ptSetRolling(a, om, 1);
+    cm_ptSetRolling(b, om, 1);
+  }
+}
+
 static void pt_cache_stale(void) {
   cmPtPrm pa, pb;
   ENSURE(demoPt(&pa) == 0);
   ENSURE(demoPt(&pb) == 0);
   cmPt a, b;
-  cm_ptInit(&a, &pa);
-  cm_ptInit(&b, &pb);
-  b.cache.off = 1;
+  cachedPair(&a, &b, &pa, &pb, NULL);
   cmPtIn in;
   baseIn(&in);
   sled sa = {1300.0, 0.3, 2e5, 0.0, 0.0}, sb = sa;
@@ -1544,12 +1553,8 @@ static void pt_cache_trqsens(void) {
   pa.diff[0].cpl.tbDriven = pb.diff[0].cpl.tbDriven = 3.0;
   pa.diff[0].cpl.tbDragged = pb.diff[0].cpl.tbDragged = 1.5;
   cmPt a, b;
-  cm_ptInit(&a, &pa);
-  cm_ptInit(&b, &pb);
-  b.cache.off = 1;
-  double om[4] = {20, 20, 20, 20};
-  cm_ptSetRolling(&a, om, 1);
-  cm_ptSetRolling(&b, om, 1);
+  const double om[4] = {20, 20, 20, 20};
+  cachedPair(&a, &b, &pa, &pb, om);
   cmPtIn in;
   diffIn(&in, 1.0);
   int modes = 0;
@@ -1591,12 +1596,8 @@ static void pt_cache_visco(void) {
       }
     }
     cmPt a, b;
-    cm_ptInit(&a, &pa);
-    cm_ptInit(&b, &pb);
-    b.cache.off = 1;
-    double om[4] = {25, 25, 20, 20};
-    cm_ptSetRolling(&a, om, 1);
-    cm_ptSetRolling(&b, om, 1);
+    const double om[4] = {25, 25, 20, 20};
+    cachedPair(&a, &b, &pa, &pb, om);
     cmPtIn in;
     diffIn(&in, 1.0);
     int seen = 0;
@@ -1627,9 +1628,7 @@ static void pt_cache_converter(void) {
   ENSURE(autoPt(&pa) == 0);
   ENSURE(autoPt(&pb) == 0);
   cmPt a, b;
-  cm_ptInit(&a, &pa);
-  cm_ptInit(&b, &pb);
-  b.cache.off = 1;
+  cachedPair(&a, &b, &pa, &pb, NULL);
   cmPtIn in;
   baseIn(&in);
   in.gear = 1;
