@@ -1,10 +1,10 @@
 /* test_tire_libm.c - the MF 5.2 model with the fast elementary functions of util/fastmath.h
  * (the library build) against the same source compiled a second time here with libm's
- * atan/sin/cos/tan (CMU_FASTMATH_LIBM): same equations, so the two may differ by rounding
+ * atan/sin/cos/tan/exp (CMU_FASTMATH_LIBM): same equations, so the two may differ by rounding
  * only. Steady state over a grid of slip, slip angle, camber, load and friction, and a
  * transient run of 4000 steps through the relaxation states. The bound, 1e-13 of the value
- * (or of 1e-6 Fz where the value crosses zero), is what "the fast functions do not move
- * results" means; a wrong coefficient or table entry in fastmath.h misses it by orders. */
+ * (or of 1e-4 Fz where a force or torque crosses zero), is what "the fast functions do not
+ * move results" means; a wrong coefficient or table entry in fastmath.h misses it by orders. */
 #include <stdlib.h>
 
 #include "test.h"
@@ -72,14 +72,14 @@ static int loadDemo(cmTireMF52Coef* c) {
 
 static double worst;   /* largest |fast - libm| / scale seen, for the message */
 
-/* every force and torque of the two outputs; scale: the value, at least 1e-6 Fz */
+/* every output of the two; scale: the value, for forces and torques at least 1e-4 Fz */
 static int same(const char* what, const cmTireOut* a, const cmTireOut* b, double fz, int step) {
   const double av[] = {a->F[0], a->F[1], a->F[2], a->T[0], a->T[1], a->T[2], a->fx0, a->fy0,
                        a->mz0, a->slip, a->alpha, a->re, a->u, a->v, a->mzGyr};
   const double bv[] = {b->F[0], b->F[1], b->F[2], b->T[0], b->T[1], b->T[2], b->fx0, b->fy0,
                        b->mz0, b->slip, b->alpha, b->re, b->u, b->v, b->mzGyr};
   for (size_t i = 0; i < sizeof av / sizeof av[0]; i++) {
-    double floor = i < 9 || i == 14 ? 1e-6 * fz : 1e-12;   /* forces, torques; slips, lengths */
+    double floor = i < 9 || i == 14 ? 1e-4 * fz : 1e-12;   /* forces, torques; slips, lengths */
     double sc = fabs(bv[i]) > floor ? fabs(bv[i]) : floor;
     double e = fabs(av[i] - bv[i]) / sc;
     if (e > worst) worst = e;

@@ -1,10 +1,10 @@
 /* fastmath.h - fast elementary functions for the hot model code (the MF 5.2 tire).
  *
- * cmu_atan, cmu_sin, cmu_cos, cmu_sincos, cmu_tan: static inline, no libm call on the
+ * cmu_atan, cmu_sin, cmu_cos, cmu_sincos, cmu_tan, cmu_exp: static inline, no libm call on the
  * validated range, no errno, no floating-point environment save/restore (what makes the
  * glibc versions cost 50-70 instructions a call). Constants: tools/fastmath_coef.py
- * (Chebyshev fits of degree chosen for ~1e-18 approximation error); method and error
- * budget: docs/MODELS.md "Fast elementary functions".
+ * (Chebyshev fits of degree chosen for <= 2e-17 approximation error); method and error
+ * budget: docs/MODELS.md "Evaluation cost: identities and fast elementary functions".
  *
  * Accuracy, measured against libm by tests/test_fastmath.c over the whole validated range
  * (dense grid, random points, edge cases):
@@ -12,6 +12,7 @@
  *                        within CMU_FM_ULP_ATAN ulp
  *   cmu_sin/cos/sincos   |x| <= CMU_FM_TRIGMAX within CMU_FM_ULP_TRIG ulp, libm outside
  *   cmu_tan              |x| <= CMU_FM_TRIGMAX within CMU_FM_ULP_TAN ulp, libm outside
+ *   cmu_exp              |x| <= 708 within CMU_FM_ULP_EXP ulp, libm outside
  * (ulp of the libm result; libm itself is within 1 ulp of the exact value). They assume
  * IEEE double arithmetic in round-to-nearest without excess precision (SSE2, any 64-bit
  * target); -ffast-math would break the error compensation. */
@@ -19,6 +20,8 @@
 #define CMSIM_UTIL_FASTMATH_H
 
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 /* the functions are small; inlining them into the model code avoids the call overhead and
  * the spills around each call (GCC otherwise outlines cmu_atan when it is used often) */
@@ -35,6 +38,7 @@
 #define cmu_sin sin
 #define cmu_cos cos
 #define cmu_tan tan
+#define cmu_exp exp
 #define cmu_sincos(x, s, c) (*(s) = sin(x), *(c) = cos(x))
 #endif
 
@@ -42,6 +46,7 @@
 #define CMU_FM_ULP_ATAN 1.0   /* asserted error bounds (tests/test_fastmath.c) */
 #define CMU_FM_ULP_TRIG 2.0
 #define CMU_FM_ULP_TAN 4.0
+#define CMU_FM_ULP_EXP 1.0
 
 #ifndef CMU_FASTMATH_LIBM
 /* k = 0..32: {k/32, atan(k/32) as hi + lo, pi/2 - atan(k/32) as hi + lo} */
@@ -204,12 +209,40 @@ CMU_FM_INLINE double cmu_cos(double x) {
 
 CMU_FM_INLINE double cmu_tan(double x) {
   if (x == 0) return x;   /* -0 stays -0 */
+  if (fabs(x) <= 0x1.921fb54442d18p-1) {   /* |x| <= pi/4: no reduction */
+    double z = x * x;
+    return (x + x * z * cmu_fmSinG(z)) / cmu_fmCosPoly(z);
+  }
   if (!(fabs(x) <= CMU_FM_TRIGMAX)) return tan(x);
   double r;
   int n = cmu_fmReduce(x, &r);
   /* sin r as r + r z g here: half an ulp better than r (1 + z g), the quotient needs it */
   double z = r * r, sr = r + r * z * cmu_fmSinG(z), cr = cmu_fmCosPoly(z);
   return n & 1 ? -cr / sr : sr / cr;
+}
+
+/* exp x = 2^n exp r, x = n ln 2 + r, |r| <= ln2/2 (Cody-Waite: ln 2 = L1 + L2, n L1 exact);
+ * exp r = 1 + r + r^2 g(r), 10 coefficients; 2^n built from its exponent bits. |x| <= 708
+ * keeps 2^n and the result normal; beyond, and for inf/NaN, libm. */
+CMU_FM_INLINE double cmu_exp(double x) {
+  if (!(fabs(x) <= 708)) return exp(x);
+  int n = (int)(x * 0x1.71547652b82fep+0 + (x >= 0 ? 0.5 : -0.5));
+  double fn = n;
+  double r = (x - fn * 0x1.62e42ff000000p-1) - fn * -0x1.718432a1b0e26p-35;
+  double g = 0x1.af389ecfc4b9cp-26;
+  g = 0x1.28917c89a43a7p-22 + r * g;
+  g = 0x1.71de0db2f6b19p-19 + r * g;
+  g = 0x1.a019b9149a41cp-16 + r * g;
+  g = 0x1.a01a01a7c2efep-13 + r * g;
+  g = 0x1.6c16c17889ef1p-10 + r * g;
+  g = 0x1.11111111109b5p-7 + r * g;
+  g = 0x1.5555555553d68p-5 + r * g;
+  g = 0x1.5555555555556p-3 + r * g;
+  g = 0x1.0000000000001p-1 + r * g;
+  uint64_t bits = (uint64_t)(n + 1023) << 52;
+  double scale;
+  memcpy(&scale, &bits, sizeof scale);
+  return (1 + (r + r * r * g)) * scale;
 }
 
 #endif /* CMU_FASTMATH_LIBM */
