@@ -4,6 +4,7 @@
 #include "tire/tire_rt.h"
 
 #include "tire/tire_slip.h"
+#include "util/fastmath.h"
 
 #include <math.h>
 #include <string.h>
@@ -82,7 +83,7 @@ double cm_tireRTMz0(const cmTireRTPar* p, double fz, double alpha) {
 static void rtCombined(const cmTireRTPar* p, double kappa, double alpha, double fz, double mu,
                        cmTireOut* o, int (*hint)[2]) {
   double scale = (mu > 0 ? mu : 0) / p->muRoad;                /* road mu over muRoad */
-  double sx = kappa, sy = tan(alpha);
+  double sx = kappa, sy = cmu_tan(alpha);
   double s = sqrt(sx * sx + sy * sy);
   o->F[0] = o->F[1] = o->T[2] = 0;
   o->fx0 = scale * lookup(&p->fx, p->hasFx, fz, p->sclLong * kappa, hint[0]);
@@ -92,7 +93,7 @@ static void rtCombined(const cmTireRTPar* p, double kappa, double alpha, double 
   o->alpha = alpha;
   if (!(s > 0) || !(fz > 0)) return;
   double wx = fabs(sx) / s, wy = fabs(sy) / s;
-  double ae = atan(s);
+  double ae = cmu_atan(s);
   o->F[0] = scale * wx * lookup(&p->fx, p->hasFx, fz, p->sclLong * sgn(kappa) * s, hint[0]);
   o->F[1] = scale * wy * lookup(&p->fy, p->hasFy, fz, p->sclSide * sgn(alpha) * ae, hint[1]);
   o->T[2] = scale * wy * lookup(&p->mz, p->hasMz, fz, p->sclAlign * sgn(alpha) * ae, hint[2]);
@@ -140,12 +141,12 @@ void cm_tireRTEval(cmTireRT* t, const cmTireIn* in, cmTireOut* out) {
     }
     if (p->lenSide > RT_EPS) {
       t->v = cm_tireLagLat(t->v, vsy, ax, p->lenSide, h);
-      alphaT = atan(t->v / p->lenSide);                                   /* EQ 195 */
+      alphaT = cmu_atan(t->v / p->lenSide);                               /* EQ 195 */
     }
     /* Mz lags with its own length (AlignTrq.Length); same equation as EQ 191 */
     if (p->lenAlign > RT_EPS) {
       t->w = cm_tireLagLat(t->w, vsy, ax, p->lenAlign, h);
-      alphaM = atan(t->w / p->lenAlign);
+      alphaM = cmu_atan(t->w / p->lenAlign);
     } else {
       alphaM = alphaT;
     }

@@ -1,4 +1,4 @@
-/* fastmath.h - fast elementary functions for the hot model code (the MF 5.2 tire).
+/* fastmath.h - fast elementary functions for the hot model code (the tire models).
  *
  * cmu_atan, cmu_sin, cmu_cos, cmu_sincos, cmu_tan, cmu_exp: static inline, no libm call on the
  * validated range, no errno, no floating-point environment save/restore (what makes the
