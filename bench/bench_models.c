@@ -21,6 +21,7 @@
 #include "sim.h"
 #include "tir.h"
 #include "tire/tire_mf52.h"
+#include "util/fastmath.h"
 
 void bench_models(void);
 
@@ -136,6 +137,41 @@ static void benchDemoRun(void) {
 }
 
 /* -------------------------------------------------------------------- MF 5.2 */
+
+/* the elementary functions of util/fastmath.h against libm's, one call on arguments spread
+ * like the MF curve arguments (|x| from 1e-3 to 3, both signs; 92 % of the atan arguments of
+ * DM_DLC are below 1/4) */
+enum { FM_N = 1024, FM_CALL = 2000000 };
+static double fmArg[FM_N];
+
+#define FM_TIME(label, expr)                                            \
+  do {                                                                  \
+    double tt[MREP];                                                    \
+    for (int r = 0; r < MREP; r++) {                                    \
+      double acc = 0, t0 = wall();                                      \
+      for (int k = 0; k < FM_CALL; k++) {                               \
+        double x = fmArg[k & (FM_N - 1)];                               \
+        acc += (expr);                                                  \
+      }                                                                 \
+      tt[r] = (wall() - t0) / FM_CALL;                                  \
+      sink = acc;                                                       \
+    }                                                                   \
+    printf("%-34s %8.1f ns per call (median of %d x %d)\n", label,     \
+           1e9 * median(tt, MREP), MREP, FM_CALL);                      \
+  } while (0)
+
+static void benchFastmath(void) {
+  for (int i = 0; i < FM_N; i++)
+    fmArg[i] = (i & 1 ? -1 : 1) * 1e-3 * pow(3000, (double)((i * 37) % FM_N) / FM_N);
+  FM_TIME("atan (libm)", atan(x));
+  FM_TIME("cmu_atan (fastmath.h)", cmu_atan(x));
+  FM_TIME("cos (libm)", cos(x));
+  FM_TIME("cmu_cos (fastmath.h)", cmu_cos(x));
+  FM_TIME("sin (libm)", sin(x));
+  FM_TIME("cmu_sin (fastmath.h)", cmu_sin(x));
+  FM_TIME("tan (libm)", tan(x));
+  FM_TIME("cmu_tan (fastmath.h)", cmu_tan(x));
+}
 
 static void benchTire(void) {
   cmTireMF52Coef c;
@@ -487,6 +523,7 @@ static void benchDemoProject(void) {
 
 void bench_models(void) {
   benchTire();
+  benchFastmath();
   benchRoad();
   benchBrake();
   benchDemoProject();

@@ -1,7 +1,7 @@
 /* test_fastmath.c - core/util/fastmath.h against libm over each function's whole validated
  * range: a dense grid, random points (fixed seed), and the edge cases (0, -0, subnormal,
  * the table breakpoints of atan and their neighbours, multiples of pi/2 where sin/cos/tan
- * cross zero, the switch points of exp's reduction, the range limit, huge, inf, NaN). The error is counted in ulp of the libm
+ * cross zero, the range limit, huge, inf, NaN). The error is counted in ulp of the libm
  * result, and the maximum must stay within the bound the header states. */
 #include <float.h>
 #include <stdint.h>
@@ -142,40 +142,6 @@ static void trig_range(void) {
   ENSURE(cmu_cos(0.0) == 1 && cmu_cos(-0.0) == 1);
 }
 
-static void checkExp(Worst* w, double x) {
-  note(w, x, cmu_exp(x), exp(x));
-  note(w, -x, cmu_exp(-x), exp(-x));
-}
-
-static void exp_range(void) {
-  Worst w = {0, 0};
-  for (int i = 0; i <= 400000; i++) checkExp(&w, i * 1e-4);          /* [-40, 40] densely */
-  for (int i = 0; i <= 70800; i++) checkExp(&w, i * 1e-2);           /* [-708, 708] */
-  for (int i = 0; i < 200000; i++) {
-    checkExp(&w, 2 * urand() - 1);
-    checkExp(&w, 708 * urand());
-    checkExp(&w, pow(10, -320 + 322 * urand()));
-  }
-  /* the doubles nearest (k + 1/2) ln 2, where the reduction switches n, and their neighbours */
-  for (int k = 0; k <= 1021; k++) {
-    double b = (k + 0.5) * M_LN2;
-    if (b > 708) break;
-    checkExp(&w, b);
-    checkExp(&w, nextafter(b, 0));
-    checkExp(&w, nextafter(b, INFINITY));
-  }
-  double edge[] = {0, 4.9e-324, DBL_MIN, 1e-300, 1e-17, 1e-8, 708, nextafter(708, 0)};
-  for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) checkExp(&w, edge[i]);
-  if (!within("cmu_exp", &w, CMU_FM_ULP_EXP)) return;
-  double out[] = {nextafter(708, INFINITY), 709.5, 745.2, 800, 1e300, INFINITY};
-  for (size_t i = 0; i < sizeof out / sizeof out[0]; i++) {
-    ENSURE(ulpErr(cmu_exp(out[i]), exp(out[i])) == 0);
-    ENSURE(ulpErr(cmu_exp(-out[i]), exp(-out[i])) == 0);
-  }
-  ENSURE(isnan(cmu_exp(NAN)) && cmu_exp(0.0) == 1 && cmu_exp(-0.0) == 1);
-  ENSURE(cmu_exp(-INFINITY) == 0 && cmu_exp(INFINITY) == INFINITY);
-}
-
 /* the error measure itself: a value one ulp off counts 1, a wrong sign counts many */
 static void ulp_measure(void) {
   ENSURE(ulpErr(1, 1) == 0);
@@ -190,6 +156,5 @@ const cmtTest test_fastmath[] = {
     {"fastmath.ulp_measure", ulp_measure},
     {"fastmath.atan_range", atan_range},
     {"fastmath.trig_range", trig_range},
-    {"fastmath.exp_range", exp_range},
     {NULL, NULL},
 };

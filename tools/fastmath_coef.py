@@ -12,14 +12,12 @@ Method (docs/MODELS.md, "Fast elementary functions"):
       atan:  g(z) = (atan(sqrt z) - sqrt z) / (z sqrt z)    so atan t = t + t^3 g(t^2)
       sin:   g(z) = (sin(sqrt z) - sqrt z) / (z sqrt z)     so sin r  = r + r^3 g(r^2)
       cos:   g(z) = (cos(sqrt z) - 1 + z/2) / z^2           so cos r  = 1 - r^2/2 + r^4 g(r^2)
-      exp:   g(r) = (exp r - 1 - r) / r^2                   so exp r  = 1 + r + r^2 g(r)
   on the reduced ranges the header uses; the error of g times the leading power is the
   error of the function, relative to its value at most z * err(g).
-- The table values atan(k/32) and pi/2 - atan(k/32), k = 0..32, and the constants pi/2, 2/pi, 1/ln 2 are rounded
+- The table values atan(k/32) and pi/2 - atan(k/32), k = 0..32, and the constants pi/2, 2/pi are rounded
   to double (hi) with the rounding error kept as a second double (lo).
 - Cody-Waite splits: pi/2 = P1 + P2 + P3 with P1, P2 of 33 significant bits, so that
-  n * P1 and n * P2 are exact for |n| < 2^20; ln 2 = L1 + L2 with L1 of 32 bits (n L1 exact
-  for |n| < 2^21).
+  n * P1 and n * P2 are exact for |n| < 2^20.
 """
 import mpmath as mp
 
@@ -47,13 +45,6 @@ def fit(name, g, a, b, n):
     return coef
 
 
-def gexp(r):
-    """(exp r - 1 - r) / r^2, by its series near 0 (no cancellation)"""
-    if abs(r) < mp.mpf(10) ** -12:
-        return mp.mpf(1) / 2 + r / 6 + r * r / 24
-    return (mp.expm1(r) - r) / (r * r)
-
-
 def main():
     T = mp.mpf(1) / 64
     fit("atan, t in [-1/64, 1/64]", lambda z: (mp.atan(mp.sqrt(z)) - mp.sqrt(z)) / (z * mp.sqrt(z)),
@@ -66,23 +57,19 @@ def main():
     fit("cos, r in [-pi/4, pi/4]", lambda z: (mp.cos(mp.sqrt(z)) - 1 + z / 2) / (z * z),
         mp.mpf(0), Q * Q, 6)
 
-    L = mp.log(2) / 2
-    fit("exp, r in [-ln2/2, ln2/2]", gexp, -L, L, 10)
     print("/* k = 0..32: {k/32, atan(k/32) hi, lo, pi/2 - atan(k/32) hi, lo} (cmu_fmAtanTab) */")
     for k in range(33):
         v = mp.atan(mp.mpf(k) / 32)
         w = mp.pi / 2 - v
         hv, hw = mp.mpf(float(v)), mp.mpf(float(w))
         print("    {%s, %s, %s, %s, %s}," % (h(mp.mpf(k) / 32), h(hv), h(v - hv), h(hw), h(w - hw)))
-    for nm, v in (("pi/2", mp.pi / 2), ("2/pi", 2 / mp.pi), ("1/ln 2", 1 / mp.log(2))):
+    for nm, v in (("pi/2", mp.pi / 2), ("2/pi", 2 / mp.pi)):
         hi = mp.mpf(float(v))
         print("/* %s */ hi %s lo %s" % (nm, h(hi), h(v - hi)))
     p1 = cut(mp.pi / 2, 33)
     p2 = cut(mp.pi / 2 - p1, 33)
     p3 = mp.pi / 2 - p1 - p2
     print("/* pi/2 = P1 + P2 + P3 */ P1 %s P2 %s P3 %s" % (h(p1), h(p2), h(p3)))
-    l1 = cut(mp.log(2), 32)
-    print("/* ln 2 = L1 + L2 */ L1 %s L2 %s" % (h(l1), h(mp.log(2) - l1)))
 
 
 if __name__ == "__main__":

@@ -114,7 +114,7 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, double cal
   double dx = mux * fz;                                                   /* EQ 110, zeta1 = 1 */
   double ex = capE((c->PEX1 + c->PEX2 * dfz + c->PEX3 * dfz * dfz) *
                    (1 - c->PEX4 * sgn(kx)) * c->LEX);                     /* EQ 112 */
-  double kxk = fz * (c->PKX1 + c->PKX2 * dfz) * cmu_exp(c->PKX3 * dfz) * c->LKX; /* EQ 113 */
+  double kxk = fz * (c->PKX1 + c->PKX2 * dfz) * exp(c->PKX3 * dfz) * c->LKX; /* EQ 113 */
   double bx = kxk / plusEps(cx * dx);                                     /* EQ 114 */
   double svx = fz * (c->PVX1 + c->PVX2 * dfz) * c->LVX * lmux;            /* EQ 116 */
   double fx0 = mfSin(bx, cx, dx, ex, kx) + svx;                           /* EQ 107 */
@@ -262,7 +262,7 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
 
   if (t->cfg.transient && in->dt > 0 && fz > 0 && fz0 > 0) {
     double dfz = (fz - fz0) / fz0;                                        /* EQ 95 */
-    double sk = fz * (c->PTX1 + c->PTX2 * dfz) * cmu_exp(-c->PTX3 * dfz) * (r0 / fz0) *
+    double sk = fz * (c->PTX1 + c->PTX2 * dfz) * exp(-c->PTX3 * dfz) * (r0 / fz0) *
                 c->LSGKP;                                                 /* EQ 192 */
     double sa = c->PTY1 * sin2Atan(fz / (c->PTY2 * fz0)) *
                 (1 - c->PKY3 * fabs(gamma)) * r0 * c->LFZO * c->LSGAL;    /* EQ 193 */

@@ -1,6 +1,6 @@
 /* fastmath.h - fast elementary functions for the hot model code (the tire models).
  *
- * cmu_atan, cmu_sin, cmu_cos, cmu_sincos, cmu_tan, cmu_exp: static inline, no libm call on the
+ * cmu_atan, cmu_sin, cmu_cos, cmu_sincos, cmu_tan: static inline, no libm call on the
  * validated range, no errno, no floating-point environment save/restore (what makes the
  * glibc versions cost 50-70 instructions a call). Constants: tools/fastmath_coef.py
  * (Chebyshev fits of degree chosen for <= 2e-17 approximation error); method and error
@@ -12,7 +12,6 @@
  *                        within CMU_FM_ULP_ATAN ulp
  *   cmu_sin/cos/sincos   |x| <= CMU_FM_TRIGMAX within CMU_FM_ULP_TRIG ulp, libm outside
  *   cmu_tan              |x| <= CMU_FM_TRIGMAX within CMU_FM_ULP_TAN ulp, libm outside
- *   cmu_exp              |x| <= 708 within CMU_FM_ULP_EXP ulp, libm outside
  * (ulp of the libm result; libm itself is within 1 ulp of the exact value). They assume
  * IEEE double arithmetic in round-to-nearest without excess precision (SSE2, any 64-bit
  * target); -ffast-math would break the error compensation. */
@@ -20,8 +19,6 @@
 #define CMSIM_UTIL_FASTMATH_H
 
 #include <math.h>
-#include <stdint.h>
-#include <string.h>
 
 /* the functions are small; inlining them into the model code avoids the call overhead and
  * the spills around each call (GCC otherwise outlines cmu_atan when it is used often) */
@@ -38,7 +35,6 @@
 #define cmu_sin sin
 #define cmu_cos cos
 #define cmu_tan tan
-#define cmu_exp exp
 #define cmu_sincos(x, s, c) (*(s) = sin(x), *(c) = cos(x))
 #endif
 
@@ -46,7 +42,6 @@
 #define CMU_FM_ULP_ATAN 1.0   /* asserted error bounds (tests/test_fastmath.c) */
 #define CMU_FM_ULP_TRIG 2.0
 #define CMU_FM_ULP_TAN 4.0
-#define CMU_FM_ULP_EXP 1.0
 
 #ifndef CMU_FASTMATH_LIBM
 /* k = 0..32: {k/32, atan(k/32) as hi + lo, pi/2 - atan(k/32) as hi + lo} */
@@ -158,7 +153,7 @@ CMU_FM_INLINE double cmu_fmCosPoly(double z) {
 /* x = n pi/2 + r, |r| <= pi/4 (Cody-Waite: pi/2 = P1 + P2 + P3, n P1 and n P2 exact for
  * |n| < 2^20); returns n */
 CMU_FM_INLINE int cmu_fmReduce(double x, double* r) {
-  int n = (int)(x * 0x1.45f306dc9c883p-1 + (x >= 0 ? 0.5 : -0.5));
+  int n = (int)(x * 0x1.45f306dc9c883p-1 + copysign(0.5, x));   /* no branch on the sign */
   double fn = n;
   *r = ((x - fn * 0x1.921fb54400000p+0) - fn * 0x1.0b4611a600000p-34) - fn * 0x1.3198a2e037073p-69;
   return n;
@@ -219,30 +214,6 @@ CMU_FM_INLINE double cmu_tan(double x) {
   /* sin r as r + r z g here: half an ulp better than r (1 + z g), the quotient needs it */
   double z = r * r, sr = r + r * z * cmu_fmSinG(z), cr = cmu_fmCosPoly(z);
   return n & 1 ? -cr / sr : sr / cr;
-}
-
-/* exp x = 2^n exp r, x = n ln 2 + r, |r| <= ln2/2 (Cody-Waite: ln 2 = L1 + L2, n L1 exact);
- * exp r = 1 + r + r^2 g(r), 10 coefficients; 2^n built from its exponent bits. |x| <= 708
- * keeps 2^n and the result normal; beyond, and for inf/NaN, libm. */
-CMU_FM_INLINE double cmu_exp(double x) {
-  if (!(fabs(x) <= 708)) return exp(x);
-  int n = (int)(x * 0x1.71547652b82fep+0 + (x >= 0 ? 0.5 : -0.5));
-  double fn = n;
-  double r = (x - fn * 0x1.62e42ff000000p-1) - fn * -0x1.718432a1b0e26p-35;
-  double g = 0x1.af389ecfc4b9cp-26;
-  g = 0x1.28917c89a43a7p-22 + r * g;
-  g = 0x1.71de0db2f6b19p-19 + r * g;
-  g = 0x1.a019b9149a41cp-16 + r * g;
-  g = 0x1.a01a01a7c2efep-13 + r * g;
-  g = 0x1.6c16c17889ef1p-10 + r * g;
-  g = 0x1.11111111109b5p-7 + r * g;
-  g = 0x1.5555555553d68p-5 + r * g;
-  g = 0x1.5555555555556p-3 + r * g;
-  g = 0x1.0000000000001p-1 + r * g;
-  uint64_t bits = (uint64_t)(n + 1023) << 52;
-  double scale;
-  memcpy(&scale, &bits, sizeof scale);
-  return (1 + (r + r * r * g)) * scale;
 }
 
 #endif /* CMU_FASTMATH_LIBM */
