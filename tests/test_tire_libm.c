@@ -84,8 +84,9 @@ static int same(const char* what, const cmTireOut* a, const cmTireOut* b, double
     double e = fabs(av[i] - bv[i]) / sc;
     if (e > worst) worst = e;
     if (!(e <= REL)) {
-      cmt_fail(__FILE__, __LINE__, "%s: output %zu (step %d): fast %.17g libm %.17g (%.3g relative)",
-               what, i, step, av[i], bv[i], e);
+      cmt_fail(__FILE__, __LINE__,
+               "%s: output %zu (step %d): fast %.17g libm %.17g (%.3g relative)", what, i, step,
+               av[i], bv[i], e);
       return 0;
     }
   }

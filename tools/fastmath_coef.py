@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""fastmath_coef.py - derives the constants of core/util/fastmath.h (run: python3 tools/fastmath_coef.py).
+"""fastmath_coef.py - derives the constants of core/util/fastmath.h.
+
+Run: python3 tools/fastmath_coef.py
 
 Needs mpmath (arbitrary precision). Prints every constant as a C hex-float literal, so the
 header can be checked against this output digit by digit, and the estimated approximation
 error of each polynomial (before rounding of the coefficients and the evaluation in double).
 
-Method (docs/MODELS.md, "Fast elementary functions"):
+Method (docs/MODELS.md, tire chapter, "Evaluation cost: identities and fast elementary
+functions"):
 - The polynomials are Chebyshev interpolants (mpmath.chebyfit: interpolation in the
   Chebyshev nodes, near-minimax - within a small factor of the best uniform approximation
   of the same degree) of the smooth remainder functions
@@ -14,8 +17,8 @@ Method (docs/MODELS.md, "Fast elementary functions"):
       cos:   g(z) = (cos(sqrt z) - 1 + z/2) / z^2           so cos r  = 1 - r^2/2 + r^4 g(r^2)
   on the reduced ranges the header uses; the error of g times the leading power is the
   error of the function, relative to its value at most z * err(g).
-- The table values atan(k/32) and pi/2 - atan(k/32), k = 0..32, and the constants pi/2, 2/pi are rounded
-  to double (hi) with the rounding error kept as a second double (lo).
+- The table values atan(k/32) and pi/2 - atan(k/32), k = 0..32, and the constants pi/2,
+  2/pi are rounded to double (hi) with the rounding error kept as a second double (lo).
 - Cody-Waite splits: pi/2 = P1 + P2 + P3 with P1, P2 of 33 significant bits, so that
   n * P1 and n * P2 are exact for |n| < 2^20.
 """
@@ -50,7 +53,8 @@ def main():
     fit("atan, t in [-1/64, 1/64]", lambda z: (mp.atan(mp.sqrt(z)) - mp.sqrt(z)) / (z * mp.sqrt(z)),
         mp.mpf(0), T * T, 3)
     fit("atan, x in [-1/4, 1/4] (no reduction)",
-        lambda z: (mp.atan(mp.sqrt(z)) - mp.sqrt(z)) / (z * mp.sqrt(z)), mp.mpf(0), mp.mpf(1) / 16, 8)
+        lambda z: (mp.atan(mp.sqrt(z)) - mp.sqrt(z)) / (z * mp.sqrt(z)), mp.mpf(0),
+        mp.mpf(1) / 16, 8)
     Q = mp.pi / 4
     fit("sin, r in [-pi/4, pi/4]", lambda z: (mp.sin(mp.sqrt(z)) - mp.sqrt(z)) / (z * mp.sqrt(z)),
         mp.mpf(0), Q * Q, 6)
@@ -62,7 +66,8 @@ def main():
         v = mp.atan(mp.mpf(k) / 32)
         w = mp.pi / 2 - v
         hv, hw = mp.mpf(float(v)), mp.mpf(float(w))
-        print("    {%s, %s, %s, %s, %s}," % (h(mp.mpf(k) / 32), h(hv), h(v - hv), h(hw), h(w - hw)))
+        print("    {%s, %s, %s,\n     %s, %s}," % (h(mp.mpf(k) / 32), h(hv), h(v - hv), h(hw),
+                                              h(w - hw)))
     for nm, v in (("pi/2", mp.pi / 2), ("2/pi", 2 / mp.pi)):
         hi = mp.mpf(float(v))
         print("/* %s */ hi %s lo %s" % (nm, h(hi), h(v - hi)))

@@ -151,7 +151,8 @@ static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, double cal
   double dt0 = fz * (r0 / fz0) * (c->QDZ1 + c->QDZ2 * dfz) * c->LTR;      /* EQ 144, no sgn Vcx */
   double dtt = dt0 * (1 + c->QDZ3 * gz + c->QDZ4 * gz * gz);              /* EQ 152, zeta5 = 1 */
   double et = capE((c->QEZ1 + c->QEZ2 * dfz + c->QEZ3 * dfz * dfz) *
-                   (1 + (c->QEZ4 + c->QEZ5 * gz) * (2 / MF_PI) * cmu_atan(bt * ct * at))); /* EQ 146 */
+                   (1 + (c->QEZ4 + c->QEZ5 * gz) * (2 / MF_PI) *
+                            cmu_atan(bt * ct * at)));                     /* EQ 146 */
   double br = c->QBZ9 * c->LKY / (c->LMUY != 0 ? c->LMUY : 1) +
               c->QBZ10 * by * cy;                                         /* EQ 147, zeta6 = 1 */
   double dr = fz * r0 * ((c->QDZ6 + c->QDZ7 * dfz) * c->LRES +
