@@ -107,8 +107,7 @@ fuzz:
 
 bench: $(BIN)/cmsim $(B)/bench/bench
 	@$(B)/bench/bench
-	@sh bench/callgrind.sh $(BIN)/cmsim DemoRun
-	@sh bench/callgrind.sh $(BIN)/cmsim DM_HydESPBrake
+	@for r in DemoRun DM_DLC DM_HydESPBrake DemoTrailerLC; do sh bench/callgrind.sh $(BIN)/cmsim $$r || exit 1; done
 
 $(B)/bench/bench: $(B)/bench/bench.o $(B)/bench/bench_models.o $(B)/libcmsim.a
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ $(LDLIBS) -o $@

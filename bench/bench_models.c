@@ -131,6 +131,7 @@ static void benchLong(void) {
 
 static void benchDemoRun(void) {
   benchRun("DemoRun", "2 us, 500x");
+  benchRun("DM_DLC", "2 us, 500x");             /* the double lane change with the driver (#13) */
   benchLong();
   benchRun("DM_HydESPBrake", "3.3 us, 300x");   /* the HydESP car braking (issue #13) */
   benchRun("DemoTrailerLC", "3.3 us, 300x");    /* car with trailer (issue #13) */
