@@ -1115,6 +1115,43 @@ static void read_hyd_errors(void) {
   cmi_diagFree(&dg);
 }
 
+/* the memo of a call that changed no state (brake.h): a memo-answering model and one that
+ * always computes run side by side through apply, hold, a valve cycle with the pump, hold
+ * again and release - every output and the whole state bit for bit the same each step; the
+ * holds are answered from memo, the valve cycling is not */
+static void hyd_memo_exact(void) {
+  cmBrake a, b;
+  ENSURE(hydBrake(&a) == 0 && hydBrake(&b) == 0);
+  b.hyd->memo.off = 1;
+  tBrakeIF ia, ib;
+  memset(&ia, 0, sizeof ia);
+  ia.T_env = 293.15;
+  ib = ia;
+  long hitsHold = 0, hitsCycle = 0;
+  for (int i = 0; i < 6000; i++) {
+    double ped = i < 200 ? 0.002 * i : i < 5000 ? 0.4 : 0.0;
+    int cyc = i >= 2000 && i < 3000;
+    ia.Pedal = ib.Pedal = ped;
+    ia.V[0] = ib.V[0] = cyc && (i / 50) % 2 ? 1.0 : 0.0;   /* inlet FL closed */
+    ia.V[4] = ib.V[4] = cyc && (i / 50) % 2 ? 1.0 : 0.0;   /* outlet FL open */
+    ia.PumpIsOn = ib.PumpIsOn = cyc;
+    long h0 = a.hyd->memo.hits;
+    ENSURE(cm_brakeCalc(&a, &ia, 0.001) == 0 && cm_brakeCalc(&b, &ib, 0.001) == 0);
+    ENSURE(memcmp(&ia, &ib, sizeof ia) == 0);
+    ENSURE(memcmp(a.hyd->v, b.hyd->v, sizeof a.hyd->v) == 0 && a.hyd->nPump == b.hyd->nPump &&
+           memcmp(a.hyd->vpos, b.hyd->vpos, sizeof a.hyd->vpos) == 0);
+    if (a.hyd->memo.hits > h0) {
+      if (cyc) hitsCycle++;
+      else hitsHold++;
+    }
+  }
+  ENSURE(hitsHold > 1500);   /* the first hold: 1,745 (after the cycle the pump speed decays for long) */
+  ENSURE(hitsCycle == 0);
+  ENSURE(b.hyd->memo.hits == 0);
+  cm_brakeFree(&a);
+  cm_brakeFree(&b);
+}
+
 const cmtTest test_brake[] = {
     {"pd_pedalpos_amplify_park", pd_pedalpos_amplify_park},
     {"pd_force_and_pmc_input", pd_force_and_pmc_input},
@@ -1126,6 +1163,7 @@ const cmtTest test_brake[] = {
     {"read_hyd_errors", read_hyd_errors},
     {"corpus_brakes", corpus_brakes},
     {"hyd_demo_file_values", hyd_demo_file_values},
+    {"hyd_memo_exact", hyd_memo_exact},
     {"hyd_parts_by_hand", hyd_parts_by_hand},
     {"hyd_pedal_step_settles", hyd_pedal_step_settles},
     {"hyd_inlet_holds_outlet_drains", hyd_inlet_holds_outlet_drains},

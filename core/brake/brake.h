@@ -222,6 +222,15 @@ typedef struct cmBrakeHyd {
   int inSmall[4];             /* switched inlet aperture: small (Fig. 9.17) */
   int hint[4];                /* p-V table segment of each wheel */
   unsigned char on[CMB_NCONN]; /* one-way valves open at the end of the last sub-step */
+  /* everything above from wc on is the model's state. A call that left it as it was, bit
+   * for bit, is kept here: the next call with the same interface contents and step does
+   * the same again (a held pedal), so it is answered from memo (exact) */
+  struct {
+    int ok, off;              /* off: never answer from memo (tests) */
+    long hits;
+    double dt;
+    tBrakeIF in, out;
+  } memo;
 } cmBrakeHyd;
 
 /* defaults of 9.6 (qPipe 1e6, Pedal2PedalFrc 300, genVmax 8, ...) with no tables */

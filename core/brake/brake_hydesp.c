@@ -26,6 +26,7 @@
 #include "brake/brake.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -611,7 +612,7 @@ static double booAuto(cmBrakeHyd* h, const tBrakeIF* bif, double dt) {
   return h->booP > 0.0 ? h->booP * 10.0 * p->mcArea + p->mcF0 : 0.0;
 }
 
-int cm_brakeHydEval(cmBrakeHyd* h, tBrakeIF* bif, double dt) {
+static int hydEval(cmBrakeHyd* h, tBrakeIF* bif, double dt) {
   const cmBrakeHydPar* p = &h->p;
   if (!isfinite(bif->T_env) || !(bif->T_env > 0.0)) return -1;
   /* pedal and booster (EQ 55-59) */
@@ -718,4 +719,28 @@ int cm_brakeHydEval(cmBrakeHyd* h, tBrakeIF* bif, double dt) {
   double qm = pumpQMax(p);
   bif->PuRetVolt = qm > 0.0 && h->nPump > 0.0 ? p->puGenVMax * h->q[NCONN] / qm : 0.0;
   return 0;
+}
+
+/* the state region of cmBrakeHyd: wc up to the memo */
+#define HYD_STATE0 offsetof(cmBrakeHyd, wc)
+#define HYD_NSTATE (offsetof(cmBrakeHyd, memo) - offsetof(cmBrakeHyd, wc))
+
+int cm_brakeHydEval(cmBrakeHyd* h, tBrakeIF* bif, double dt) {
+  /* a deterministic function of (interface, state, dt): a fixed point repeats */
+  if (h->memo.ok && !h->memo.off && dt == h->memo.dt && memcmp(bif, &h->memo.in, sizeof *bif) == 0) {
+    *bif = h->memo.out;
+    h->memo.hits++;
+    return 0;
+  }
+  unsigned char s0[HYD_NSTATE];
+  tBrakeIF in = *bif;
+  memcpy(s0, (const unsigned char*)h + HYD_STATE0, HYD_NSTATE);
+  int rc = hydEval(h, bif, dt);
+  h->memo.ok = rc == 0 && memcmp(s0, (const unsigned char*)h + HYD_STATE0, HYD_NSTATE) == 0;
+  if (h->memo.ok) {
+    h->memo.in = in;
+    h->memo.out = *bif;
+    h->memo.dt = dt;
+  }
+  return rc;
 }
