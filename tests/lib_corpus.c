@@ -7,6 +7,10 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "test.h"
+#include "tir.h"
+#include "tire/tire_mf52.h"
+
 const char* lc_envOr(const char* name, const char* def) {
   const char* v = getenv(name);
   return v ? v : def;
@@ -54,4 +58,13 @@ char* lc_readText(const char* path, const char* needle, size_t* n) {
   }
   *n = len;
   return text;
+}
+
+int lc_readTir(const char* path, struct cmTireMF52Coef* c, const char* file, int line) {
+  cmiDiag dg;
+  cmi_diagInit(&dg);
+  int rc = cmi_tirReadFile(path, c, &dg);
+  if (rc != 0) cmt_fail(file, line, "%s", cmi_diagText(&dg));
+  cmi_diagFree(&dg);
+  return rc;
 }

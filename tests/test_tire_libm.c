@@ -7,6 +7,7 @@
  * move results" means; a wrong coefficient or table entry in fastmath.h misses it by orders. */
 #include <stdlib.h>
 
+#include "lib_corpus.h"
 #include "test.h"
 #include "tir.h"
 #include "tire/tire_mf52.h"
@@ -65,12 +66,7 @@ void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v
 static int loadDemo(cmTireMF52Coef* c) {
   char path[4096];
   snprintf(path, sizeof path, "%s/Tire/MagicFormula52_Paramerters.tir", cmt_datadir());
-  cmiDiag dg;
-  cmi_diagInit(&dg);
-  int rc = cmi_tirReadFile(path, c, &dg);
-  if (rc != 0) cmt_fail(__FILE__, __LINE__, "%s", cmi_diagText(&dg));
-  cmi_diagFree(&dg);
-  return rc;
+  return lc_readTir(path, c, __FILE__, __LINE__);
 }
 
 static double worst;   /* largest |fast - libm| / scale seen, for the message */

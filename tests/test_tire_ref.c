@@ -23,12 +23,7 @@ static const char* tiresDir(void) { return lc_envOr("CMSIM_TIRES", "../shared/ti
 static int loadExample(cmTireMF52Coef* c) {
   char path[4096];
   snprintf(path, sizeof path, "%s/MagicFormula52_Paramerters.tir", tiresDir());
-  cmiDiag dg;
-  cmi_diagInit(&dg);
-  int rc = cmi_tirReadFile(path, c, &dg);
-  if (rc != 0) cmt_fail(__FILE__, __LINE__, "%s", cmi_diagText(&dg));
-  cmi_diagFree(&dg);
-  return rc;
+  return lc_readTir(path, c, __FILE__, __LINE__);
 }
 
 static double sgnp(double x) { return x >= 0 ? 1 : -1; }
