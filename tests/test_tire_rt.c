@@ -8,6 +8,7 @@
 
 #include "test.h"
 #include "tire/tire_rt.h"
+#include "vehicle/vhcl_eom.h"
 #include "tire_rt_read.h"
 #include "tydex.h"
 
@@ -392,7 +393,46 @@ static void rt_stop(void) {
   cmi_diagFree(&dg);
 }
 
+/* a free wheel at rest on an RT-Tire (spin inertia 1 kg m^2, 3 kN): started with a small
+ * spin, explicit in the tire torque the spin alternates and grows (the tread's low-speed
+ * damping, tire_slip.h); with the tire's dFxdOm taken as the equations of motion take it
+ * (cm_vhclSpinInertia) it settles without a sign change. Lever = KinRollRadius. */
+static double freeWheel(const cmTireRTPar* p, const cmTireRTCfg* cfg, int implicit, int* flips) {
+  cmTireRT t;
+  cm_tireRTInit(&t, p, cfg);
+  const double I = 1.0, R = 0.3, h = 0.001;
+  double om = 0.01, big = 0;
+  *flips = 0;
+  for (int i = 0; i < 400; i++) {
+    cmTireIn in = {{0, 0, 0}, om, 3000, 0, MU, h};
+    cmTireOut o;
+    cm_tireRTEval(&t, &in, &o);
+    double dtau = -R * o.dFxdOm;
+    double Ie = implicit ? cm_vhclSpinInertia(I, dtau, h) : I;
+    double om1 = om + h * (-R * o.F[0]) / Ie;
+    if ((om1 > 0) != (om > 0) && i > 0) (*flips)++;
+    om = om1;
+    if (fabs(om) > big) big = fabs(om);
+  }
+  return big;
+}
+
+static void rt_free_wheel_at_rest(void) {
+  cmTireRTPar p;
+  cmTireRTCfg cfg;
+  cmiDiag dg;
+  ENSURE(load(rtText, &p, &cfg, &dg) == 0);
+  cfg.transient = 1;
+  int fe, fi;
+  double be = freeWheel(&p, &cfg, 0, &fe), bi = freeWheel(&p, &cfg, 1, &fi);
+  ENSURE(fe > 100 && be > 0.1);              /* explicit: alternating, grown tenfold */
+  ENSURE(fi <= 1 && bi <= 0.0100001);        /* implicit: at most the lag's one crossing */
+  cm_tireRTFree(&p);
+  cmi_diagFree(&dg);
+}
+
 const cmtTest test_tire_rt[] = {
+    {"rt_free_wheel_at_rest", rt_free_wheel_at_rest},
     {"rt_read", rt_read},
     {"rt_errors", rt_errors},
     {"rt_pure", rt_pure},

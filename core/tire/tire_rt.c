@@ -128,7 +128,7 @@ void cm_tireRTEval(cmTireRT* t, const cmTireIn* in, cmTireOut* out) {
   cm_tireSlip(in, m, re, t->cfg.vMinSlip, t->cfg.vMinAlpha, &sl);
   double vx = sl.vx, vr = sl.vr, vsx = sl.vsx, vsy = sl.vsy, ax = sl.ax, vmk = sl.vmk;
   double kappa = sl.kappa, alpha = sl.alpha;
-  double kappaT = kappa, alphaT = alpha, alphaM = alpha;
+  double kappaT = kappa, alphaT = alpha, alphaM = alpha, dFxdOm = 0;
 
   if (t->cfg.transient && in->dt > 0 && fz > 0) {
     double h = in->dt;
@@ -138,6 +138,7 @@ void cm_tireRTEval(cmTireRT* t, const cmTireIn* in, cmTireOut* out) {
       t->u = cm_tireLagLong(t->u, vsx, ax, sk, h);
       /* EQ 194, with the low-speed damping below RT_VLOW (tire_slip.h) */
       kappaT = cm_tireKappaLag(t->u, u0, sk, ax, RT_VLOW, h);
+      dFxdOm = cm_tireKappaLagDOm(re, sk, ax, RT_VLOW, h);   /* 0 at speed */
     }
     if (p->lenSide > RT_EPS) {
       t->v = cm_tireLagLat(t->v, vsy, ax, p->lenSide, h);
@@ -157,6 +158,15 @@ void cm_tireRTEval(cmTireRT* t, const cmTireIn* in, cmTireOut* out) {
 
   out->F[2] = fz;
   rtCombined(p, kappaT, alphaT, fz, in->mu, out, t->hint);
+  if (dFxdOm > 0) {
+    /* the force's slope in kappa' for the implicit spin step (as MF 5.2): the secant
+     * Fx / kappa', at most the table's initial slope (its secant over 1e-3 of slip) */
+    const double k1 = 1e-3;
+    double scale = (in->mu > 0 ? in->mu : 0) / p->muRoad;
+    double k0 = scale * fabs(lookup(&p->fx, p->hasFx, fz, p->sclLong * k1, t->hint[0])) / k1;
+    double ka = fabs(kappaT), fx = fabs(out->F[0]);
+    dFxdOm *= ka * k0 > fx ? fx / ka : k0;
+  }
   if (alphaM != alphaT) {
     /* Mz from its own lagged angle, with the same combined-slip weight */
     cmTireOut tmp;
@@ -181,4 +191,5 @@ void cm_tireRTEval(cmTireRT* t, const cmTireIn* in, cmTireOut* out) {
   if (!(fz > 0)) out->T[1] = out->F[0] = 0;
 
   cm_tireSlipOut(&sl, m, re, t->u, t->v, out);
+  out->dFxdOm = dFxdOm;
 }
