@@ -49,9 +49,10 @@ static void static_loads(void) {
 /* free wheels at rest (neutral, no brake): the tread's low-speed damping made the explicit
  * spin step alternate and grow (factor -2.4 a step: +-2 kN of Fx and +-0.4 rad/s from one
  * step to the next, found on a parked trailer); cm_vhclSpinInertia takes the tire slope
- * implicitly where it must. Now no step changes a tire force by more than 200 N (measured
- * 68 N: a small chatter is left, docs/MODELS.md), and the wheels roll with the car (the MF
- * force offsets let it creep slowly) */
+ * implicitly where it must. Now no step changes a tire force by more than 0.05 N (measured
+ * 4e-4 N; it was 4 kN, and 68 N while the force slope was a secant through the origin, which
+ * vanishes where the MF offsets put Fx = 0 at kappa' != 0), and the wheels roll with the car
+ * (the MF offsets move it slowly: 5e-4 m/s after 2 s) */
 static void free_wheels_at_rest(void) {
   const char* tset[] = {"DrivMan.Init.Velocity", "0", "DrivMan.Init.GearNo", "0", NULL};
   Rig r;
@@ -66,9 +67,9 @@ static void free_wheels_at_rest(void) {
       fx0[k] = c->Fx[k];
     }
   }
-  ENSURE(dmax < 200.0);
-  ENSURE(wmax < 0.1);
-  ENSURE(fabs(c->vx) < 0.03);
+  ENSURE(dmax < 0.05);
+  ENSURE(wmax < 0.01);
+  ENSURE(fabs(c->vx) < 0.003);
   for (int k = 0; k < 4; k++) ENSURE_NEAR(c->wspd[k] * 0.3, c->vx, 0.005);   /* rolling with it */
   rigFree(&r);
 }

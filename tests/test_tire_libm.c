@@ -27,6 +27,7 @@
 #define cm_tireLagLat libm_tireLagLat
 #define cm_tireKappaLag libm_tireKappaLag
 #define cm_tireKappaLagDOm libm_tireKappaLagDOm
+#define cm_tireSlopeLow libm_tireSlopeLow
 #define cm_tireSlipOut libm_tireSlipOut
 #define CMU_FASTMATH_LIBM
 const cmTireMF52Key* cm_tireMF52Keys(int* n);
@@ -43,6 +44,7 @@ double cm_tireLagLong(double u, double vsx, double ax, double sigma, double h);
 double cm_tireLagLat(double v, double vsy, double ax, double sigma, double h);
 double cm_tireKappaLag(double u, double u0, double sigma, double ax, double vlow, double h);
 double cm_tireKappaLagDOm(double re, double sigma, double ax, double vlow, double h);
+double cm_tireSlopeLow(double fx, double kappa, double k0, double fpeak);
 void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v, cmTireOut* out);
 #include "../core/tire/tire_mf52.c"
 #include "../core/tire/tire_slip.c"
@@ -59,6 +61,7 @@ void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v
 #undef cm_tireLagLat
 #undef cm_tireKappaLag
 #undef cm_tireKappaLagDOm
+#undef cm_tireSlopeLow
 #undef cm_tireSlipOut
 
 #define REL 1e-13

@@ -295,11 +295,7 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
   /* cos(alpha') = cos(atan tan alpha') = 1/sqrt(1 + tan^2 alpha'), EQ 135/149/175/181 */
   steady(c, &p, cosAtan(tanAlphaT), out, &cosBr);
   if (dFxdOm > 0) {
-    /* the force's slope in kappa' as the secant Fx / kappa' from the origin, at most the
-     * slip stiffness Kxk: Kxk in the linear range, small once the tire slides (there the
-     * explicit step is stable, and Kxk would act as a false spin inertia at a launch) */
-    double ka = fabs(kappaT), sec = ka * kxkLow > fabs(out->F[0]) ? fabs(out->F[0]) / ka : kxkLow;
-    dFxdOm *= sec;
+    dFxdOm *= cm_tireSlopeLow(out->F[0], kappaT, kxkLow, (in->mu > 0 ? in->mu : 0) * fz);
   }
   out->mzGyr = 0;
   if (t->cfg.transient && fz > 0) {

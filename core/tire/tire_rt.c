@@ -159,13 +159,12 @@ void cm_tireRTEval(cmTireRT* t, const cmTireIn* in, cmTireOut* out) {
   out->F[2] = fz;
   rtCombined(p, kappaT, alphaT, fz, in->mu, out, t->hint);
   if (dFxdOm > 0) {
-    /* the force's slope in kappa' for the implicit spin step (as MF 5.2): the secant
-     * Fx / kappa', at most the table's initial slope (its secant over 1e-3 of slip) */
+    /* the force's slope in kappa' for the implicit spin step (as MF 5.2), the table's
+     * initial slope (its secant over 1e-3 of slip) in the linear range */
     const double k1 = 1e-3;
-    double scale = (in->mu > 0 ? in->mu : 0) / p->muRoad;
-    double k0 = scale * fabs(lookup(&p->fx, p->hasFx, fz, p->sclLong * k1, t->hint[0])) / k1;
-    double ka = fabs(kappaT), fx = fabs(out->F[0]);
-    dFxdOm *= ka * k0 > fx ? fx / ka : k0;
+    double mu = in->mu > 0 ? in->mu : 0;
+    double k0 = mu / p->muRoad * fabs(lookup(&p->fx, p->hasFx, fz, p->sclLong * k1, t->hint[0])) / k1;
+    dFxdOm *= cm_tireSlopeLow(out->F[0], kappaT, k0, mu * fz);
   }
   if (alphaM != alphaT) {
     /* Mz from its own lagged angle, with the same combined-slip weight */

@@ -45,6 +45,11 @@ double cm_tireKappaLagDOm(double re, double sigma, double ax, double vlow, doubl
   return dudom / sigma * (1 + CM_TIRE_TAULOW * (1 - ax / vlow) / h);
 }
 
+double cm_tireSlopeLow(double fx, double kappa, double k0, double fpeak) {
+  double ka = fabs(kappa), f = fabs(fx) > fpeak ? fabs(fx) : fpeak;
+  return ka * k0 > f ? f / ka : k0;
+}
+
 void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v, cmTireOut* out) {
   out->slipSS = s->kappa;
   out->alphaSS = m * s->alpha;

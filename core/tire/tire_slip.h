@@ -44,6 +44,12 @@ double cm_tireKappaLag(double u, double u0, double sigma, double ax, double vlow
  * (vhcl_eom.c, the powertrain's dTauTire) take this slope implicitly. Above vlow the explicit
  * step is stable (the lag alone: h^2 re^2 Kxk / (sigma I) ~ 0.05). */
 double cm_tireKappaLagDOm(double re, double sigma, double ax, double vlow, double h);
+/* the force's slope dFx/dkappa' to go with it: the initial slope k0 (Kxk) in the linear
+ * range, max(|Fx|, fpeak) / |kappa'| once the tire slides (a secant: there the explicit step
+ * is stable, and k0 would act as a false spin inertia at a launch). fpeak (~ mu Fz) rather
+ * than Fx alone: with force offsets Fx passes zero at a kappa' != 0, where a secant through
+ * the origin would vanish - the step went explicit and burst in a growing alternation. */
+double cm_tireSlopeLow(double fx, double kappa, double k0, double fpeak);
 
 /* the interface outputs of the slip, and the lateral outputs mirrored back by m */
 void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v, cmTireOut* out);
