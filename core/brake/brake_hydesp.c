@@ -728,18 +728,20 @@ static int hydEval(cmBrakeHyd* h, tBrakeIF* bif, double dt) {
 int cm_brakeHydEval(cmBrakeHyd* h, tBrakeIF* bif, double dt) {
   /* a deterministic function of (interface, state, dt): a fixed point repeats */
   if (h->memo.ok && !h->memo.off && dt == h->memo.dt && memcmp(bif, &h->memo.in, sizeof *bif) == 0) {
-    *bif = h->memo.out;
+    memcpy(bif, &h->memo.out, sizeof *bif);
     h->memo.hits++;
     return 0;
   }
+  /* memcpy, not assignment: the padding bytes too, which the memcmp above compares */
   unsigned char s0[HYD_NSTATE];
-  tBrakeIF in = *bif;
+  tBrakeIF in;
+  memcpy(&in, bif, sizeof in);
   memcpy(s0, (const unsigned char*)h + HYD_STATE0, HYD_NSTATE);
   int rc = hydEval(h, bif, dt);
   h->memo.ok = rc == 0 && memcmp(s0, (const unsigned char*)h + HYD_STATE0, HYD_NSTATE) == 0;
   if (h->memo.ok) {
-    h->memo.in = in;
-    h->memo.out = *bif;
+    memcpy(&h->memo.in, &in, sizeof in);
+    memcpy(&h->memo.out, bif, sizeof *bif);
     h->memo.dt = dt;
   }
   return rc;
