@@ -58,6 +58,12 @@ void cm_aeroFree(cmAero* a);
  * [kg/m^3]; out->hint is read and updated. Zero flow gives zero loads, tau = 0. */
 void cm_aeroEval(const cmAero* a, const double vres[3], double rho, cmAeroOut* out);
 
+/* the same for the equations of motion (a vehicle's aero hook): vair the air's velocity
+ * relative to the vehicle, Fr1 (vres = -vair); F, M the force and its moment about the Fr1
+ * origin (the moment moved from Aero.pos) */
+void cm_aeroEvalFr1(const cmAero* a, const double vair[3], double rho, cmAeroOut* out, double F[3],
+                    double M[3]);
+
 /* SAE J1594 loads (F_D, F_S, F_L, M_RM, M_PM, M_YM) to Fr1 force and moment */
 void cm_aeroSaeToFr1(const double sae[6], double frc[3], double trq[3]);
 

@@ -100,3 +100,15 @@ void cm_aeroMoveTrq(const double frc[3], const double trq[3], const double from[
                  trq[2] + r[0] * frc[1] - r[1] * frc[0]};
   memcpy(trqTo, m, sizeof m);
 }
+
+void cm_aeroEvalFr1(const cmAero* a, const double vair[3], double rho, cmAeroOut* out, double F[3],
+                    double M[3]) {
+  double vres[3] = {-vair[0], -vair[1], -vair[2]};
+  cm_aeroEval(a, vres, rho, out);
+  const double* p = a->pos;
+  const double* f = out->frc;
+  for (int i = 0; i < 3; i++) F[i] = f[i];
+  M[0] = out->trq[0] + p[1] * f[2] - p[2] * f[1];
+  M[1] = out->trq[1] + p[2] * f[0] - p[0] * f[2];
+  M[2] = out->trq[2] + p[0] * f[1] - p[1] * f[0];
+}

@@ -93,14 +93,7 @@ static void hookTire(void* ud, int k, const cmTireIn* in, cmTireOut* out) {
 /* the same model as the car's (11.8): moment moved from Aero.pos to the Fr1 origin */
 static void hookAero(void* ud, const double vair[3], double F[3], double M[3]) {
   cmTrailer* t = ud;
-  double vres[3] = {-vair[0], -vair[1], -vair[2]};
-  cm_aeroEval(&t->aero, vres, t->rho, &t->aout);
-  const double* p = t->aero.pos;
-  const double* f = t->aout.frc;
-  for (int i = 0; i < 3; i++) F[i] = f[i];
-  M[0] = t->aout.trq[0] + p[1] * f[2] - p[2] * f[1];
-  M[1] = t->aout.trq[1] + p[2] * f[0] - p[0] * f[2];
-  M[2] = t->aout.trq[2] + p[0] * f[1] - p[1] * f[0];
+  cm_aeroEvalFr1(&t->aero, vair, t->rho, &t->aout, F, M);
 }
 
 static void hookSurface(void* ud, int k, double x, double y, double* z, double n[3], double* mu) {

@@ -87,14 +87,7 @@ static void hookTire(void* ud, int k, const cmTireIn* in, cmTireOut* out) {
  * gives the moment about Aero.pos; the equations want it about the Fr1 origin */
 static void hookAero(void* ud, const double vair[3], double F[3], double M[3]) {
   cmCar* c = ud;
-  double vres[3] = {-vair[0], -vair[1], -vair[2]};
-  cm_aeroEval(&c->aero, vres, c->rho, &c->aout);
-  const double* p = c->aero.pos;
-  const double* f = c->aout.frc;
-  for (int i = 0; i < 3; i++) F[i] = f[i];
-  M[0] = c->aout.trq[0] + p[1] * f[2] - p[2] * f[1];
-  M[1] = c->aout.trq[1] + p[2] * f[0] - p[0] * f[2];
-  M[2] = c->aout.trq[2] + p[0] * f[1] - p[1] * f[0];
+  cm_aeroEvalFr1(&c->aero, vair, c->rho, &c->aout, F, M);
 }
 
 /* the powertrain turns the wheels: tire torques and brakes in, spin rates out (8.1.3) */
