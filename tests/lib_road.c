@@ -1,6 +1,7 @@
 /* lib_road.c - road set-up for tests */
 #include "lib_road.h"
 
+#include <math.h>
 #include <stdio.h>
 
 cmRoadSeg lr_straight(double len) { return cm_roadSegDefault(len); }
@@ -40,4 +41,16 @@ cmRoad* lr_straightRoad(double len, double x, double y, double h) {
 cmRoad* lr_arcRoad(double R, double ang) {
   cmRoadSeg s = lr_arc(R, ang);
   return lr_build(&s, 1, 0.0, 0.0, 0.0, 0.0);
+}
+
+int lr_roundTrip(const cmRoad* r, double s, double t) {
+  double x, y, s2, t2, x2, y2;
+  cm_roadPoint(r, s, t, &x, &y, NULL, NULL, NULL);
+  cm_roadToST(r, x, y, &s2, &t2, NULL);
+  cm_roadPoint(r, s2, t2, &x2, &y2, NULL, NULL, NULL);
+  if (fabs(s - s2) > 1e-9 || fabs(t - t2) > 1e-9 || hypot(x - x2, y - y2) > 1e-9) {
+    fprintf(stderr, "  s %.15g t %.15g -> s %.15g t %.15g\n", s, t, s2, t2);
+    return 0;
+  }
+  return 1;
 }

@@ -15,5 +15,7 @@ cmRoad* lr_build(const cmRoadSeg* seg, int n, double x, double y, double z, doub
 cmRoad* lr_straightRoad(double len, double x, double y, double h);
 /* one arc of radius R and angle ang from the origin heading along x (left: centre (0, R)) */
 cmRoad* lr_arcRoad(double R, double ang);
+/* (s, t) -> (x, y) -> (s, t) -> (x, y) agrees to 1e-9 m; 0 (the point on stderr) if not */
+int lr_roundTrip(const cmRoad* r, double s, double t);
 
 #endif

@@ -152,14 +152,8 @@ static void joints(void) {
 static int roundTrip(const cmRoad* r, unsigned seed, double tmax, int npts) {
   double L = cm_roadLength(r);
   for (int i = 0; i < npts; i++) {
-    double s = rnd(&seed) * L, t = (2 * rnd(&seed) - 1) * tmax, x, y, s2, t2, x2, y2;
-    cm_roadPoint(r, s, t, &x, &y, NULL, NULL, NULL);
-    cm_roadToST(r, x, y, &s2, &t2, NULL);
-    cm_roadPoint(r, s2, t2, &x2, &y2, NULL, NULL, NULL);
-    if (fabs(s - s2) > 1e-9 || fabs(t - t2) > 1e-9 || hypot(x - x2, y - y2) > 1e-9) {
-      fprintf(stderr, "  s %.15g t %.15g -> s %.15g t %.15g\n", s, t, s2, t2);
-      return 0;
-    }
+    double s = rnd(&seed) * L, t = (2 * rnd(&seed) - 1) * tmax;
+    if (!lr_roundTrip(r, s, t)) return 0;
   }
   return 1;
 }

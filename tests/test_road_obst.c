@@ -319,18 +319,6 @@ static void closed_circle(void) {
 
 /* (s, t) -> (x, y) -> (s, t) to 1e-9 m on each kind alone and at every joint of a road of
  * all kinds, from just before to just after each joint and exactly on it */
-static int trip(const cmRoad* r, double s, double t) {
-  double x, y, s2, t2, x2, y2;
-  cm_roadPoint(r, s, t, &x, &y, NULL, NULL, NULL);
-  cm_roadToST(r, x, y, &s2, &t2, NULL);
-  cm_roadPoint(r, s2, t2, &x2, &y2, NULL, NULL, NULL);
-  if (fabs(s - s2) > 1e-9 || fabs(t - t2) > 1e-9 || hypot(x - x2, y - y2) > 1e-9) {
-    fprintf(stderr, "  s %.15g t %.15g -> s %.15g t %.15g\n", s, t, s2, t2);
-    return 0;
-  }
-  return 1;
-}
-
 static void roundtrip_kinds_joints(void) {
   const cmRoadSeg kinds[] = {lr_straight(30.0), lr_arc(12.0, 100 * DEG), lr_arc(12.0, -100 * DEG),
                              lr_clothoid(25.0, 0.0, 0.08), lr_clothoid(25.0, 0.06, -0.07)};
@@ -340,7 +328,7 @@ static void roundtrip_kinds_joints(void) {
     ENSURE(r);
     double L = cm_roadLength(r);
     for (int i = 0; i <= 50; i++)
-      for (size_t j = 0; j < sizeof ts / sizeof ts[0]; j++) ENSURE(trip(r, L * i / 50.0, ts[j]));
+      for (size_t j = 0; j < sizeof ts / sizeof ts[0]; j++) ENSURE(lr_roundTrip(r, L * i / 50.0, ts[j]));
     cm_roadFree(r);
   }
   cmRoad* r = lr_build(kinds, 5, 2.0, -3.0, 0.0, 0.7);
@@ -349,7 +337,7 @@ static void roundtrip_kinds_joints(void) {
     double sj = cm_roadSegS0(r, i);
     const double ds[] = {-1e-3, -1e-7, 0.0, 1e-7, 1e-3};
     for (size_t a = 0; a < sizeof ds / sizeof ds[0]; a++)
-      for (size_t j = 0; j < sizeof ts / sizeof ts[0]; j++) ENSURE(trip(r, sj + ds[a], ts[j]));
+      for (size_t j = 0; j < sizeof ts / sizeof ts[0]; j++) ENSURE(lr_roundTrip(r, sj + ds[a], ts[j]));
   }
   cm_roadFree(r);
 }
