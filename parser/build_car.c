@@ -184,6 +184,27 @@ void cmi_wheelTireShare(cmiWheelTire* k, const cmiWheelTire* j) {
   }
 }
 
+int cmi_wheelTireMount(cmiWheelTire* w, int side, cmVhclWheelPrm* wp, const char* path, cmiDiag* dg) {
+  if (*w->tkind != 0) {
+    const cmTireRTPar* rp = w->trt->p;
+    w->trt->cfg.side = side;
+    wp->R0 = rp->nomRadius > 0 ? rp->nomRadius : rp->kinRollRadius;
+    wp->cz = rp->radialStiffness;
+    wp->dz = rp->radialDamping;
+  } else {
+    w->tire->cfg.side = side;
+    wp->R0 = w->tcoef->UNLOADED_RADIUS;
+    wp->cz = w->tcoef->VERTICAL_STIFFNESS;
+    wp->dz = w->tcoef->VERTICAL_DAMPING;
+  }
+  if (!(wp->R0 > 0) || !(wp->cz > 0)) {
+    cmi_error(dg, path, 0, "VERTICAL_STIFFNESS", "the tire needs UNLOADED_RADIUS and "
+              "VERTICAL_STIFFNESS > 0");
+    return -1;
+  }
+  return 0;
+}
+
 static cmiWheelTire carWheel(cmCar* c, int k) {
   cmiWheelTire w = {&c->tkind[k], &c->tcoef[k], &c->tire[k], &c->trtp[k], &c->trt[k]};
   return w;
@@ -230,24 +251,8 @@ static int tires(cmiFile* veh, cmiFile* tr, const cmiProject* proj, cmCar* c, cm
     else if (loadTire(c, k, path, dg) < 0) { bad = 1; continue; }
     loaded[k] = 1;
     /* mounted on this side (the model mirrors a tire fitted for the other one) */
-    int side = (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT;
-    if (c->tkind[k] != 0) {
-      const cmTireRTPar* rp = c->trt[k].p;
-      c->trt[k].cfg.side = side;
-      w->R0 = rp->nomRadius > 0 ? rp->nomRadius : rp->kinRollRadius;
-      w->cz = rp->radialStiffness;
-      w->dz = rp->radialDamping;
-    } else {
-      c->tire[k].cfg.side = side;
-      w->R0 = c->tcoef[k].UNLOADED_RADIUS;
-      w->cz = c->tcoef[k].VERTICAL_STIFFNESS;
-      w->dz = c->tcoef[k].VERTICAL_DAMPING;
-    }
-    if (!(w->R0 > 0) || !(w->cz > 0)) {
-      cmi_error(dg, path, 0, "VERTICAL_STIFFNESS", "the tire needs UNLOADED_RADIUS and "
-                "VERTICAL_STIFFNESS > 0");
-      bad = 1;
-    }
+    cmiWheelTire wt = carWheel(c, k);
+    if (cmi_wheelTireMount(&wt, (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT, w, path, dg) < 0) bad = 1;
   }
   return bad ? -1 : 0;
 }

@@ -41,5 +41,9 @@ typedef struct cmiWheelTire {
 int cmi_wheelTireLoad(cmiWheelTire* w, const char* path, cmiDiag* dg);
 /* k takes j's tire (read from the same file) */
 void cmi_wheelTireShare(cmiWheelTire* k, const cmiWheelTire* j);
+/* the loaded tire w mounted on side (CM_TIRE_LEFT/RIGHT: the model mirrors one fitted for the
+ * other): its radius, radial stiffness and damping into wp; -1 (dg, at path) without a
+ * positive radius and stiffness */
+int cmi_wheelTireMount(cmiWheelTire* w, int side, cmVhclWheelPrm* wp, const char* path, cmiDiag* dg);
 
 #endif

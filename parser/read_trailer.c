@@ -126,25 +126,8 @@ static int tires(cmiFile* f, const cmiProject* proj, cmTrailer* t, cmiDiag* dg) 
       continue;
     }
     loaded[k] = 1;
-    cmVhclWheelPrm* w = &t->v.p.wheel[k];
-    int side = (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT;
-    if (t->tkind[k] != 0) {
-      const cmTireRTPar* rp = t->trt[k].p;
-      t->trt[k].cfg.side = side;
-      w->R0 = rp->nomRadius > 0 ? rp->nomRadius : rp->kinRollRadius;
-      w->cz = rp->radialStiffness;
-      w->dz = rp->radialDamping;
-    } else {
-      t->tire[k].cfg.side = side;
-      w->R0 = t->tcoef[k].UNLOADED_RADIUS;
-      w->cz = t->tcoef[k].VERTICAL_STIFFNESS;
-      w->dz = t->tcoef[k].VERTICAL_DAMPING;
-    }
-    if (!(w->R0 > 0) || !(w->cz > 0)) {
-      cmi_error(dg, path, 0, "VERTICAL_STIFFNESS", "the tire needs UNLOADED_RADIUS and "
-                "VERTICAL_STIFFNESS > 0");
+    if (cmi_wheelTireMount(&wk, (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT, &t->v.p.wheel[k], path, dg) < 0)
       bad = 1;
-    }
   }
   return bad ? -1 : 0;
 }

@@ -88,6 +88,19 @@ has_text kind-binonly-howto "tireutil import FILE.tdx" "$TMP/err"
 run check-tametire 2 "$CMSIM" check DemoRun -D "Tire.0=$ROOT/tests/bad/tire/tametire" &&
   has_text check-tametire "tests/bad/tire/tametire:2: FileIdent: TameTire" "$TMP/err"
 
+# a tire without vertical stiffness, mounted on the car and on the trailer (one check of
+# cmi_wheelTireMount for both): the tire file, the key and the reason, exit 2
+mkdir -p "$TMP/ns/Data/Tire"
+sed 's/^VERTICAL_STIFFNESS *=.*/VERTICAL_STIFFNESS = 0/' data/Tire/MagicFormula52_Paramerters.tir \
+  > "$TMP/ns/Data/Tire/nostiff.tir"
+sed 's/^AdamsPropertyFile = .*/AdamsPropertyFile = nostiff.tir/' data/Tire/DemoTire_MF52 \
+  > "$TMP/ns/Data/Tire/NoStiff"
+for c in "DemoRun Tire.1" "DemoTrailerLC Trailer:Tire.1"; do
+  set -- $c
+  run "nostiff-$1" 2 "$CMSIM" check -p "$TMP/ns" "$1" -D "$2=NoStiff" &&
+    has_text "nostiff-$1" "$TMP/ns/Data/Tire/NoStiff: VERTICAL_STIFFNESS: the tire needs UNLOADED_RADIUS and VERTICAL_STIFFNESS > 0" "$TMP/err"
+done
+
 # import: a fixture with NOTAVAIL, two channel blocks, % and deg units
 cp tests/tydex/small.tdx "$TMP/small.tdx"
 run import 0 "$TIREUTIL" "$TMP/small.tdx" &&
