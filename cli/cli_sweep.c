@@ -869,6 +869,18 @@ static void collectArgv(const swOpts* o, char** av, int max) {
   av[m] = NULL;
 }
 
+/* the text of the memory stream f (*buf, *n) to OUTDIR/NAME<ext> (path receives it) unless an
+ * earlier step failed; the stream is closed and *buf freed. The new status. */
+static int emitOne(FILE* f, char** buf, size_t* n, const swOpts* o, const char* ext, char* path,
+                   size_t npath, int status) {
+  fclose(f);
+  snprintf(path, npath, "%s/%s%s", o->outdir, o->name, ext);
+  if (status == EXIT_OK && writeAtomic(path, *buf, *n) < 0) status = EXIT_INPUT;
+  free(*buf);
+  *buf = NULL;
+  return status;
+}
+
 static int emitFiles(const swOpts* o) {
   char cwd[CMI_PATHMAX], exe[CMI_PATHMAX], dir[2 * CMI_PATHMAX + 2];
   if (!getcwd(cwd, sizeof cwd)) { cli_error("sweep: getcwd: %s", strerror(errno)); return EXIT_INPUT; }
@@ -915,9 +927,7 @@ static int emitFiles(const swOpts* o) {
       fputs("; echo $$? > $@.tmp; } && mv $@.tmp $@\n", f);
       freeArgv(av);
     }
-    fclose(f);
-    snprintf(path, sizeof path, "%s/%s.mk", o->outdir, o->name);
-    if (status == EXIT_OK && writeAtomic(path, buf, n) < 0) status = EXIT_INPUT;
+    status = emitOne(f, &buf, &n, o, ".mk", path, sizeof path, status);
     if (status == EXIT_OK)
       printf("sweep: %ld runs -> %s (make -f %s -j N)\n", o->count, path, path);
   } else {
@@ -929,11 +939,7 @@ static int emitFiles(const swOpts* o) {
       fputc('\n', f);
       freeArgv(av);
     }
-    fclose(f);
-    snprintf(path, sizeof path, "%s/%s.jobs", o->outdir, o->name);
-    if (status == EXIT_OK && writeAtomic(path, buf, n) < 0) status = EXIT_INPUT;
-    free(buf);
-    buf = NULL;
+    status = emitOne(f, &buf, &n, o, ".jobs", path, sizeof path, status);
     f = open_memstream(&buf, &n);
     if (!f) { free(cav); cli_error("sweep: out of memory"); return EXIT_INPUT; }
     fprintf(f, "#!/bin/sh\n"
@@ -959,20 +965,14 @@ static int emitFiles(const swOpts* o) {
             "echo \"$st\" > \"$s.tmp\" && mv \"$s.tmp\" \"$s\"\n"
             "exit \"$st\"\n",
             exe, cwd, dir, o->name, o->name, dir, o->name, dir, o->name, o->width);
-    fclose(f);
-    snprintf(path, sizeof path, "%s/%s.sbatch", o->outdir, o->name);
-    if (status == EXIT_OK && writeAtomic(path, buf, n) < 0) status = EXIT_INPUT;
-    free(buf);
-    buf = NULL;
+    status = emitOne(f, &buf, &n, o, ".sbatch", path, sizeof path, status);
     f = open_memstream(&buf, &n);
     if (!f) { free(cav); cli_error("sweep: out of memory"); return EXIT_INPUT; }
     fprintf(f, "#!/bin/sh\n# %s.collect.sh - the table of the sweep's finished runs\n"
             "CMSIM=${CMSIM:-%s}\ncd %s || exit 2\n", o->name, exe, cwd);
     putCommand(f, cav, "exec \"$CMSIM\"", 0);
     fputc('\n', f);
-    fclose(f);
-    snprintf(path, sizeof path, "%s/%s.collect.sh", o->outdir, o->name);
-    if (status == EXIT_OK && writeAtomic(path, buf, n) < 0) status = EXIT_INPUT;
+    status = emitOne(f, &buf, &n, o, ".collect.sh", path, sizeof path, status);
     if (status == EXIT_OK) {
       printf("sweep: %ld runs -> %s/%s.jobs, %s/%s.sbatch (sbatch it), then sh %s\n", o->count,
              o->outdir, o->name, o->outdir, o->name, path);
