@@ -84,10 +84,13 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
   }
 }
 
-static void hookTire(void* ud, int k, const cmTireIn* in, cmTireOut* out) {
+static void hookTires(void* ud, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
   cmTrailer* t = ud;
-  if (t->tkind[k] != 0) cm_tireRTEval(&t->trt[k], in, out);
-  else cm_tireMF52Eval(&t->tire[k], in, out);
+  for (int k = 0; k < 4; k++) {
+    if (!(active & 1u << k)) continue;
+    if (t->tkind[k] != 0) cm_tireRTEval(&t->trt[k], &in[k], &out[k]);
+    else cm_tireMF52Eval(&t->tire[k], &in[k], &out[k]);
+  }
 }
 
 /* the same model as the car's (11.8): moment moved from Aero.pos to the Fr1 origin */
@@ -105,7 +108,7 @@ void cm_trailerBindHooks(cmTrailer* t) {
   t->v.h.ud = t;
   t->v.h.kin = hookKin;
   t->v.h.susp = hookSusp;
-  t->v.h.tire = hookTire;
+  t->v.h.tires = hookTires;
   t->v.h.aero = t->hasAero ? hookAero : NULL;
   t->v.h.spin = NULL;
   t->v.h.surface = t->car && t->car->road ? hookSurface : NULL;

@@ -77,10 +77,13 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
   }
 }
 
-static void hookTire(void* ud, int k, const cmTireIn* in, cmTireOut* out) {
+static void hookTires(void* ud, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
   cmCar* c = ud;
-  if (c->tkind[k] != 0) cm_tireRTEval(&c->trt[k], in, out);
-  else cm_tireMF52Eval(&c->tire[k], in, out);
+  for (int k = 0; k < 4; k++) {
+    if (!(active & 1u << k)) continue;
+    if (c->tkind[k] != 0) cm_tireRTEval(&c->trt[k], &in[k], &out[k]);
+    else cm_tireMF52Eval(&c->tire[k], &in[k], &out[k]);
+  }
 }
 
 /* the aero model wants the air's velocity relative to the car (wind - car) and
@@ -162,7 +165,7 @@ void cm_carBindHooks(cmCar* c) {
   c->v.h.ud = c;
   c->v.h.kin = hookKin;
   c->v.h.susp = hookSusp;
-  c->v.h.tire = hookTire;
+  c->v.h.tires = hookTires;
   c->v.h.aero = c->hasAero ? hookAero : NULL;
   c->v.h.spin = c->hasPt ? hookSpin : NULL;
   c->v.h.surface = c->road ? hookSurface : NULL;

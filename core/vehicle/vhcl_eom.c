@@ -242,6 +242,185 @@ void cm_vhclPlace(cmVhcl* c, double q0) {
   c->s.r[2] = z / nw;
 }
 
+/* one carrier's kinematics as far as its tire needs them, kept for the second pass */
+typedef struct carrierGeo {
+  double cpos[3];             /* wheel centre in Fr1 */
+  double Ik[3][3];            /* carrier inertia about its centre, Fr1 axes */
+  double ey[3];               /* spin axis, Fr1 */
+  double a[3], b[3], b1[3];   /* partial velocities of the centre and the angular ones (q0, q1) */
+  double cdot[3], omr[3];     /* centre velocity and angular velocity relative to the body */
+  double vk[3], omk[3];       /* absolute velocity of the centre and angular velocity */
+  double n[3], xH[3], yH[3];  /* road normal and FrH axes, Fr1 */
+  double rel1[3];             /* centre to contact point, Fr1 */
+  double fz;
+} carrierGeo;
+
+/* pass 1 for carrier k: kinematics, the contact geometry, the normal load and the tire's
+ * inputs (o->tin[k]); returns 1 if the tire is in contact (fz > 0), else 0 */
+static int carrierToTire(cmVhcl* c, int k, carrierGeo* gk) {
+  const cmVhclPrm* p = &c->p;
+  const cmVhclState* s = &c->s;
+  cmVhclOut* o = &c->o;
+  const cmVhclInput* in = &c->in;
+  double (*R)[3] = o->R;
+  const double* v = s->u;
+  const double* w = s->u + 3;
+  const double* qd0 = s->u + 6;
+  const cmVhclWheelPrm* wp = &p->wheel[k];
+  const cmKcOut* kc = &o->kc[k];
+  double* cpos = gk->cpos;
+  double Rc[3][3], *a = gk->a, *b = gk->b, *b1 = gk->b1, *cdot = gk->cdot, *omr = gk->omr;
+  for (int i = 0; i < 3; i++) cpos[i] = wp->pos0[i] + kc->t[i];
+  cardanSC sc;
+  /* inertia in Fr1: Rc diag(I) Rc'; for a carrier symmetric about its axis (Ixx = Izz,
+   * as a wheel is) that is Ixx 1 + (Iyy - Ixx) ey ey', which needs only the axis ey, i.e.
+   * not the third angle (the axis of the Y turn is the wheel's own) */
+  double (*Ik)[3] = gk->Ik, *ey = gk->ey;
+  if (wp->I[0] == wp->I[2]) {
+    cardanSinCosXZ(&sc, kc->r);
+    ey[0] = -sc.sz * sc.cx;                 /* column 1 of cardanZXY */
+    ey[1] = sc.cz * sc.cx;
+    ey[2] = sc.sx;
+    double ia = wp->I[0], ie = wp->I[1] - wp->I[0];
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j <= i; j++) Ik[i][j] = Ik[j][i] = ie * ey[i] * ey[j] + (i == j ? ia : 0.0);
+  } else {
+    cardanSinCos(&sc, kc->r);
+    cardanZXY(Rc, &sc);
+    for (int i = 0; i < 3; i++) {
+      ey[i] = Rc[i][1];
+      for (int j = 0; j <= i; j++)
+        Ik[i][j] = Ik[j][i] = Rc[i][0] * wp->I[0] * Rc[j][0] + Rc[i][1] * wp->I[1] * Rc[j][1] +
+                              Rc[i][2] * wp->I[2] * Rc[j][2];
+    }
+  }
+  memcpy(a, kc->dt[0], 3 * sizeof *a);
+  cardanRate(b, &sc, kc->dr[0]);
+  cardanRate(b1, &sc, kc->dr[1]);
+  for (int i = 0; i < 3; i++) {
+    cdot[i] = a[i] * qd0[k] + kc->dt[1][i] * in->qd1[k];
+    omr[i] = b[i] * qd0[k] + b1[i] * in->qd1[k];
+  }
+  double *vk = gk->vk, *omk = gk->omk;
+  cross(vk, w, cpos);
+  for (int i = 0; i < 3; i++) {
+    vk[i] += v[i] + cdot[i];
+    omk[i] = w[i] + omr[i];
+  }
+  /* tire contact: the point of the wheel plane closest to the road plane under the
+   * wheel centre (flat ground z = 0 without a road). The road answers in Fr0; the
+   * contact geometry is done in Fr1 (the normal turned once), where the carrier's
+   * velocities and the Kane terms are. */
+  double wc0[3];
+  matVec(wc0, R, cpos);
+  axpy(wc0, 1, s->r);
+  double n0[3] = {0, 0, 1}, *n = gk->n, d[3], zr = 0, mu = in->mu;
+  if (c->h.surface) c->h.surface(c->h.ud, k, wc0[0], wc0[1], &zr, n0, &mu);
+  matTVec(n, R, n0);
+  double ny = dot(n, ey);
+  for (int i = 0; i < 3; i++) d[i] = -(n[i] - ny * ey[i]);
+  double dn = norm(d);
+  dn = 1.0 / dn;
+  for (int i = 0; i < 3; i++) d[i] *= dn;
+  /* centre to the road plane along d: n.(W + s d - (x, y, zr)) = 0 */
+  double nd = dot(n, d), hw = n0[2] * (wc0[2] - zr);
+  double dist = nd < -1e-9 ? -hw / nd : 1e9;
+  double defl = wp->R0 - dist;
+  double *rel1 = gk->rel1, rel0[3], P0[3];  /* wheel centre to contact point, Fr1 and Fr0 */
+  for (int i = 0; i < 3; i++) rel1[i] = (defl > 0 ? dist : wp->R0) * d[i];
+  matVec(rel0, R, rel1);
+  for (int i = 0; i < 3; i++) P0[i] = wc0[i] + rel0[i];
+  memcpy(o->wc0[k], wc0, sizeof wc0);
+  memcpy(o->P0[k], P0, sizeof P0);
+  double *xH = gk->xH, *yH = gk->yH;
+  cross(xH, ey, n);
+  double nx = norm(xH);
+  nx = 1.0 / nx;
+  for (int i = 0; i < 3; i++) xH[i] *= nx;
+  cross(yH, n, xH);
+  /* velocity of the contact point */
+  double vP[3], wxr[3];
+  cross(wxr, omk, rel1);
+  for (int i = 0; i < 3; i++) vP[i] = vk[i] + wxr[i];
+  double fz = 0;
+  if (defl > 0) {
+    fz = wp->cz * defl - wp->dz * dot(vP, n);
+    if (fz < 0) fz = 0;
+    o->etire += 0.5 * wp->cz * defl * defl;
+  }
+  o->fz[k] = fz;
+  gk->fz = fz;
+  cmTireIn* ti = &o->tin[k];
+  ti->vP[0] = dot(vP, xH);
+  ti->vP[1] = dot(vP, yH);
+  ti->vP[2] = 0;
+  ti->omega = s->om[k];
+  ti->fz = fz;
+  /* inclination (ISO 8855, as the MF tire wants it): positive for a positive rotation
+   * about FrH x, the top of the wheel to the right; the axis ey then points up: ny > 0 */
+  ti->camber = asin(ny);
+  ti->mu = mu;
+  ti->dt = c->dt;
+  return fz > 0;
+}
+
+/* pass 2 for carrier k, after the tires: the tire's force and torque in Fr1, the spin
+ * torque, and the carrier's Kane terms into the mass sums and generalized forces */
+static void carrierForces(cmVhcl* c, int k, const double g1[3], const carrierGeo* gk, massSum* ms,
+                          double f[CM_VHCL_NU]) {
+  const cmVhclPrm* p = &c->p;
+  const cmVhclState* s = &c->s;
+  cmVhclOut* o = &c->o;
+  const cmVhclInput* in = &c->in;
+  const double* w = s->u + 3;
+  const cmVhclWheelPrm* wp = &p->wheel[k];
+  const cmKcOut* kc = &o->kc[k];
+  const double *n = gk->n, *xH = gk->xH, *yH = gk->yH, *rel1 = gk->rel1, *ey = gk->ey;
+  const double *cdot = gk->cdot, *vk = gk->vk, *omr = gk->omr, *omk = gk->omk, *b1 = gk->b1;
+  double fz = gk->fz;
+  const cmTireOut* to = &o->tout[k];
+  double Fk1[3], Tk1[3];
+  for (int i = 0; i < 3; i++) {
+    Fk1[i] = to->F[0] * xH[i] + to->F[1] * yH[i] + fz * n[i];
+    Tk1[i] = to->T[0] * xH[i] + to->T[1] * yH[i] + to->T[2] * n[i];
+  }
+  /* torque about the wheel centre; its part about the axis spins the wheel */
+  double Tw[3];
+  cross(Tw, rel1, Fk1);
+  axpy(Tk1, 1, Tw);
+  memcpy(o->Mtire1[k], Tk1, sizeof Tk1);
+  double tau = dot(Tk1, ey);
+  o->tauSpin[k] = tau;
+  o->dTauSpin[k] = 0.0;
+  if (to->dFxdOm != 0.0) {          /* the lever of Fx about the axis, (rel1 x xH).ey */
+    double lx[3];
+    cross(lx, rel1, xH);
+    o->dTauSpin[k] = fmin(0.0, dot(lx, ey) * to->dFxdOm);
+  }
+  /* what the carrier feels: the rest of the tire torque, and the reaction of drive and
+   * brake about the axis (the applied brake torque is found in cm_vhclStep) */
+  axpy(Tk1, -tau, ey);
+  memcpy(o->Ftire1[k], Fk1, sizeof Fk1);
+  /* Kane terms of the carrier: F - m a_rem, T - I al_rem - om x I om */
+  double arem[3], alrem[3], Iom[3], gyr[3], Fc[3], Tc[3], tmp[3];
+  for (int i = 0; i < 3; i++) tmp[i] = cdot[i] + vk[i];
+  cross(arem, w, tmp);                     /* w x cdot + w x vk */
+  for (int i = 0; i < 3; i++) arem[i] += kc->dt[1][i] * in->qdd1[k];
+  cross(alrem, w, omr);
+  axpy(alrem, in->qdd1[k], b1);
+  matVec(Iom, gk->Ik, omk);
+  cross(gyr, omk, Iom);
+  double Ial[3];
+  matVec(Ial, gk->Ik, alrem);
+  for (int i = 0; i < 3; i++) {
+    Fc[i] = wp->mass * (g1[i] - arem[i]) + Fk1[i];
+    Tc[i] = Tk1[i] - Ial[i] - gyr[i];
+  }
+  addBody(ms, o, f, wp->mass, gk->Ik, gk->cpos, gk->a, gk->b, k, Fc, Tc);
+  o->ekin += 0.5 * (wp->mass * dot(vk, vk) + dot(omk, Iom)) + 0.5 * wp->Ispin * s->om[k] * s->om[k];
+  o->epot += wp->mass * p->g * o->wc0[k][2];
+}
+
 int cm_vhclEval(cmVhcl* c) {
   const cmVhclPrm* p = &c->p;
   cmVhclState* s = &c->s;
@@ -310,145 +489,16 @@ int cm_vhclEval(cmVhcl* c) {
   o->ekin = 0;
   o->epot = p->mass * p->g * (s->r[2] + dot(R[2], p->com));
   o->etire = 0;
-  /* the carriers */
+  /* the carriers, in two passes around one call of the tire hook for all wheels (the tires
+   * are evaluated as a batch): the kinematics up to the tire inputs, then the forces */
+  carrierGeo geo[4];
+  unsigned active = 0;
   for (int k = 0; k < nw; k++) {
-    const cmVhclWheelPrm* wp = &p->wheel[k];
-    const cmKcOut* kc = &o->kc[k];
-    double cpos[3], Rc[3][3], a[3], b[3], b1[3], cdot[3], omr[3];
-    for (int i = 0; i < 3; i++) cpos[i] = wp->pos0[i] + kc->t[i];
-    cardanSC sc;
-    /* inertia in Fr1: Rc diag(I) Rc'; for a carrier symmetric about its axis (Ixx = Izz,
-     * as a wheel is) that is Ixx 1 + (Iyy - Ixx) ey ey', which needs only the axis ey, i.e.
-     * not the third angle (the axis of the Y turn is the wheel's own) */
-    double Ik[3][3], ey[3];
-    if (wp->I[0] == wp->I[2]) {
-      cardanSinCosXZ(&sc, kc->r);
-      ey[0] = -sc.sz * sc.cx;                 /* column 1 of cardanZXY */
-      ey[1] = sc.cz * sc.cx;
-      ey[2] = sc.sx;
-      double ia = wp->I[0], ie = wp->I[1] - wp->I[0];
-      for (int i = 0; i < 3; i++)
-        for (int j = 0; j <= i; j++) Ik[i][j] = Ik[j][i] = ie * ey[i] * ey[j] + (i == j ? ia : 0.0);
-    } else {
-      cardanSinCos(&sc, kc->r);
-      cardanZXY(Rc, &sc);
-      for (int i = 0; i < 3; i++) {
-        ey[i] = Rc[i][1];
-        for (int j = 0; j <= i; j++)
-          Ik[i][j] = Ik[j][i] = Rc[i][0] * wp->I[0] * Rc[j][0] + Rc[i][1] * wp->I[1] * Rc[j][1] +
-                                Rc[i][2] * wp->I[2] * Rc[j][2];
-      }
-    }
-    memcpy(a, kc->dt[0], sizeof a);
-    cardanRate(b, &sc, kc->dr[0]);
-    cardanRate(b1, &sc, kc->dr[1]);
-    for (int i = 0; i < 3; i++) {
-      cdot[i] = a[i] * qd0[k] + kc->dt[1][i] * in->qd1[k];
-      omr[i] = b[i] * qd0[k] + b1[i] * in->qd1[k];
-    }
-    double vk[3], omk[3];
-    cross(vk, w, cpos);
-    for (int i = 0; i < 3; i++) {
-      vk[i] += v[i] + cdot[i];
-      omk[i] = w[i] + omr[i];
-    }
-    /* tire contact: the point of the wheel plane closest to the road plane under the
-     * wheel centre (flat ground z = 0 without a road). The road answers in Fr0; the
-     * contact geometry is done in Fr1 (the normal turned once), where the carrier's
-     * velocities and the Kane terms are. */
-    double wc0[3];
-    matVec(wc0, R, cpos);
-    axpy(wc0, 1, s->r);
-    double n0[3] = {0, 0, 1}, n[3], d[3], zr = 0, mu = in->mu;
-    if (c->h.surface) c->h.surface(c->h.ud, k, wc0[0], wc0[1], &zr, n0, &mu);
-    matTVec(n, R, n0);
-    double ny = dot(n, ey);
-    for (int i = 0; i < 3; i++) d[i] = -(n[i] - ny * ey[i]);
-    double dn = norm(d);
-    dn = 1.0 / dn;
-    for (int i = 0; i < 3; i++) d[i] *= dn;
-    /* centre to the road plane along d: n.(W + s d - (x, y, zr)) = 0 */
-    double nd = dot(n, d), hw = n0[2] * (wc0[2] - zr);
-    double dist = nd < -1e-9 ? -hw / nd : 1e9;
-    double defl = wp->R0 - dist;
-    double rel1[3], rel0[3], P0[3];         /* wheel centre to contact point, Fr1 and Fr0 */
-    for (int i = 0; i < 3; i++) rel1[i] = (defl > 0 ? dist : wp->R0) * d[i];
-    matVec(rel0, R, rel1);
-    for (int i = 0; i < 3; i++) P0[i] = wc0[i] + rel0[i];
-    memcpy(o->wc0[k], wc0, sizeof wc0);
-    memcpy(o->P0[k], P0, sizeof P0);
-    double xH[3], yH[3];
-    cross(xH, ey, n);
-    double nx = norm(xH);
-    nx = 1.0 / nx;
-    for (int i = 0; i < 3; i++) xH[i] *= nx;
-    cross(yH, n, xH);
-    /* velocity of the contact point */
-    double vP[3], wxr[3];
-    cross(wxr, omk, rel1);
-    for (int i = 0; i < 3; i++) vP[i] = vk[i] + wxr[i];
-    double fz = 0;
-    if (defl > 0) {
-      fz = wp->cz * defl - wp->dz * dot(vP, n);
-      if (fz < 0) fz = 0;
-      o->etire += 0.5 * wp->cz * defl * defl;
-    }
-    o->fz[k] = fz;
-    cmTireIn* ti = &o->tin[k];
-    ti->vP[0] = dot(vP, xH);
-    ti->vP[1] = dot(vP, yH);
-    ti->vP[2] = 0;
-    ti->omega = s->om[k];
-    ti->fz = fz;
-    /* inclination (ISO 8855, as the MF tire wants it): positive for a positive rotation
-     * about FrH x, the top of the wheel to the right; the axis ey then points up: ny > 0 */
-    ti->camber = asin(ny);
-    ti->mu = mu;
-    ti->dt = c->dt;
-    cmTireOut* to = &o->tout[k];
-    memset(to, 0, sizeof *to);
-    if (fz > 0) c->h.tire(c->h.ud, k, ti, to);
-    double Fk1[3], Tk1[3];
-    for (int i = 0; i < 3; i++) {
-      Fk1[i] = to->F[0] * xH[i] + to->F[1] * yH[i] + fz * n[i];
-      Tk1[i] = to->T[0] * xH[i] + to->T[1] * yH[i] + to->T[2] * n[i];
-    }
-    /* torque about the wheel centre; its part about the axis spins the wheel */
-    double Tw[3];
-    cross(Tw, rel1, Fk1);
-    axpy(Tk1, 1, Tw);
-    memcpy(o->Mtire1[k], Tk1, sizeof Tk1);
-    double tau = dot(Tk1, ey);
-    o->tauSpin[k] = tau;
-    o->dTauSpin[k] = 0.0;
-    if (to->dFxdOm != 0.0) {          /* the lever of Fx about the axis, (rel1 x xH).ey */
-      double lx[3];
-      cross(lx, rel1, xH);
-      o->dTauSpin[k] = fmin(0.0, dot(lx, ey) * to->dFxdOm);
-    }
-    /* what the carrier feels: the rest of the tire torque, and the reaction of drive and
-     * brake about the axis (the applied brake torque is found in cm_vhclStep) */
-    axpy(Tk1, -tau, ey);
-    memcpy(o->Ftire1[k], Fk1, sizeof Fk1);
-    /* Kane terms of the carrier: F - m a_rem, T - I al_rem - om x I om */
-    double arem[3], alrem[3], Iom[3], gyr[3], Fc[3], Tc[3], tmp[3];
-    for (int i = 0; i < 3; i++) tmp[i] = cdot[i] + vk[i];
-    cross(arem, w, tmp);                     /* w x cdot + w x vk */
-    for (int i = 0; i < 3; i++) arem[i] += kc->dt[1][i] * in->qdd1[k];
-    cross(alrem, w, omr);
-    axpy(alrem, in->qdd1[k], b1);
-    matVec(Iom, Ik, omk);
-    cross(gyr, omk, Iom);
-    double Ial[3];
-    matVec(Ial, Ik, alrem);
-    for (int i = 0; i < 3; i++) {
-      Fc[i] = wp->mass * (g1[i] - arem[i]) + Fk1[i];
-      Tc[i] = Tk1[i] - Ial[i] - gyr[i];
-    }
-    addBody(&ms, o, f, wp->mass, Ik, cpos, a, b, k, Fc, Tc);
-    o->ekin += 0.5 * (wp->mass * dot(vk, vk) + dot(omk, Iom)) + 0.5 * wp->Ispin * s->om[k] * s->om[k];
-    o->epot += wp->mass * p->g * wc0[2];
+    if (carrierToTire(c, k, &geo[k]) > 0) active |= 1u << k;
+    else memset(&o->tout[k], 0, sizeof o->tout[k]);
   }
+  if (active) c->h.tires(c->h.ud, active, o->tin, o->tout);
+  for (int k = 0; k < nw; k++) carrierForces(c, k, g1, &geo[k], &ms, f);
   /* body kinetic energy */
   o->ekin += 0.5 * (p->mass * dot(vb, vb) + dot(w, Iw));
 

@@ -53,8 +53,9 @@ typedef struct cmVhclHooks {
   int (*kin)(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out);
   /* generalized forces of the force elements on q0[0..3] (springs, dampers, buffers, stabis) */
   void (*susp)(void* ud, const cmKcOut kc[4], const double q0[4], const double qd0[4], double Q[4]);
-  /* tire k: inputs in FrH -> forces/torques in FrH */
-  void (*tire)(void* ud, int k, const cmTireIn* in, cmTireOut* out);
+  /* the tires of the wheels k with bit k of active set, as one batch: inputs in FrH ->
+   * forces/torques in FrH (out[k] of the other wheels untouched) */
+  void (*tires)(void* ud, unsigned active, const cmTireIn in[4], cmTireOut out[4]);
   /* aerodynamics: air velocity relative to the body in Fr1 -> force and torque about the
    * Fr1 origin, in Fr1 (may be NULL) */
   void (*aero)(void* ud, const double vair[3], double F[3], double M[3]);

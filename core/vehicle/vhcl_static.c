@@ -202,18 +202,19 @@ int cm_vhclStaticPair(cmVhcl* a, cmVhcl* b, cmVhclCouple couple, cmVhclHold hold
  * difference, three passes for the coupling of the two (the car's pre-stress, for any
  * vehicle's tire hook) */
 void cm_vhclTreadHold(cmVhcl* c, int k, double* const st[2], const double target[2], double tol) {
-  cmTireIn in = c->o.tin[k];
-  if (!(in.fz > 0)) return;
+  cmTireIn in[4];
+  in[k] = c->o.tin[k];
+  if (!(in[k].fz > 0)) return;
   for (int pass = 0; pass < 3; pass++) {
     for (int d = 0; d < 2; d++) {
       for (int it = 0; it < 4; it++) {
-        cmTireOut o;
+        cmTireOut o[4];
         double x0 = *st[d], h = 1e-6;
-        c->h.tire(c->h.ud, k, &in, &o);
-        double f0 = o.F[d] - target[d];
+        c->h.tires(c->h.ud, 1u << k, in, o);
+        double f0 = o[k].F[d] - target[d];
         *st[d] = x0 + h;
-        c->h.tire(c->h.ud, k, &in, &o);
-        double slope = (o.F[d] - target[d] - f0) / h;
+        c->h.tires(c->h.ud, 1u << k, in, o);
+        double slope = (o[k].F[d] - target[d] - f0) / h;
         *st[d] = x0;
         if (!(fabs(slope) > 0) || fabs(f0) < tol) break;
         double x = x0 - f0 / slope;
