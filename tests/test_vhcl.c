@@ -36,9 +36,7 @@ static void suspLinear(void* ud, const cmKcOut kc[4], const double q0[4], const 
   for (int k = 0; k < 4; k++) Q[k] = -t->ks[k] * (q0[k] + t->pre[k]) - t->cs[k] * qd0[k];
 }
 
-static void tireTest(void* ud, int k, const cmTireIn* in, cmTireOut* out) {
-  const TestCar* t = ud;
-  (void)k;
+static void tireOne(const TestCar* t, const cmTireIn* in, cmTireOut* out) {
   out->F[2] = in->fz;
   if (!t->friction) return;
   double vx = fabs(in->vP[0]) > 1 ? fabs(in->vP[0]) : 1;
@@ -47,6 +45,11 @@ static void tireTest(void* ud, int k, const cmTireIn* in, cmTireOut* out) {
   double lim = in->mu * in->fz;
   out->F[0] = fmax(-lim, fmin(lim, t->Ckappa * slip));
   out->F[1] = fmax(-lim, fmin(lim, -t->Calpha * atan2(in->vP[1], vx)));
+}
+
+static void tireTest(void* ud, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
+  for (int k = 0; k < 4; k++)
+    if (active & 1u << k) tireOne(ud, &in[k], &out[k]);
 }
 
 static void setup(cmVhcl* c, TestCar* t, double mb, double xc, double mw, double ks, double kt) {
@@ -74,7 +77,7 @@ static void setup(cmVhcl* c, TestCar* t, double mb, double xc, double mw, double
     w->side = (k & 1) ? CM_TIRE_RIGHT : CM_TIRE_LEFT;
     t->ks[k] = ks;
   }
-  c->h = (cmVhclHooks){.ud = t, .kin = kinVertical, .susp = suspLinear, .tire = tireTest};
+  c->h = (cmVhclHooks){.ud = t, .kin = kinVertical, .susp = suspLinear, .tires = tireTest};
   c->dt = 0.001;
   c->in.mu = 1;
   cm_vhclPlace(c, 0);
