@@ -182,27 +182,65 @@ static int calcSlot(cmSim* s, int* k, cmtSlot slot, const cmStepCtx* ctx) {
   return 0;
 }
 
+/* the sum of the checked doubles (the runs of adjacent quantities); NaN or Inf if one is.
+ * Lanes of four in vector registers where the compiler has them (GCC/clang vector
+ * extensions: two SSE2 or one AVX2 add per four doubles; the loads are memcpy, so no
+ * alignment is assumed); a chain of ~400 dependent scalar additions would cost its latency,
+ * ~4 cycles each, every step. */
+#if defined(__GNUC__)
+typedef double checkLanes __attribute__((vector_size(32)));
+#if defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static double checkSum(const cmCheckRun* run, int nrun) {
+  checkLanes a0 = {0, 0, 0, 0}, a1 = {0, 0, 0, 0};
+  double t = 0.0;
+  for (int r = 0; r < nrun; r++) {
+    const double* x = run[r].p;
+    int n = run[r].n, i = 0;
+    for (; i + 8 <= n; i += 8) {
+      checkLanes u, v;
+      memcpy(&u, x + i, sizeof u);
+      memcpy(&v, x + i + 4, sizeof v);
+      a0 += u;
+      a1 += v;
+    }
+    if (i + 4 <= n) {
+      checkLanes u;
+      memcpy(&u, x + i, sizeof u);
+      a0 += u;
+      i += 4;
+    }
+    for (; i < n; i++) t += x[i];
+  }
+  a0 += a1;
+  return t + ((a0[0] + a0[1]) + (a0[2] + a0[3]));
+}
+#else
+static double checkSum(const cmCheckRun* run, int nrun) {
+  double s0 = 0.0, s1 = 0.0;
+  for (int r = 0; r < nrun; r++) {
+    const double* x = run[r].p;
+    int n = run[r].n, i = 0;
+    for (; i + 1 < n; i += 2) {
+      s0 += x[i];
+      s1 += x[i + 1];
+    }
+    if (i < n) s0 += x[i];
+  }
+  return s0 + s1;
+}
+#endif
+
 /* the state after the cycle: every double quantity finite */
 static int healthy(cmSim* s) {
   /* a sum is finite if every term is: one test per cycle, the search only when it is not
    * (NaN and Inf propagate; a sum of finite terms that overflows only sends the check to the
-   * search, which then finds nothing). Four partial sums: one chain of ~400 dependent
-   * additions would cost its latency, ~4 cycles each, every step. */
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+   * search, which then finds nothing) */
+  double s1 = checkSum(s->checkrun, s->nrun);
   int i;
-  for (int r = 0; r < s->nrun; r++) {
-    const double* x = s->checkrun[r].p;
-    int n = s->checkrun[r].n;
-    for (i = 0; i + 3 < n; i += 4) {
-      s0 += x[i];
-      s1 += x[i + 1];
-      s2 += x[i + 2];
-      s3 += x[i + 3];
-    }
-    for (; i < n; i++) s0 += x[i];
-  }
   for (i = 0; i < s->nfloat; i++) s1 += cm_qGet(s->dict, s->checkidx[s->ncheck + i]);
-  if (isfinite((s0 + s1) + (s2 + s3))) return 1;
+  if (isfinite(s1)) return 1;
   for (i = 0; i < s->ncheck + s->nfloat; i++) {
     double v = cm_qGet(s->dict, s->checkidx[i]);
     if (!isfinite(v)) {
