@@ -1,6 +1,8 @@
 /* sim.c - the run context and the step loop */
 #include "sim.h"
 
+#include "util/clones.h"
+
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -189,9 +191,7 @@ static int calcSlot(cmSim* s, int* k, cmtSlot slot, const cmStepCtx* ctx) {
  * ~4 cycles each, every step. */
 #if defined(__GNUC__)
 typedef double checkLanes __attribute__((vector_size(32)));
-#if defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+CMU_CLONES
 static double checkSum(const cmCheckRun* run, int nrun) {
   checkLanes a0 = {0, 0, 0, 0}, a1 = {0, 0, 0, 0};
   double t = 0.0;

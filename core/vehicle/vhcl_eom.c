@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "util/clones.h"
 #include "util/fastmath.h"
 
 /* ---------------------------------------------------------------- 3-vectors */
@@ -76,14 +77,6 @@ static void cardanZXY(double Rc[3][3], const cardanSC* t) {
   Rc[2][0] = -cx * sy;
   Rc[2][1] = sx;
   Rc[2][2] = cx * cy;
-}
-
-/* angular velocity (Fr1) of Z-X-Y cardan angle rates d: dz e_z + dx Rz e_x + dy Rz Rx e_y */
-static void cardanRate(double om[3], const cardanSC* t, const double d[3]) {
-  double cx = t->cx, sx = t->sx, cz = t->cz, sz = t->sz;
-  om[0] = cz * d[0] - sz * cx * d[1];
-  om[1] = sz * d[0] + cz * cx * d[1];
-  om[2] = sx * d[1] + d[2];
 }
 
 /* ------------------------------------------------- the mass matrix by blocks */
@@ -242,22 +235,118 @@ void cm_vhclPlace(cmVhcl* c, double q0) {
   c->s.r[2] = z / nw;
 }
 
-/* one carrier's kinematics as far as its tire needs them, kept for the second pass */
-typedef struct carrierGeo {
-  double cpos[3];             /* wheel centre in Fr1 */
-  double Ik[3][3];            /* carrier inertia about its centre, Fr1 axes */
-  double ey[3];               /* spin axis, Fr1 */
-  double a[3], b[3], b1[3];   /* partial velocities of the centre and the angular ones (q0, q1) */
-  double cdot[3], omr[3];     /* centre velocity and angular velocity relative to the body */
-  double vk[3], omk[3];       /* absolute velocity of the centre and angular velocity */
-  double n[3], xH[3], yH[3];  /* road normal and FrH axes, Fr1 */
-  double rel1[3];             /* centre to contact point, Fr1 */
-  double fz;
-} carrierGeo;
+/* The four carriers side by side: every per-wheel quantity of the carrier pass is an array
+ * over the wheels (structure of arrays, x[i][k] = component i of wheel k), and each step of
+ * the arithmetic a loop over the four, which the compiler turns into vector instructions
+ * (two SSE2 or one AVX2 operation per four wheels). Each wheel's arithmetic is the scalar
+ * one, operation for operation, so the results do not depend on the vector width. The
+ * hooks (road, tires) and the sums over the wheels (mass sums, forces, energies) stay in
+ * wheel order. Lanes of absent wheels (a two-wheel trailer) are computed and ignored. */
+#define EACH for (int l = 0; l < 4; l++)
 
-/* pass 1 for carrier k: kinematics, the contact geometry, the normal load and the tire's
- * inputs (o->tin[k]); returns 1 if the tire is in contact (fz > 0), else 0 */
-static int carrierToTire(cmVhcl* c, int k, carrierGeo* gk) {
+typedef struct carriers4 {
+  double cpos[3][4];          /* wheel centre in Fr1 */
+  double I[6][4];             /* carrier inertia about its centre, Fr1 axes: 00 10 11 20 21 22 */
+  double ey[3][4];            /* spin axis, Fr1 */
+  double a[3][4], b[3][4], b1[3][4];  /* partial velocities of the centre, angular ones (q0, q1) */
+  double cdot[3][4], omr[3][4];       /* centre and angular velocity relative to the body */
+  double vk[3][4], omk[3][4];         /* absolute velocity of the centre, angular velocity */
+  double n[3][4], xH[3][4], yH[3][4]; /* road normal and FrH axes, Fr1 */
+  double rel1[3][4];                  /* centre to contact point, Fr1 */
+  double wc2[4];                      /* height of the centre in Fr0 */
+  double fz[4];
+} carriers4;
+
+/* r = a x b over the lanes (the operations of cross) */
+static inline void cross4(double r[3][4], const double a[3][4], const double b[3][4]) {
+  EACH {
+    double x = a[1][l] * b[2][l] - a[2][l] * b[1][l], y = a[2][l] * b[0][l] - a[0][l] * b[2][l],
+           z = a[0][l] * b[1][l] - a[1][l] * b[0][l];
+    r[0][l] = x;
+    r[1][l] = y;
+    r[2][l] = z;
+  }
+}
+/* the same with a the same vector in every lane (the body's w) */
+static inline void cross4s(double r[3][4], const double a[3], const double b[3][4]) {
+  EACH {
+    double x = a[1] * b[2][l] - a[2] * b[1][l], y = a[2] * b[0][l] - a[0] * b[2][l],
+           z = a[0] * b[1][l] - a[1] * b[0][l];
+    r[0][l] = x;
+    r[1][l] = y;
+    r[2][l] = z;
+  }
+}
+static inline void dot4(double r[4], const double a[3][4], const double b[3][4]) {
+  EACH r[l] = a[0][l] * b[0][l] + a[1][l] * b[1][l] + a[2][l] * b[2][l];
+}
+/* R x and R' x for the body's R and a vector per lane */
+static inline void matVec4(double r[3][4], const double M[3][3], const double a[3][4]) {
+  for (int i = 0; i < 3; i++) EACH r[i][l] = M[i][0] * a[0][l] + M[i][1] * a[1][l] + M[i][2] * a[2][l];
+}
+static inline void matTVec4(double r[3][4], const double M[3][3], const double a[3][4]) {
+  for (int i = 0; i < 3; i++) EACH r[i][l] = M[0][i] * a[0][l] + M[1][i] * a[1][l] + M[2][i] * a[2][l];
+}
+/* I x for the symmetric inertia per lane (rows as matVec reads the full matrix) */
+static inline void inertiaVec4(double r[3][4], const double I[6][4], const double a[3][4]) {
+  EACH {
+    double x = I[0][l] * a[0][l] + I[1][l] * a[1][l] + I[3][l] * a[2][l];
+    double y = I[1][l] * a[0][l] + I[2][l] * a[1][l] + I[4][l] * a[2][l];
+    double z = I[3][l] * a[0][l] + I[4][l] * a[1][l] + I[5][l] * a[2][l];
+    r[0][l] = x;
+    r[1][l] = y;
+    r[2][l] = z;
+  }
+}
+
+/* the carriers' inertias in Fr1 and spin axes from their cardan angles. Rc diag(I) Rc'; for
+ * a carrier symmetric about its axis (Ixx = Izz, as a wheel is) that is Ixx 1 + (Iyy - Ixx)
+ * ey ey', which needs only the axis ey, i.e. not the third angle (the axis of the Y turn is
+ * the wheel's own). ey is column 1 of cardanZXY either way. */
+static void carrierInertia4(const cmVhcl* c, carriers4* g, const double sx[4], const double cx[4],
+                            const double sz[4], const double cz[4]) {
+  const cmVhclWheelPrm* wp = c->p.wheel;
+  EACH {
+    g->ey[0][l] = -sz[l] * cx[l];
+    g->ey[1][l] = cz[l] * cx[l];
+    g->ey[2][l] = sx[l];
+  }
+  int sym = 1;
+  EACH sym &= wp[l].I[0] == wp[l].I[2];
+  if (sym) {
+    double ia[4], ie[4];
+    EACH {
+      ia[l] = wp[l].I[0];
+      ie[l] = wp[l].I[1] - wp[l].I[0];
+    }
+    static const int ii[6] = {0, 1, 1, 2, 2, 2}, jj[6] = {0, 0, 1, 0, 1, 2};
+    for (int m = 0; m < 6; m++) {
+      int i = ii[m], j = jj[m];
+      EACH g->I[m][l] = ie[l] * g->ey[i][l] * g->ey[j][l] + (i == j ? ia[l] : 0.0);
+    }
+    return;
+  }
+  for (int l = 0; l < 4; l++) {
+    cardanSC sc;
+    cardanSinCos(&sc, c->o.kc[l].r);
+    double Rc[3][3];
+    cardanZXY(Rc, &sc);
+    if (wp[l].I[0] == wp[l].I[2]) {
+      double ia = wp[l].I[0], ie = wp[l].I[1] - wp[l].I[0];
+      for (int i = 0, m = 0; i < 3; i++)
+        for (int j = 0; j <= i; j++, m++) g->I[m][l] = ie * g->ey[i][l] * g->ey[j][l] + (i == j ? ia : 0.0);
+    } else {
+      const double* I = wp[l].I;
+      for (int i = 0, m = 0; i < 3; i++)
+        for (int j = 0; j <= i; j++, m++)
+          g->I[m][l] = Rc[i][0] * I[0] * Rc[j][0] + Rc[i][1] * I[1] * Rc[j][1] + Rc[i][2] * I[2] * Rc[j][2];
+    }
+  }
+}
+
+/* pass 1: the carriers' kinematics, the contact geometry, the normal loads and the tires'
+ * inputs (o->tin); returns the wheels in contact (fz > 0) as bits */
+CMU_CLONES static unsigned carriersToTires(cmVhcl* c, int nw, carriers4* g) {
   const cmVhclPrm* p = &c->p;
   const cmVhclState* s = &c->s;
   cmVhclOut* o = &c->o;
@@ -266,162 +355,218 @@ static int carrierToTire(cmVhcl* c, int k, carrierGeo* gk) {
   const double* v = s->u;
   const double* w = s->u + 3;
   const double* qd0 = s->u + 6;
-  const cmVhclWheelPrm* wp = &p->wheel[k];
-  const cmKcOut* kc = &o->kc[k];
-  double* cpos = gk->cpos;
-  double Rc[3][3], *a = gk->a, *b = gk->b, *b1 = gk->b1, *cdot = gk->cdot, *omr = gk->omr;
-  for (int i = 0; i < 3; i++) cpos[i] = wp->pos0[i] + kc->t[i];
-  cardanSC sc;
-  /* inertia in Fr1: Rc diag(I) Rc'; for a carrier symmetric about its axis (Ixx = Izz,
-   * as a wheel is) that is Ixx 1 + (Iyy - Ixx) ey ey', which needs only the axis ey, i.e.
-   * not the third angle (the axis of the Y turn is the wheel's own) */
-  double (*Ik)[3] = gk->Ik, *ey = gk->ey;
-  if (wp->I[0] == wp->I[2]) {
-    cardanSinCosXZ(&sc, kc->r);
-    ey[0] = -sc.sz * sc.cx;                 /* column 1 of cardanZXY */
-    ey[1] = sc.cz * sc.cx;
-    ey[2] = sc.sx;
-    double ia = wp->I[0], ie = wp->I[1] - wp->I[0];
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j <= i; j++) Ik[i][j] = Ik[j][i] = ie * ey[i] * ey[j] + (i == j ? ia : 0.0);
-  } else {
-    cardanSinCos(&sc, kc->r);
-    cardanZXY(Rc, &sc);
-    for (int i = 0; i < 3; i++) {
-      ey[i] = Rc[i][1];
-      for (int j = 0; j <= i; j++)
-        Ik[i][j] = Ik[j][i] = Rc[i][0] * wp->I[0] * Rc[j][0] + Rc[i][1] * wp->I[1] * Rc[j][1] +
-                              Rc[i][2] * wp->I[2] * Rc[j][2];
-    }
+  const cmVhclWheelPrm* wp = p->wheel;
+  const cmKcOut* kc = o->kc;
+  double sx[4], cx[4], sz[4], cz[4];
+  for (int l = 0; l < 4; l++) {
+    cmu_sincos(kc[l].r[0], &sx[l], &cx[l]);
+    cmu_sincos(kc[l].r[2], &sz[l], &cz[l]);
   }
-  memcpy(a, kc->dt[0], 3 * sizeof *a);
-  cardanRate(b, &sc, kc->dr[0]);
-  cardanRate(b1, &sc, kc->dr[1]);
-  for (int i = 0; i < 3; i++) {
-    cdot[i] = a[i] * qd0[k] + kc->dt[1][i] * in->qd1[k];
-    omr[i] = b[i] * qd0[k] + b1[i] * in->qd1[k];
+  for (int i = 0; i < 3; i++) EACH g->cpos[i][l] = wp[l].pos0[i] + kc[l].t[i];
+  carrierInertia4(c, g, sx, cx, sz, cz);
+  for (int i = 0; i < 3; i++) EACH {
+    g->a[i][l] = kc[l].dt[0][i];
   }
-  double *vk = gk->vk, *omk = gk->omk;
-  cross(vk, w, cpos);
-  for (int i = 0; i < 3; i++) {
-    vk[i] += v[i] + cdot[i];
-    omk[i] = w[i] + omr[i];
+  /* cardanRate: angular velocity of the Z-X-Y angle rates d, dz e_z + dx Rz e_x + dy Rz Rx e_y */
+  EACH {
+    const double* d = kc[l].dr[0];
+    const double* e = kc[l].dr[1];
+    g->b[0][l] = cz[l] * d[0] - sz[l] * cx[l] * d[1];
+    g->b[1][l] = sz[l] * d[0] + cz[l] * cx[l] * d[1];
+    g->b[2][l] = sx[l] * d[1] + d[2];
+    g->b1[0][l] = cz[l] * e[0] - sz[l] * cx[l] * e[1];
+    g->b1[1][l] = sz[l] * e[0] + cz[l] * cx[l] * e[1];
+    g->b1[2][l] = sx[l] * e[1] + e[2];
+  }
+  for (int i = 0; i < 3; i++) EACH {
+    g->cdot[i][l] = g->a[i][l] * qd0[l] + kc[l].dt[1][i] * in->qd1[l];
+    g->omr[i][l] = g->b[i][l] * qd0[l] + g->b1[i][l] * in->qd1[l];
+  }
+  cross4s(g->vk, w, g->cpos);
+  for (int i = 0; i < 3; i++) EACH {
+    g->vk[i][l] += v[i] + g->cdot[i][l];
+    g->omk[i][l] = w[i] + g->omr[i][l];
   }
   /* tire contact: the point of the wheel plane closest to the road plane under the
    * wheel centre (flat ground z = 0 without a road). The road answers in Fr0; the
    * contact geometry is done in Fr1 (the normal turned once), where the carrier's
    * velocities and the Kane terms are. */
-  double wc0[3];
-  matVec(wc0, R, cpos);
-  axpy(wc0, 1, s->r);
-  double n0[3] = {0, 0, 1}, *n = gk->n, d[3], zr = 0, mu = in->mu;
-  if (c->h.surface) c->h.surface(c->h.ud, k, wc0[0], wc0[1], &zr, n0, &mu);
-  matTVec(n, R, n0);
-  double ny = dot(n, ey);
-  for (int i = 0; i < 3; i++) d[i] = -(n[i] - ny * ey[i]);
-  double dn = norm(d);
-  dn = 1.0 / dn;
-  for (int i = 0; i < 3; i++) d[i] *= dn;
-  /* centre to the road plane along d: n.(W + s d - (x, y, zr)) = 0 */
-  double nd = dot(n, d), hw = n0[2] * (wc0[2] - zr);
-  double dist = nd < -1e-9 ? -hw / nd : 1e9;
-  double defl = wp->R0 - dist;
-  double *rel1 = gk->rel1, rel0[3], P0[3];  /* wheel centre to contact point, Fr1 and Fr0 */
-  for (int i = 0; i < 3; i++) rel1[i] = (defl > 0 ? dist : wp->R0) * d[i];
-  matVec(rel0, R, rel1);
-  for (int i = 0; i < 3; i++) P0[i] = wc0[i] + rel0[i];
-  memcpy(o->wc0[k], wc0, sizeof wc0);
-  memcpy(o->P0[k], P0, sizeof P0);
-  double *xH = gk->xH, *yH = gk->yH;
-  cross(xH, ey, n);
-  double nx = norm(xH);
-  nx = 1.0 / nx;
-  for (int i = 0; i < 3; i++) xH[i] *= nx;
-  cross(yH, n, xH);
-  /* velocity of the contact point */
-  double vP[3], wxr[3];
-  cross(wxr, omk, rel1);
-  for (int i = 0; i < 3; i++) vP[i] = vk[i] + wxr[i];
-  double fz = 0;
-  if (defl > 0) {
-    fz = wp->cz * defl - wp->dz * dot(vP, n);
-    if (fz < 0) fz = 0;
-    o->etire += 0.5 * wp->cz * defl * defl;
+  double wc0[3][4], n0[3][4], zr[4], mu[4];
+  matVec4(wc0, R, g->cpos);
+  for (int i = 0; i < 3; i++) EACH wc0[i][l] += 1 * s->r[i];
+  EACH {
+    n0[0][l] = 0;
+    n0[1][l] = 0;
+    n0[2][l] = 1;
+    zr[l] = 0;
+    mu[l] = in->mu;
   }
-  o->fz[k] = fz;
-  gk->fz = fz;
-  cmTireIn* ti = &o->tin[k];
-  ti->vP[0] = dot(vP, xH);
-  ti->vP[1] = dot(vP, yH);
-  ti->vP[2] = 0;
-  ti->omega = s->om[k];
-  ti->fz = fz;
-  /* inclination (ISO 8855, as the MF tire wants it): positive for a positive rotation
-   * about FrH x, the top of the wheel to the right; the axis ey then points up: ny > 0 */
-  ti->camber = asin(ny);
-  ti->mu = mu;
-  ti->dt = c->dt;
-  return fz > 0;
+  if (c->h.surface)
+    for (int k = 0; k < nw; k++) {
+      double nk[3] = {0, 0, 1};
+      c->h.surface(c->h.ud, k, wc0[0][k], wc0[1][k], &zr[k], nk, &mu[k]);
+      for (int i = 0; i < 3; i++) n0[i][k] = nk[i];
+    }
+  double ny[4], d[3][4], dn[4], nd[4], dist[4], defl[4], rel0[3][4];
+  double (*n)[4] = g->n, (*ey)[4] = g->ey, (*rel1)[4] = g->rel1;
+  matTVec4(n, R, n0);
+  dot4(ny, n, ey);
+  for (int i = 0; i < 3; i++) EACH d[i][l] = -(n[i][l] - ny[l] * ey[i][l]);
+  dot4(dn, d, d);
+  EACH dn[l] = 1.0 / sqrt(dn[l]);
+  for (int i = 0; i < 3; i++) EACH d[i][l] *= dn[l];
+  /* centre to the road plane along d: n.(W + s d - (x, y, zr)) = 0 */
+  dot4(nd, n, d);
+  EACH {
+    double hw = n0[2][l] * (wc0[2][l] - zr[l]);
+    dist[l] = nd[l] < -1e-9 ? -hw / nd[l] : 1e9;
+    defl[l] = wp[l].R0 - dist[l];
+  }
+  for (int i = 0; i < 3; i++) EACH rel1[i][l] = (defl[l] > 0 ? dist[l] : wp[l].R0) * d[i][l];
+  matVec4(rel0, R, rel1);                   /* wheel centre to contact point in Fr0 */
+  for (int k = 0; k < nw; k++)
+    for (int i = 0; i < 3; i++) {
+      o->wc0[k][i] = wc0[i][k];
+      o->P0[k][i] = wc0[i][k] + rel0[i][k];
+    }
+  EACH g->wc2[l] = wc0[2][l];
+  double (*xH)[4] = g->xH, nx[4];
+  cross4(xH, ey, n);
+  dot4(nx, xH, xH);
+  EACH nx[l] = 1.0 / sqrt(nx[l]);
+  for (int i = 0; i < 3; i++) EACH xH[i][l] *= nx[l];
+  cross4(g->yH, n, xH);
+  /* velocity of the contact point */
+  double vP[3][4], vPn[4], vx[4], vy[4];
+  cross4(vP, g->omk, rel1);
+  for (int i = 0; i < 3; i++) EACH vP[i][l] = g->vk[i][l] + vP[i][l];
+  dot4(vPn, vP, n);
+  dot4(vx, vP, xH);
+  dot4(vy, vP, g->yH);
+  EACH {
+    double fz = wp[l].cz * defl[l] - wp[l].dz * vPn[l];
+    fz = fz < 0 ? 0 : fz;
+    g->fz[l] = defl[l] > 0 ? fz : 0;
+  }
+  unsigned active = 0;
+  for (int k = 0; k < nw; k++) {
+    double fz = g->fz[k];
+    if (defl[k] > 0) o->etire += 0.5 * wp[k].cz * defl[k] * defl[k];
+    o->fz[k] = fz;
+    cmTireIn* ti = &o->tin[k];
+    ti->vP[0] = vx[k];
+    ti->vP[1] = vy[k];
+    ti->vP[2] = 0;
+    ti->omega = s->om[k];
+    ti->fz = fz;
+    /* inclination (ISO 8855, as the MF tire wants it): positive for a positive rotation
+     * about FrH x, the top of the wheel to the right; the axis ey then points up: ny > 0 */
+    ti->camber = asin(ny[k]);
+    ti->mu = mu[k];
+    ti->dt = c->dt;
+    if (fz > 0) active |= 1u << k;
+  }
+  return active;
 }
 
-/* pass 2 for carrier k, after the tires: the tire's force and torque in Fr1, the spin
- * torque, and the carrier's Kane terms into the mass sums and generalized forces */
-static void carrierForces(cmVhcl* c, int k, const double g1[3], const carrierGeo* gk, massSum* ms,
-                          double f[CM_VHCL_NU]) {
+/* pass 2, after the tires: the tire forces and torques in Fr1, the spin torques, and the
+ * carriers' Kane terms into the mass sums and generalized forces */
+CMU_CLONES static void carriersForces(cmVhcl* c, int nw, const double g1[3], const carriers4* g, massSum* ms,
+                           double f[CM_VHCL_NU]) {
   const cmVhclPrm* p = &c->p;
   const cmVhclState* s = &c->s;
   cmVhclOut* o = &c->o;
   const cmVhclInput* in = &c->in;
   const double* w = s->u + 3;
-  const cmVhclWheelPrm* wp = &p->wheel[k];
-  const cmKcOut* kc = &o->kc[k];
-  const double *n = gk->n, *xH = gk->xH, *yH = gk->yH, *rel1 = gk->rel1, *ey = gk->ey;
-  const double *cdot = gk->cdot, *vk = gk->vk, *omr = gk->omr, *omk = gk->omk, *b1 = gk->b1;
-  double fz = gk->fz;
-  const cmTireOut* to = &o->tout[k];
-  double Fk1[3], Tk1[3];
-  for (int i = 0; i < 3; i++) {
-    Fk1[i] = to->F[0] * xH[i] + to->F[1] * yH[i] + fz * n[i];
-    Tk1[i] = to->T[0] * xH[i] + to->T[1] * yH[i] + to->T[2] * n[i];
+  const cmVhclWheelPrm* wp = p->wheel;
+  const cmKcOut* kc = o->kc;
+  const cmTireOut* to = o->tout;
+  const double (*ey)[4] = g->ey;
+  double F[3][4], T[3][4], Tw[3][4], tau[4], lx[3][4], lxe[4];
+  for (int i = 0; i < 3; i++) EACH {
+    F[i][l] = to[l].F[0] * g->xH[i][l] + to[l].F[1] * g->yH[i][l] + g->fz[l] * g->n[i][l];
+    T[i][l] = to[l].T[0] * g->xH[i][l] + to[l].T[1] * g->yH[i][l] + to[l].T[2] * g->n[i][l];
   }
   /* torque about the wheel centre; its part about the axis spins the wheel */
-  double Tw[3];
-  cross(Tw, rel1, Fk1);
-  axpy(Tk1, 1, Tw);
-  memcpy(o->Mtire1[k], Tk1, sizeof Tk1);
-  double tau = dot(Tk1, ey);
-  o->tauSpin[k] = tau;
-  o->dTauSpin[k] = 0.0;
-  if (to->dFxdOm != 0.0) {          /* the lever of Fx about the axis, (rel1 x xH).ey */
-    double lx[3];
-    cross(lx, rel1, xH);
-    o->dTauSpin[k] = fmin(0.0, dot(lx, ey) * to->dFxdOm);
+  cross4(Tw, g->rel1, F);
+  for (int i = 0; i < 3; i++) EACH T[i][l] += 1 * Tw[i][l];
+  dot4(tau, T, ey);
+  cross4(lx, g->rel1, g->xH);               /* the lever of Fx about the axis, (rel1 x xH).ey */
+  dot4(lxe, lx, ey);
+  for (int k = 0; k < nw; k++) {
+    for (int i = 0; i < 3; i++) {
+      o->Mtire1[k][i] = T[i][k];
+      o->Ftire1[k][i] = F[i][k];
+    }
+    o->tauSpin[k] = tau[k];
+    o->dTauSpin[k] = to[k].dFxdOm != 0.0 ? fmin(0.0, lxe[k] * to[k].dFxdOm) : 0.0;
   }
   /* what the carrier feels: the rest of the tire torque, and the reaction of drive and
    * brake about the axis (the applied brake torque is found in cm_vhclStep) */
-  axpy(Tk1, -tau, ey);
-  memcpy(o->Ftire1[k], Fk1, sizeof Fk1);
+  for (int i = 0; i < 3; i++) EACH T[i][l] += -tau[l] * ey[i][l];
   /* Kane terms of the carrier: F - m a_rem, T - I al_rem - om x I om */
-  double arem[3], alrem[3], Iom[3], gyr[3], Fc[3], Tc[3], tmp[3];
-  for (int i = 0; i < 3; i++) tmp[i] = cdot[i] + vk[i];
-  cross(arem, w, tmp);                     /* w x cdot + w x vk */
-  for (int i = 0; i < 3; i++) arem[i] += kc->dt[1][i] * in->qdd1[k];
-  cross(alrem, w, omr);
-  axpy(alrem, in->qdd1[k], b1);
-  matVec(Iom, gk->Ik, omk);
-  cross(gyr, omk, Iom);
-  double Ial[3];
-  matVec(Ial, gk->Ik, alrem);
-  for (int i = 0; i < 3; i++) {
-    Fc[i] = wp->mass * (g1[i] - arem[i]) + Fk1[i];
-    Tc[i] = Tk1[i] - Ial[i] - gyr[i];
+  double tmp[3][4], arem[3][4], alrem[3][4], Iom[3][4], gyr[3][4], Ial[3][4];
+  for (int i = 0; i < 3; i++) EACH tmp[i][l] = g->cdot[i][l] + g->vk[i][l];
+  cross4s(arem, w, tmp);                    /* w x cdot + w x vk */
+  for (int i = 0; i < 3; i++) EACH arem[i][l] += kc[l].dt[1][i] * in->qdd1[l];
+  cross4s(alrem, w, g->omr);
+  for (int i = 0; i < 3; i++) EACH alrem[i][l] += in->qdd1[l] * g->b1[i][l];
+  inertiaVec4(Iom, g->I, g->omk);
+  cross4(gyr, g->omk, Iom);
+  inertiaVec4(Ial, g->I, alrem);
+  for (int i = 0; i < 3; i++) EACH {
+    F[i][l] = wp[l].mass * (g1[i] - arem[i][l]) + F[i][l];
+    T[i][l] = T[i][l] - Ial[i][l] - gyr[i][l];
   }
-  addBody(ms, o, f, wp->mass, gk->Ik, gk->cpos, gk->a, gk->b, k, Fc, Tc);
-  o->ekin += 0.5 * (wp->mass * dot(vk, vk) + dot(omk, Iom)) + 0.5 * wp->Ispin * s->om[k] * s->om[k];
-  o->epot += wp->mass * p->g * o->wc0[k][2];
+  /* addBody's terms for each carrier (velocity v + w x c + a qd, angular velocity w + b qd):
+   * generalized force V'F = [F ; c x F ; a.F], W'T = [0 ; T ; b.T]; mass sums m, m c and
+   * m ((c.c) 1 - c c') + I; column of the compression speed [m a ; m c x a + I b], diagonal
+   * m a.a + b.I b */
+  double cF[3][4], cc[4], J[6][4], ca[3][4], Ib[3][4], aF[4], bT[4], aa[4], bIb[4], ek[4], vv[4], oI[4];
+  const double (*cp)[4] = g->cpos;
+  cross4(cF, cp, F);
+  for (int i = 0; i < 3; i++) EACH cF[i][l] += T[i][l];
+  dot4(cc, cp, cp);
+  EACH {
+    double m = wp[l].mass;
+    J[0][l] = m * (cc[l] - cp[0][l] * cp[0][l]) + g->I[0][l];
+    J[1][l] = g->I[1][l] - m * cp[1][l] * cp[0][l];
+    J[2][l] = m * (cc[l] - cp[1][l] * cp[1][l]) + g->I[2][l];
+    J[3][l] = g->I[3][l] - m * cp[2][l] * cp[0][l];
+    J[4][l] = g->I[4][l] - m * cp[2][l] * cp[1][l];
+    J[5][l] = m * (cc[l] - cp[2][l] * cp[2][l]) + g->I[5][l];
+  }
+  cross4(ca, cp, g->a);
+  inertiaVec4(Ib, g->I, g->b);
+  dot4(aF, g->a, F);
+  dot4(bT, g->b, T);
+  dot4(aa, g->a, g->a);
+  dot4(bIb, g->b, Ib);
+  dot4(vv, g->vk, g->vk);
+  dot4(oI, g->omk, Iom);
+  EACH ek[l] = 0.5 * (wp[l].mass * vv[l] + oI[l]) + 0.5 * wp[l].Ispin * s->om[l] * s->om[l];
+  for (int k = 0; k < nw; k++) {
+    double m = wp[k].mass;
+    for (int i = 0; i < 3; i++) {
+      f[i] += F[i][k];
+      f[3 + i] += cF[i][k];
+    }
+    ms->m += m;
+    for (int i = 0; i < 3; i++) ms->mc[i] += m * cp[i][k];
+    for (int j = 0; j < 6; j++) ms->J[j] += J[j][k];
+    f[6 + k] += aF[k] + bT[k];
+    double* Bk = o->Mcol[k];
+    for (int i = 0; i < 3; i++) {
+      Bk[i] = m * g->a[i][k];
+      Bk[3 + i] = m * ca[i][k] + Ib[i][k];
+    }
+    o->Mqq[k] = m * aa[k] + bIb[k];
+    o->ekin += ek[k];
+    o->epot += m * p->g * g->wc2[k];
+  }
 }
 
-int cm_vhclEval(cmVhcl* c) {
+CMU_CLONES int cm_vhclEval(cmVhcl* c) {
   const cmVhclPrm* p = &c->p;
   cmVhclState* s = &c->s;
   cmVhclOut* o = &c->o;
@@ -491,14 +636,12 @@ int cm_vhclEval(cmVhcl* c) {
   o->etire = 0;
   /* the carriers, in two passes around one call of the tire hook for all wheels (the tires
    * are evaluated as a batch): the kinematics up to the tire inputs, then the forces */
-  carrierGeo geo[4];
-  unsigned active = 0;
-  for (int k = 0; k < nw; k++) {
-    if (carrierToTire(c, k, &geo[k]) > 0) active |= 1u << k;
-    else memset(&o->tout[k], 0, sizeof o->tout[k]);
-  }
+  carriers4 geo;
+  unsigned active = carriersToTires(c, nw, &geo);
+  for (int k = 0; k < nw; k++)
+    if (!(active & 1u << k)) memset(&o->tout[k], 0, sizeof o->tout[k]);
   if (active) c->h.tires(c->h.ud, active, o->tin, o->tout);
-  for (int k = 0; k < nw; k++) carrierForces(c, k, g1, &geo[k], &ms, f);
+  carriersForces(c, nw, g1, &geo, &ms, f);
   /* body kinetic energy */
   o->ekin += 0.5 * (p->mass * dot(vb, vb) + dot(w, Iw));
 
