@@ -15,4 +15,13 @@
 #define CMU_CLONES
 #endif
 
+/* a small loop of known bounds unrolled whole (before a for statement) */
+#if defined(__GNUC__) && !defined(__clang__)
+#define CMU_UNROLL _Pragma("GCC unroll 8")
+#elif defined(__clang__)
+#define CMU_UNROLL _Pragma("unroll")
+#else
+#define CMU_UNROLL
+#endif
+
 #endif

@@ -147,41 +147,43 @@ static void bodyBlock(double A[6][6], const massSum* ms) {
  * diagonal), which leaves the 6 x 6 Schur complement S = A - B D^-1 B' for the body speeds
  * (positive definite when M is), solved by Cholesky; then udot_q = (f_q - B_q' udot_b) / D_q.
  * -1 if S is not positive definite. */
-static int blockSolve(const cmVhclOut* o, const massSum* ms, const double f[CM_VHCL_NU],
-                      double x[CM_VHCL_NU]) {
+CMU_CLONES static int blockSolve(const cmVhclOut* o, const massSum* ms, const double f[CM_VHCL_NU],
+                                 double x[CM_VHCL_NU]) {
   double S[6][6], r[6];
   bodyBlock(S, ms);
   for (int i = 0; i < 6; i++) r[i] = f[i];
   for (int k = 0; k < 4; k++) {
     const double* Bk = o->Mcol[k];
     double id = 1.0 / o->Mqq[k];
+    /* whole rows, though only the lower triangle is used: a fixed-length loop vectorises */
     for (int i = 0; i < 6; i++) {
       double bi = Bk[i] * id;
       r[i] -= bi * f[6 + k];
-      for (int j = 0; j <= i; j++) S[i][j] -= bi * Bk[j];
+      for (int j = 0; j < 6; j++) S[i][j] -= bi * Bk[j];
     }
   }
-  /* Cholesky S = L L' in the lower triangle */
-  for (int j = 0; j < 6; j++) {
+  /* Cholesky S = L L' in the lower triangle; the loops unrolled whole (GCC does not by
+   * itself for triangular bounds): no loop overhead on a 6 x 6 */
+  CMU_UNROLL for (int j = 0; j < 6; j++) {
     double s = S[j][j];
-    for (int k = 0; k < j; k++) s -= S[j][k] * S[j][k];
+    CMU_UNROLL for (int k = 0; k < j; k++) s -= S[j][k] * S[j][k];
     if (!(s > 0)) return -1;
     double d = sqrt(s), id = 1.0 / d;
     S[j][j] = d;
-    for (int i = j + 1; i < 6; i++) {
+    CMU_UNROLL for (int i = j + 1; i < 6; i++) {
       double t = S[i][j];
-      for (int k = 0; k < j; k++) t -= S[i][k] * S[j][k];
+      CMU_UNROLL for (int k = 0; k < j; k++) t -= S[i][k] * S[j][k];
       S[i][j] = t * id;
     }
   }
-  for (int i = 0; i < 6; i++) {                /* L y = r */
+  CMU_UNROLL for (int i = 0; i < 6; i++) {     /* L y = r */
     double t = r[i];
-    for (int k = 0; k < i; k++) t -= S[i][k] * r[k];
+    CMU_UNROLL for (int k = 0; k < i; k++) t -= S[i][k] * r[k];
     r[i] = t / S[i][i];
   }
-  for (int i = 5; i >= 0; i--) {               /* L' x = y */
+  CMU_UNROLL for (int i = 5; i >= 0; i--) {    /* L' x = y */
     double t = r[i];
-    for (int k = i + 1; k < 6; k++) t -= S[k][i] * r[k];
+    CMU_UNROLL for (int k = i + 1; k < 6; k++) t -= S[k][i] * r[k];
     r[i] = t / S[i][i];
   }
   for (int i = 0; i < 6; i++) x[i] = r[i];
