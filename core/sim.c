@@ -9,6 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* runs of adjacent checked doubles shorter than this are checked one by one */
+#define CM_CHECK_RUNMIN 8
+
 cmSim* cm_simNew(const cmSimConfig* cfg, char* err, size_t nerr) {
   if (!(cfg->dt > 0.0) || !(cfg->dt <= 1.0) || !isfinite(cfg->tend)) {
     snprintf(err, nerr, "step %g s outside (0, 1] or end time not finite", cfg->dt);
@@ -44,6 +47,7 @@ void cm_simFree(cmSim* s) {
   cm_dictFree(s->dict);
   free(s->checkidx);
   free(s->checkrun);
+  free(s->checkone);
   free(s);
 }
 
@@ -134,8 +138,9 @@ int cm_simStart(cmSim* s, char* err, size_t nerr) {
   size_t cap = (size_t)(n > 0 ? n : 1);
   s->checkidx = malloc(cap * sizeof *s->checkidx);
   s->checkrun = malloc(cap * sizeof *s->checkrun);
+  s->checkone = malloc(cap * sizeof *s->checkone);
   uintptr_t* addr = malloc(cap * sizeof *addr);
-  if (!s->checkidx || !s->checkrun || !addr) {
+  if (!s->checkidx || !s->checkrun || !s->checkone || !addr) {
     free(addr);
     snprintf(err, nerr, "out of memory");
     return -1;
@@ -158,6 +163,16 @@ int cm_simStart(cmSim* s, char* err, size_t nerr) {
     else s->checkrun[s->nrun++] = (cmCheckRun){(const double*)addr[i], 1};
   }
   free(addr);
+  /* a short run costs more as a run (the loop's set-up) than as single doubles */
+  int nlong = 0;
+  s->none = 0;
+  for (int r = 0; r < s->nrun; r++) {
+    cmCheckRun run = s->checkrun[r];
+    if (run.n >= CM_CHECK_RUNMIN) s->checkrun[nlong++] = run;
+    else
+      for (int i = 0; i < run.n; i++) s->checkone[s->none++] = run.p + i;
+  }
+  s->nrun = nlong;
   s->nfloat = 0;
   for (int i = 0; i < n; i++)
     if (cm_dictType(s->dict, i) == CM_QFLOAT) s->checkidx[s->ncheck + s->nfloat++] = i;
@@ -237,8 +252,14 @@ static int healthy(cmSim* s) {
   /* a sum is finite if every term is: one test per cycle, the search only when it is not
    * (NaN and Inf propagate; a sum of finite terms that overflows only sends the check to the
    * search, which then finds nothing) */
-  double s1 = checkSum(s->checkrun, s->nrun);
+  double s1 = checkSum(s->checkrun, s->nrun), s2 = 0.0;
   int i;
+  for (i = 0; i + 1 < s->none; i += 2) {
+    s1 += *s->checkone[i];
+    s2 += *s->checkone[i + 1];
+  }
+  if (i < s->none) s1 += *s->checkone[i];
+  s1 += s2;
   for (i = 0; i < s->nfloat; i++) s1 += cm_qGet(s->dict, s->checkidx[s->ncheck + i]);
   if (isfinite(s1)) return 1;
   for (i = 0; i < s->ncheck + s->nfloat; i++) {

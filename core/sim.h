@@ -68,8 +68,10 @@ typedef struct cmSim {
   char endmsg[256];           /* and why */
   char warn[512];             /* the last warning text */
   int* checkidx;              /* double quantities checked for NaN/Inf each cycle (ncheck) */
-  cmCheckRun* checkrun;       /* ... their storage as runs of adjacent doubles (nrun) */
-  int ncheck, nrun;
+  cmCheckRun* checkrun;       /* ... their storage as runs of adjacent doubles (nrun, the
+                               * runs of CM_CHECK_RUNMIN and more) */
+  const double** checkone;    /* ... and the doubles of the shorter runs one by one (none) */
+  int ncheck, nrun, none;
   int nfloat;                 /* float quantities checked after the doubles in checkidx */
   cmStateVar state[CM_MAXSTATE];     /* snapshot state (nstate) */
   int nstate;
