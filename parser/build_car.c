@@ -206,7 +206,7 @@ int cmi_wheelTireMount(cmiWheelTire* w, int side, cmVhclWheelPrm* wp, const char
 }
 
 static cmiWheelTire carWheel(cmCar* c, int k) {
-  cmiWheelTire w = {&c->tkind[k], &c->tcoef[k], &c->tire[k], &c->trtp[k], &c->trt[k]};
+  cmiWheelTire w = {&c->tires.kind[k], &c->tires.coef[k], &c->tires.mf[k], &c->tires.rtp[k], &c->tires.rt[k]};
   return w;
 }
 

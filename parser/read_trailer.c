@@ -115,11 +115,11 @@ static int tires(cmiFile* f, const cmiProject* proj, cmTrailer* t, cmiDiag* dg) 
       continue;
     }
     snprintf(paths[k], sizeof paths[k], "%s", path);
-    cmiWheelTire wk = {&t->tkind[k], &t->tcoef[k], &t->tire[k], &t->trtp[k], &t->trt[k]};
+    cmiWheelTire wk = {&t->tires.kind[k], &t->tires.coef[k], &t->tires.mf[k], &t->tires.rtp[k], &t->tires.rt[k]};
     int j = 0;
     while (j < k && !(loaded[j] && strcmp(paths[j], path) == 0)) j++;
     if (j < k) {
-      cmiWheelTire wj = {&t->tkind[j], &t->tcoef[j], &t->tire[j], &t->trtp[j], &t->trt[j]};
+      cmiWheelTire wj = {&t->tires.kind[j], &t->tires.coef[j], &t->tires.mf[j], &t->tires.rtp[j], &t->tires.rt[j]};
       cmi_wheelTireShare(&wk, &wj);
     } else if (cmi_wheelTireLoad(&wk, path, dg) < 0) {
       bad = 1;

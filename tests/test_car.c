@@ -216,9 +216,9 @@ static void coast_down(void) {
     for (int i = 0; i < n; i++) {
       ENSURE(cm_simStep(r.sim) == CM_SIM_RUNNING);
       for (int k = 0; k < 4; k++) {
-        double R0 = c->tcoef[k].UNLOADED_RADIUS, rl = R0 - c->Fz[k] / c->tcoef[k].VERTICAL_STIFFNESS;
+        double R0 = c->tires.coef[k].UNLOADED_RADIUS, rl = R0 - c->Fz[k] / c->tires.coef[k].VERTICAL_STIFFNESS;
         double re = c->vx / c->wspd[k];
-        fsum += c->tcoef[k].QSY1 * R0 * c->Fz[k] / rl / n;
+        fsum += c->tires.coef[k].QSY1 * R0 * c->Fz[k] / rl / n;
         msum += c->v.p.wheel[k].Ispin / (rl * re) / n;
       }
     }

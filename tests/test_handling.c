@@ -96,7 +96,7 @@ static void params(Rig* r, double v, Prm* P) {
   static const char* const ax[2] = {"SuspF", "SuspR"};
   double zo[2], hw[2];
   for (int i = 0; i < 2; i++) {
-    const cmTireMF52Coef* tc = &c->tcoef[2 * i];
+    const cmTireMF52Coef* tc = &c->tires.coef[2 * i];
     const cmVhclWheelPrm* w = &vp->wheel[2 * i];
     double fz = P->fz[2 * i];
     /* cornering stiffness C = -dFy/dalpha at zero slip and camber (MF: Fy opposes the
@@ -248,7 +248,7 @@ static void turns(int clean) {
     cmCar* c = rg.car;
     ENSURE(!c->hasAero && c->hasSteer);
     if (clean)
-      for (int k = 0; k < 4; k++) cleanTire(&c->tcoef[k]);   /* the tires point at these */
+      for (int k = 0; k < 4; k++) cleanTire(&c->tires.coef[k]);   /* the tires point at these */
     double v = speeds[s] / 3.6;
     Prm P;
     params(&rg, v, &P);

@@ -86,11 +86,7 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
 
 static void hookTires(void* ud, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
   cmTrailer* t = ud;
-  for (int k = 0; k < 4; k++) {
-    if (!(active & 1u << k)) continue;
-    if (t->tkind[k] != 0) cm_tireRTEval(&t->trt[k], &in[k], &out[k]);
-    else cm_tireMF52Eval(&t->tire[k], &in[k], &out[k]);
-  }
+  cm_tireSetEval(&t->tires, active, in, out);
 }
 
 /* the same model as the car's (11.8): moment moved from Aero.pos to the Fr1 origin */
@@ -116,8 +112,7 @@ void cm_trailerBindHooks(cmTrailer* t) {
 
 void cm_trailerFree(cmTrailer* t) {
   if (!t) return;
-  for (int k = 0; k < 4; k++)
-    if (t->tkind[k] == 1) cm_tireRTFree(&t->trtp[k]);
+  cm_tireSetFree(&t->tires);
   if (t->hasAero) cm_aeroFree(&t->aero);
   free(t);
 }
@@ -387,11 +382,6 @@ static void place(cmTrailer* t) {
 
 static void coupleAtRest(void* ud) { hitch(ud, 0.0); }
 
-static void treadOf(int kind, cmTireMF52* mf, cmTireRT* rt, double* st[2]) {
-  st[0] = kind != 0 ? &rt->u : &mf->u;
-  st[1] = kind != 0 ? &rt->v : &mf->v;
-}
-
 /* the horizontal balance at rest, held by the treads (docs/MODELS.md "Trailer", Start):
  * the trailer's tires roll free (Fx = 0) and carry its yaw moment by an equal lateral force
  * on each wheel against the hitch; the car's tires take what is left on the car (the hitch's
@@ -407,9 +397,9 @@ static void holdTreads(cmTrailer* t) {
   double dyT = lever != 0 ? -tv->o.f[5] / lever : 0;
   for (int k = 0; k < nw; k++) {
     double* st[2], target[2] = {0.0, tv->o.tout[k].F[1] + dyT};
-    treadOf(t->tkind[k], &t->tire[k], &t->trt[k], st);
+    cm_tireSetTread(&t->tires, k, st);
     cm_vhclTreadHold(tv, k, st, target, 1e-6);
-    if (t->tkind[k] != 0) t->trt[k].w = t->trt[k].v;
+    cm_tireSetTreadSet(&t->tires, k);
   }
   cmCar* c = t->car;
   double xf = 0.5 * (cv->p.wheel[CM_FL].pos0[0] + cv->p.wheel[CM_FR].pos0[0]);
@@ -420,9 +410,9 @@ static void holdTreads(cmTrailer* t) {
   double b = -0.5 * f1 - a;
   for (int k = 0; k < 4; k++) {
     double* st[2], target[2] = {cv->o.tout[k].F[0] - 0.25 * f0, cv->o.tout[k].F[1] + (k < 2 ? a : b)};
-    treadOf(c->tkind[k], &c->tire[k], &c->trt[k], st);
+    cm_tireSetTread(&c->tires, k, st);
     cm_vhclTreadHold(cv, k, st, target, 1e-6);
-    if (c->tkind[k] != 0) c->trt[k].w = c->trt[k].v;
+    cm_tireSetTreadSet(&c->tires, k);
   }
 }
 
@@ -436,8 +426,8 @@ static int settlePair(cmTrailer* t, int nfree, int nmin, double tol, int maxstep
   int n, ok = 0;
   for (n = 1; n <= maxsteps; n++) {
     for (int k = 0; k < 4 && n <= nfree; k++) {
-      t->tire[k].u = t->trt[k].u = 0;
-      t->car->tire[k].u = t->car->trt[k].u = 0;
+      t->tires.mf[k].u = t->tires.rt[k].u = 0;
+      t->car->tires.mf[k].u = t->car->tires.rt[k].u = 0;
     }
     hitch(t, 0.0);
     if (cm_vhclStep(&t->v) < 0 || cm_vhclStep(cv) < 0) break;
@@ -484,8 +474,8 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
   cmVhclState car0 = cv->s;
   cmTireMF52 mf0[4];
   cmTireRT rt0[4];
-  memcpy(mf0, car->tire, sizeof mf0);
-  memcpy(rt0, car->trt, sizeof rt0);
+  memcpy(mf0, car->tires.mf, sizeof mf0);
+  memcpy(rt0, car->tires.rt, sizeof rt0);
   place(t);
   t->staticIter = cm_vhclStaticPair(cv, &t->v, coupleAtRest, holdPass, t, 80, 1e-12);
   /* then damped steps for what is left (nothing, when the static solution holds) */
@@ -496,9 +486,9 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
      * axle sinking in would otherwise pull the hitch with kN), then the tires hold the
      * pair where it is; the tires creep laterally at standstill, slowly */
     cv->s = car0;
-    memcpy(car->tire, mf0, sizeof mf0);
-    memcpy(car->trt, rt0, sizeof rt0);
-    for (int k = 0; k < 4; k++) t->tire[k].u = t->tire[k].v = t->trt[k].u = t->trt[k].v = t->trt[k].w = 0;
+    memcpy(car->tires.mf, mf0, sizeof mf0);
+    memcpy(car->tires.rt, rt0, sizeof rt0);
+    for (int k = 0; k < 4; k++) cm_tireSetRelax(&t->tires, k);
     memset(t->v.s.u, 0, sizeof t->v.s.u);
     memset(t->v.s.q0, 0, sizeof t->v.s.q0);
     place(t);
@@ -526,15 +516,12 @@ int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
     matTVec(ss[b]->u, R, v0);
   }
   for (int k = 0; k < 2 * t->nAxle; k++) {
-    double re = t->tkind[k] != 0 ? t->trt[k].p->kinRollRadius
-                                 : cm_tireMF52Re(&t->tcoef[k], t->v.o.fz[k]);
+    double re = cm_tireSetRollRadius(&t->tires, k, t->v.o.fz[k]);
     t->v.s.om[k] = re > 0 ? ukeep[0] / re : 0;
   }
   for (int k = 0; k < 4 && rolling; k++) {
-    t->tire[k].u = t->tire[k].v = 0;
-    t->trt[k].u = t->trt[k].v = t->trt[k].w = 0;
-    car->tire[k].u = car->tire[k].v = 0;
-    car->trt[k].u = car->trt[k].v = car->trt[k].w = 0;
+    cm_tireSetRelax(&t->tires, k);
+    cm_tireSetRelax(&car->tires, k);
   }
   hitch(t, 0.0);
   if (cm_vhclEval(&t->v) < 0 || cm_vhclEval(cv) < 0) {
@@ -688,14 +675,16 @@ int cm_trailerAddStates(cmTrailer* t, cmSim* s) {
   bad |= cm_simAddState(s, "TrStartCond.Brake.Frc", &t->fbrake, 1) < 0;
   for (int k = 0; k < 2 * t->nAxle; k++) {
     char n[64];
-    int rt = t->tkind[k] != 0;
+    int rt = t->tires.kind[k] != CM_TIRESET_MF52;
+    double* st[2];
+    cm_tireSetTread(&t->tires, k, st);
     snprintf(n, sizeof n, "TrStartCond.T%s.u", POS[k]);
-    bad |= cm_simAddState(s, n, rt ? &t->trt[k].u : &t->tire[k].u, 1) < 0;
+    bad |= cm_simAddState(s, n, st[0], 1) < 0;
     snprintf(n, sizeof n, "TrStartCond.T%s.v", POS[k]);
-    bad |= cm_simAddState(s, n, rt ? &t->trt[k].v : &t->tire[k].v, 1) < 0;
+    bad |= cm_simAddState(s, n, st[1], 1) < 0;
     if (rt) {
       snprintf(n, sizeof n, "TrStartCond.T%s.w", POS[k]);
-      bad |= cm_simAddState(s, n, &t->trt[k].w, 1) < 0;
+      bad |= cm_simAddState(s, n, &t->tires.rt[k].w, 1) < 0;
     }
   }
   return bad ? -1 : 0;

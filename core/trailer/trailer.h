@@ -109,11 +109,7 @@ typedef struct cmTrailer {
   double kPush[2], kPull[2], kAmp[2];/* dampers [Ns/m] */
   double cSt[2], cStAmp[2];          /* stabilizers [N/m] */
   double F0[4];                      /* spring preload: static load at design [N] */
-  int tkind[4];                      /* as in cmCar */
-  cmTireMF52Coef tcoef[4];
-  cmTireMF52 tire[4];
-  cmTireRTPar trtp[4];
-  cmTireRT trt[4];
+  cmTireSet tires;                   /* the wheels' tires */
   int hasAero;
   cmAero aero;
   cmAeroOut aout;

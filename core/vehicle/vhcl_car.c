@@ -79,11 +79,7 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
 
 static void hookTires(void* ud, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
   cmCar* c = ud;
-  for (int k = 0; k < 4; k++) {
-    if (!(active & 1u << k)) continue;
-    if (c->tkind[k] != 0) cm_tireRTEval(&c->trt[k], &in[k], &out[k]);
-    else cm_tireMF52Eval(&c->tire[k], &in[k], &out[k]);
-  }
+  cm_tireSetEval(&c->tires, active, in, out);
 }
 
 /* the aero model wants the air's velocity relative to the car (wind - car) and
@@ -136,14 +132,16 @@ int cm_carAddStates(cmCar* c, cmSim* s) {
   bad |= cm_simAddState(s, "VhclStartCond.W.rot", v->rot, 4) < 0;
   for (int k = 0; k < 4; k++) {
     char n[64];
-    int rt = c->tkind[k] != 0;
+    int rt = c->tires.kind[k] != CM_TIRESET_MF52;
+    double* st[2];
+    cm_tireSetTread(&c->tires, k, st);
     snprintf(n, sizeof n, "VhclStartCond.T%s.u", POS[k]);
-    bad |= cm_simAddState(s, n, rt ? &c->trt[k].u : &c->tire[k].u, 1) < 0;
+    bad |= cm_simAddState(s, n, st[0], 1) < 0;
     snprintf(n, sizeof n, "VhclStartCond.T%s.v", POS[k]);
-    bad |= cm_simAddState(s, n, rt ? &c->trt[k].v : &c->tire[k].v, 1) < 0;
+    bad |= cm_simAddState(s, n, st[1], 1) < 0;
     if (rt) {
       snprintf(n, sizeof n, "VhclStartCond.T%s.w", POS[k]);
-      bad |= cm_simAddState(s, n, &c->trt[k].w, 1) < 0;
+      bad |= cm_simAddState(s, n, &c->tires.rt[k].w, 1) < 0;
     }
   }
   if (c->hasPt) {
@@ -179,10 +177,8 @@ void cm_carBindHooks(cmCar* c) {
 
 void cm_carFree(cmCar* c) {
   if (!c) return;
-  for (int k = 0; k < 4; k++) {
-    cm_kcFree(&c->kc[k]);
-    if (c->tkind[k] == 1) cm_tireRTFree(&c->trtp[k]);
-  }
+  for (int k = 0; k < 4; k++) cm_kcFree(&c->kc[k]);
+  cm_tireSetFree(&c->tires);
   for (int a = 0; a < 2; a++) {
     cm_springFree(c->spring[a]);
     cm_damperFree(c->damper[a]);
@@ -396,10 +392,9 @@ static int brakes(cmCar* c) {
  * damped settling would otherwise have to wait for (its slowest part) */
 static void tirePrestress(cmCar* c, int k, const double target[2]) {
   double* st[2];
-  if (c->tkind[k] != 0) { st[0] = &c->trt[k].u; st[1] = &c->trt[k].v; }
-  else { st[0] = &c->tire[k].u; st[1] = &c->tire[k].v; }
+  cm_tireSetTread(&c->tires, k, st);
   cm_vhclTreadHold(&c->v, k, st, target, 1e-9);
-  if (c->tkind[k] != 0) c->trt[k].w = c->trt[k].v;
+  cm_tireSetTreadSet(&c->tires, k);
 }
 
 static int carStart(void* self, char* err, size_t nerr) {
@@ -433,11 +428,9 @@ static int carStart(void* self, char* err, size_t nerr) {
   carLoads(c);
   c->v.s.u[0] = c->v0;
   for (int k = 0; k < 4; k++) {
-    double re = c->tkind[k] != 0 ? c->trt[k].p->kinRollRadius
-                                 : cm_tireMF52Re(&c->tcoef[k], c->v.o.fz[k]);
+    double re = cm_tireSetRollRadius(&c->tires, k, c->v.o.fz[k]);
     c->v.s.om[k] = re > 0 ? c->v0 / re : 0;
-    c->tire[k].u = c->tire[k].v = 0;
-    c->trt[k].u = c->trt[k].v = c->trt[k].w = 0;
+    cm_tireSetRelax(&c->tires, k);
   }
   if (c->hasPt) {
     cm_ptSetRolling(&c->pt, c->v.s.om, c->dmGear ? *c->dmGear : c->initGear);

@@ -15,8 +15,7 @@
 #include "road/road.h"
 #include "steer/steer.h"
 #include "susp/forces.h"
-#include "tire/tire_mf52.h"
-#include "tire/tire_rt.h"
+#include "tire/tire_set.h"
 #include "vehicle/vhcl_eom.h"
 
 typedef struct cmCar {
@@ -26,12 +25,7 @@ typedef struct cmCar {
   cmDamper* damper[2];
   cmBuffer* buffer[2];
   cmStabi* stabi[2];
-  int tkind[4];                      /* 0: MF 5.2 (tcoef, tire); 1: RT-Tire owning its tables
-                                      * (trtp, trt); 2: RT-Tire sharing another wheel's */
-  cmTireMF52Coef tcoef[4];
-  cmTireMF52 tire[4];
-  cmTireRTPar trtp[4];
-  cmTireRT trt[4];
+  cmTireSet tires;                   /* the four wheels' tires */
   int hasAero;
   cmAero aero;
   cmAeroOut aout;

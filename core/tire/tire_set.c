@@ -1,0 +1,38 @@
+/* tire_set.c - one vehicle's tires (tire_set.h) */
+#include "tire/tire_set.h"
+
+void cm_tireSetEval(cmTireSet* s, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
+  for (int k = 0; k < 4; k++) {
+    if (!(active & 1u << k)) continue;
+    if (s->kind[k] != CM_TIRESET_MF52) cm_tireRTEval(&s->rt[k], &in[k], &out[k]);
+    else cm_tireMF52Eval(&s->mf[k], &in[k], &out[k]);
+  }
+}
+
+void cm_tireSetTread(cmTireSet* s, int k, double* st[2]) {
+  if (s->kind[k] != CM_TIRESET_MF52) {
+    st[0] = &s->rt[k].u;
+    st[1] = &s->rt[k].v;
+  } else {
+    st[0] = &s->mf[k].u;
+    st[1] = &s->mf[k].v;
+  }
+}
+
+void cm_tireSetTreadSet(cmTireSet* s, int k) {
+  if (s->kind[k] != CM_TIRESET_MF52) s->rt[k].w = s->rt[k].v;
+}
+
+void cm_tireSetRelax(cmTireSet* s, int k) {
+  s->mf[k].u = s->mf[k].v = 0;
+  s->rt[k].u = s->rt[k].v = s->rt[k].w = 0;
+}
+
+double cm_tireSetRollRadius(const cmTireSet* s, int k, double fz) {
+  return s->kind[k] != CM_TIRESET_MF52 ? s->rt[k].p->kinRollRadius : cm_tireMF52Re(&s->coef[k], fz);
+}
+
+void cm_tireSetFree(cmTireSet* s) {
+  for (int k = 0; k < 4; k++)
+    if (s->kind[k] == CM_TIRESET_RT) cm_tireRTFree(&s->rtp[k]);
+}
