@@ -1,6 +1,9 @@
 /* trailer_kin.c - trailer suspension kinematics (spec 11.5): Sleeve, Crank, SemiTrailingArm */
 #include "trailer/trailer.h"
 
+#include "util/fastatan2.h"
+#include "util/fastmath.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -52,7 +55,9 @@ void cm_trKinEval(const cmTrKin* k, double q0, cmKcOut* o) {
   } else {
     /* rotation by theta about e (Rodrigues): t = Re d - d, A = Re Ad */
     const double* e = k->e;
-    double th = q0 / k->rho, c = cos(th), s = sin(th), C = 1 - c;
+    double th = q0 / k->rho, c, s;
+    cmu_sincos(th, &s, &c);
+    double C = 1 - c;
     double Re[3][3] = {
         {c + e[0] * e[0] * C, e[0] * e[1] * C - e[2] * s, e[0] * e[2] * C + e[1] * s},
         {e[1] * e[0] * C + e[2] * s, c + e[1] * e[1] * C, e[1] * e[2] * C - e[0] * s},
@@ -74,11 +79,12 @@ void cm_trKinEval(const cmTrKin* k, double q0, cmKcOut* o) {
      * of it 1, atan2(+-0, x > 0) = +-0) */
     int rx0 = sx == 0, rz0 = A[0][1] == 0 && A[1][1] > 0;
     o->r[0] = rx0 ? sx : asin(sx);
-    o->r[1] = atan2(-A[2][0], A[2][2]);
-    o->r[2] = rz0 ? -A[0][1] : atan2(-A[0][1], A[1][1]);
+    o->r[1] = cmu_atan2(-A[2][0], A[2][2]);
+    o->r[2] = rz0 ? -A[0][1] : cmu_atan2(-A[0][1], A[1][1]);
     /* angle rates for the angular velocity e / rho per unit q0: the inverse of
      * om = (cz drx - sz cx dry, sz drx + cz cx dry, sx dry + drz) */
-    double cx = rx0 ? 1.0 : cos(o->r[0]), cz = rz0 ? 1.0 : cos(o->r[2]), sz = rz0 ? o->r[2] : sin(o->r[2]);
+    double cx = rx0 ? 1.0 : cmu_cos(o->r[0]), cz = 1.0, sz = o->r[2];
+    if (!rz0) cmu_sincos(o->r[2], &sz, &cz);
     double om[3] = {e[0] / k->rho, e[1] / k->rho, e[2] / k->rho};
     double drx = cz * om[0] + sz * om[1];
     double dry = (-sz * om[0] + cz * om[1]) / cx;
