@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "util/fastatan2.h"
+#include "util/fastmath.h"
 
 static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
 
@@ -325,7 +326,8 @@ static void outputs(cmTrailer* t) {
   t->fr1r[0] = t->roll;
   t->fr1r[1] = t->pitch;
   t->fr1r[2] = t->yaw;
-  double cy = cos(t->yaw), sy = sin(t->yaw);
+  double cy, sy;
+  cmu_sincos(t->yaw, &sy, &cy);
   t->atHori = t->comA[0] * cy + t->comA[1] * sy;
   t->alHori = -t->comA[0] * sy + t->comA[1] * cy;
   double prev = t->sideslip;
