@@ -4,6 +4,7 @@
  * series the road code uses. The corpus is ../shared/corpus/carmaker
  * (CMSIM_CORPUS overrides). */
 #include <stdlib.h>
+#include <string.h>
 
 #include "lib_corpus.h"
 #include "lib_road.h"
@@ -315,6 +316,52 @@ static void hint_same(void) {
   cm_roadFree(r);
 }
 
+/* the hinted query (road.c's fast path for straights: toST, surfaceFlat) gives the same
+ * bits as the general one (no hint: a full search): flat and sloped straights, headings in
+ * all four quadrants (the signs of cos and sin decide the sign of a zero in the normal),
+ * an origin height of -0, points in the lane, the margin, the ground band and beyond */
+static int sameBits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+static void hint_bitwise(void) {
+  static const double head[] = {0.0, 1.0, PI / 2, 2.5, PI, -2.0, -PI / 2, -0.3};
+  static const double z0[] = {0.0, -0.0, 1.5};
+  int nfast = 0;
+  for (size_t ih = 0; ih < sizeof head / sizeof head[0]; ih++) {
+    for (size_t iz = 0; iz < sizeof z0 / sizeof z0[0]; iz++) {
+      for (int sloped = 0; sloped < 2; sloped++) {
+        cmRoadSeg seg[2] = {lr_straight(40.0), lr_straight(30.0)};
+        seg[1].slope0 = sloped ? 0.05 : 0.0;
+        seg[1].slope1 = sloped ? -0.02 : 0.0;
+        seg[1].camber0 = sloped ? 0.03 : 0.0;
+        if (sloped) seg[0].camber1 = -0.01;
+        cmRoad* r = lr_build(seg, 2, 3.0, -1.0, z0[iz], head[ih]);
+        ENSURE(r);
+        for (int k = 0; k < 200; k++) {
+          double s = 0.5 + 0.345 * k, t = -4.2 + 0.0437 * k * (k % 7);
+          if (fabs(s - 40.0) < 0.2) continue;  /* near the joint either segment may win */
+          double x, y;
+          cm_roadPoint(r, s, t, &x, &y, NULL, NULL, NULL);
+          int hint = s < 40.0 ? 0 : 1, h0 = hint;
+          double s1, t1, s2, t2;
+          int i1 = cm_roadToST(r, x, y, &s1, &t1, &hint);
+          ENSURE(i1 == cm_roadToST(r, x, y, &s2, &t2, NULL));
+          ENSURE(sameBits(s1, s2) && sameBits(t1, t2));
+          double z1, z2, m1, m2, n1[3], n2[3];
+          hint = h0;
+          int zone = cm_roadSurface(r, x, y, &z1, n1, &m1, &hint);
+          ENSURE(zone == cm_roadSurface(r, x, y, &z2, n2, &m2, NULL));
+          ENSURE(hint == i1);
+          ENSURE(sameBits(z1, z2) && sameBits(m1, m2));
+          ENSURE(sameBits(n1[0], n2[0]) && sameBits(n1[1], n2[1]) && sameBits(n1[2], n2[2]));
+          if (fabs(t) < 2.25 + 1.0 && !sloped) nfast++;
+        }
+        cm_roadFree(r);
+      }
+    }
+  }
+  ENSURE(nfast > 1000);  /* the flat segments' points inside the band took the fast path */
+}
+
 static void build_errors(void) {
   cmRoad* r = (cmRoad*)&r;
   char msg[128];
@@ -576,6 +623,7 @@ const cmtTest test_road[] = {
     {"road.surface_zones", surface_zones},
     {"road.slope_camber", slope_camber},
     {"road.hint", hint_same},
+    {"road.hint_bitwise", hint_bitwise},
     {"road.build_errors", build_errors},
     {"road.r45_skidpad", r45_skidpad},
     {"road.r45_fields", r45_fields},

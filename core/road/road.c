@@ -46,6 +46,9 @@ typedef struct Seg {
   double hs;                   /* clothoid node spacing */
   double invLen, kmax;         /* 1 / len; the largest |curvature| on the segment */
   double dslope, dcamber;      /* slope and camber change per metre */
+  double bandl, bandr;         /* lane + margin + HINT_BAND, left / right (hintOk) */
+  double zflat;                /* flat: the height of the whole segment (z0 + 0.0: no -0) */
+  int flat;                    /* a straight with slope and camber +0 at both ends */
   int node0, nnode;            /* clothoid nodes node0 .. node0 + nnode - 1 (both ends) */
 } Seg;
 
@@ -133,16 +136,10 @@ static void series(double k, double dk, double d, double* fr, double* fi, double
 
 /* --- evaluation on one segment ----------------------------------------------------- */
 
-/* position and unit tangent at local u (any u for straights and arcs; clothoids
- * from the nearest node, u within the segment) */
-static void segPos(const cmRoad* r, const Seg* g, double u, double* x, double* y, double* c,
-                   double* sn) {
-  if (g->d.kind == CMR_STRAIGHT) {
-    *x = g->x0 + u * g->c0;
-    *y = g->y0 + u * g->sn0;
-    *c = g->c0;
-    *sn = g->sn0;
-  } else if (g->d.kind == CMR_ARC) {
+/* segPos for arcs and clothoids (out of line: the straight case is inlined) */
+static void segPosCurved(const cmRoad* r, const Seg* g, double u, double* x, double* y, double* c,
+                         double* sn) {
+  if (g->d.kind == CMR_ARC) {
     /* chord 2 sin(k u / 2) / k in the direction h0 + k u / 2 (no cancellation for small k) */
     double half = 0.5 * g->k0 * u;
     double ch = cos(half), sh = sin(half);
@@ -182,12 +179,27 @@ static void segPos(const cmRoad* r, const Seg* g, double u, double* x, double* y
   }
 }
 
+/* position and unit tangent at local u (any u for straights and arcs; clothoids
+ * from the nearest node, u within the segment) */
+static inline void segPos(const cmRoad* r, const Seg* g, double u, double* x, double* y,
+                          double* c, double* sn) {
+  if (g->d.kind == CMR_STRAIGHT) {
+    *x = g->x0 + u * g->c0;
+    *y = g->y0 + u * g->sn0;
+    *c = g->c0;
+    *sn = g->sn0;
+  } else {
+    segPosCurved(r, g, u, x, y, c, sn);
+  }
+}
+
 static double segHeading(const Seg* g, double u) { return g->h0 + u * (g->k0 + 0.5 * g->dk * u); }
 static double segCurv(const Seg* g, double u) { return g->k0 + g->dk * u; }
 
 /* --- build -------------------------------------------------------------------------- */
 
 static int isFin(double v) { return isfinite(v) != 0; }
+static int isPlusZero(double v) { return v == 0.0 && !signbit(v); }
 
 /* clothoid node intervals: phase change per interval kmax hs + |dk| hs^2 <= 0.1 */
 static int clothoidIntervals(double len, double k0, double k1) {
@@ -379,6 +391,11 @@ int cm_roadBuild(const cmRoadSeg* seg, int n, const cmRoadOrigin* org, double gr
     g->kmax = fmax(fabs(g->k0), fabs(segCurv(g, g->len)));
     g->dslope = (d->slope1 - d->slope0) * g->invLen;
     g->dcamber = (d->camber1 - d->camber0) * g->invLen;
+    g->bandl = d->wl + d->ml + HINT_BAND;
+    g->bandr = d->wr + d->mr + HINT_BAND;
+    g->flat = d->kind == CMR_STRAIGHT && isPlusZero(d->slope0) && isPlusZero(d->slope1) &&
+              isPlusZero(d->camber0) && isPlusZero(d->camber1);
+    g->zflat = g->z0 + 0.0;
     segPos(r, g, g->len, &x, &y, &c, &sn);
     h = segHeading(g, g->len);
     z += g->len * (d->slope0 + 0.5 * (d->slope1 - d->slope0));
@@ -558,12 +575,13 @@ static int hintOk(const cmRoad* r, int i, const Proj* p) {
   const Seg* g = &r->seg[i];
   if (p->clamp < 0 && i > 0) return 0;
   if (p->clamp > 0 && i < r->n - 1) return 0;
-  double band = (p->t >= 0 ? g->d.wl + g->d.ml : g->d.wr + g->d.mr) + HINT_BAND;
+  double band = p->t >= 0 ? g->bandl : g->bandr;
   if (g->kmax * fabs(p->t) >= 0.9) return 0;
   return fabs(p->t) <= band;
 }
 
-int cm_roadToST(const cmRoad* r, double x, double y, double* s, double* t, int* hint) {
+/* cm_roadToST without the fast path of toST (out of line, as surfaceGeneral) */
+static __attribute__((noinline)) int toSTGeneral(const cmRoad* r, double x, double y, double* s, double* t, int* hint) {
   Proj p;
   int i = -1;
   if (hint && *hint >= 0 && *hint < r->n) {
@@ -616,6 +634,31 @@ int cm_roadToST(const cmRoad* r, double x, double y, double* s, double* t, int* 
   return i;
 }
 
+/* cm_roadToST. Fast path (a wheel on a straight, the common case): the hint's segment is
+ * a straight and the point projects inside it and inside its band - what the hint walk
+ * and hintOk of toSTGeneral accept at once (kmax = 0 on a straight), with the same
+ * arithmetic as projStraight, so the result is the same to the bit */
+static inline int toST(const cmRoad* r, double x, double y, double* s, double* t, int* hint) {
+  if (hint && *hint >= 0 && *hint < r->n) {
+    const Seg* g = &r->seg[*hint];
+    if (g->d.kind == CMR_STRAIGHT) {
+      double dx = x - g->x0, dy = y - g->y0;
+      double a = dx * g->c0 + dy * g->sn0;
+      double tt = g->c0 * dy - g->sn0 * dx;
+      if (a >= 0.0 && a <= g->len && fabs(tt) <= (tt >= 0 ? g->bandl : g->bandr)) {
+        if (s) *s = g->s0 + a;
+        if (t) *t = tt;
+        return *hint;
+      }
+    }
+  }
+  return toSTGeneral(r, x, y, s, t, hint);
+}
+
+int cm_roadToST(const cmRoad* r, double x, double y, double* s, double* t, int* hint) {
+  return toST(r, x, y, s, t, hint);
+}
+
 /* --- surface --------------------------------------------------------------------------- */
 
 /* segment holding s (the first for s < 0, the last beyond the end) */
@@ -631,8 +674,8 @@ static int segOf(const cmRoad* r, double s) {
 
 /* height at (s, t) on segment g and its gradient in s and t; beyond the edges and
  * the ends the edge value is held (gradient 0 across the held direction) */
-static double height(const cmRoad* r, const Seg* g, double s, double t, double* dzds,
-                     double* dzdt) {
+static inline double height(const cmRoad* r, const Seg* g, double s, double t, double* dzds,
+                            double* dzdt) {
   const cmRoadSeg* d = &g->d;
   int ins = s >= 0.0 && s <= r->len;
   double u = s - g->s0;
@@ -692,10 +735,44 @@ void cm_roadPointGrad(const cmRoad* r, double s, double t, double* dzds, double*
   if (dkds) *dkds = s >= 0.0 && s <= r->len ? g->dk : 0.0;
 }
 
-int cm_roadSurface(const cmRoad* r, double x, double y, double* z, double normal[3], double* mu,
-                   int* hint) {
+/* cm_roadSurface on a flat straight without obstacles, the hint's segment, the point
+ * inside it and its band (toST's fast path). There the general code below gives, to the
+ * bit: z = z0 + 0.0 (u * (+0) = +0 for the finite u of such a point; + 0.0 turns a -0 into
+ * +0); dz/ds = dz/dt = +0; the normal's gx, gy: +0 after "+= ogx" with ogx = +0 (whatever
+ * the sign of c * 0 and sn * 0), nn = 1, so the normal is (-0, -0, 1); the zone and the
+ * friction as below. Returns the zone, or -1: the general path. */
+static inline int surfaceFlat(const cmRoad* r, double x, double y, double* z, double normal[3],
+                              double* mu, const int* hint) {
+  if (r->nobst > 0 || !hint || *hint < 0 || *hint >= r->n) return -1;
+  const Seg* g = &r->seg[*hint];
+  if (!g->flat) return -1;
+  double dx = x - g->x0, dy = y - g->y0;
+  double a = dx * g->c0 + dy * g->sn0;
+  double t = g->c0 * dy - g->sn0 * dx;
+  if (!(a >= 0.0 && a <= g->len && fabs(t) <= (t >= 0 ? g->bandl : g->bandr))) return -1;
+  double s = g->s0 + a;
+  const cmRoadSeg* d = &g->d;
+  int zone;
+  double w = t >= 0 ? d->wl : d->wr, m = t >= 0 ? d->ml : d->mr, at = fabs(t);
+  if (s < 0.0 || s > r->len || at > w + m) zone = CMR_GROUND;
+  else if (at > w) zone = CMR_MARGIN;
+  else zone = CMR_LANE;
+  if (z) *z = g->zflat;
+  if (mu) *mu = zone == CMR_GROUND ? r->groundMu : t >= 0 ? d->mul : d->mur;
+  if (normal) {
+    normal[0] = -0.0;
+    normal[1] = -0.0;
+    normal[2] = 1.0;
+  }
+  return zone;
+}
+
+/* cm_roadSurface without the fast path (out of line: the fast path needs no stack frame) */
+static __attribute__((noinline)) int surfaceGeneral(const cmRoad* r, double x, double y,
+                                                    double* z, double normal[3], double* mu,
+                                                    int* hint) {
   double s, t;
-  int i = cm_roadToST(r, x, y, &s, &t, hint);
+  int i = toST(r, x, y, &s, &t, hint);
   const Seg* g = &r->seg[i];
   const cmRoadSeg* d = &g->d;
   int zone;
@@ -754,6 +831,12 @@ int cm_roadSurface(const cmRoad* r, double x, double y, double* z, double normal
     normal[2] = nn;
   }
   return zone;
+}
+
+int cm_roadSurface(const cmRoad* r, double x, double y, double* z, double normal[3], double* mu,
+                   int* hint) {
+  int zone = surfaceFlat(r, x, y, z, normal, mu, hint);
+  return zone >= 0 ? zone : surfaceGeneral(r, x, y, z, normal, mu, hint);
 }
 
 int cm_roadSetObstacles(cmRoad* r, const cmRoadObst* o, int n, int* ibad, char* msg,
