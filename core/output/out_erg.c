@@ -29,8 +29,16 @@ typedef struct ergCol {
   int op;
 } ergCol;
 
+/* a run of n consecutive columns stored the same way (cmo_ergRow: one switch per run) */
+typedef struct ergRun {
+  int op, n;
+} ergRun;
+
 typedef struct ergState {
   ergCol* col;                /* (ncol) */
+  const void** ptr;           /* (ncol) the columns' values, in column order */
+  ergRun* run;                /* (nrun <= ncol) */
+  int nrun;
   const cmColumn* cols;       /* the caller's columns, for names and units at close */
   int ncol;
   cmoOptions opt;             /* strings still owned by the caller */
@@ -60,6 +68,8 @@ static inline void put64(unsigned char* p, uint64_t v) {
 
 static void freeState(ergState* s) {
   free(s->col);
+  free(s->ptr);
+  free(s->run);
   free(s->erg);
   free(s->ergTmp);
   free(s->info);
@@ -88,7 +98,9 @@ void* cmo_ergOpen(const char* base, const cmColumn* cols, int ncol, const cmoOpt
   s->ncol = ncol;
   s->opt = *opt;
   s->col = malloc((size_t)ncol * sizeof *s->col);
-  if (!s->col) {
+  s->ptr = malloc((size_t)ncol * sizeof *s->ptr);
+  s->run = malloc((size_t)ncol * sizeof *s->run);
+  if (!s->col || (ncol > 0 && (!s->ptr || !s->run))) {
     cmo_setErr(err, nerr, "out of memory");
     freeState(s);
     return NULL;
@@ -107,6 +119,9 @@ void* cmo_ergOpen(const char* base, const cmColumn* cols, int ncol, const cmoOpt
     s->col[i].ptr = cols[i].ptr;
     s->col[i].op = op;
     s->rec += typeSize[op];
+    s->ptr[i] = cols[i].ptr;
+    if (s->nrun > 0 && s->run[s->nrun - 1].op == op) s->run[s->nrun - 1].n++;
+    else s->run[s->nrun++] = (ergRun){op, 1};
   }
   if (s->rec > MAXRECORD) {
     cmo_setErr(err, nerr, "%s.erg: record of %zu bytes, ERG allows at most %d (fewer"
@@ -148,35 +163,35 @@ int cmo_ergRow(void* be) {
   ergState* s = be;
   unsigned char* p = cmo_bgAppend(s->bg, s->rec);
   if (!p) return -1;
-  const ergCol* c = s->col;
-  const ergCol* end = c + s->ncol;
-  for (; c < end; c++) {
-    switch (c->op) {
-      case OP_DOUBLE: {
-        uint64_t u;
-        memcpy(&u, c->ptr, 8);
-        put64(p, u);
-        p += 8;
+  const void* const* ptr = s->ptr;
+  for (const ergRun *r = s->run, *rend = r + s->nrun; r < rend; r++) {
+    const void* const* end = ptr + r->n;
+    switch (r->op) {
+      case OP_DOUBLE:
+        for (; ptr < end; ptr++, p += 8) {
+          uint64_t u;
+          memcpy(&u, *ptr, 8);
+          put64(p, u);
+        }
         break;
-      }
-      case OP_D2F: {
-        float f = (float)*(const double*)c->ptr;
-        uint32_t u;
-        memcpy(&u, &f, 4);
-        put32(p, u);
-        p += 4;
+      case OP_D2F:
+        for (; ptr < end; ptr++, p += 4) {
+          float f = (float)*(const double*)*ptr;
+          uint32_t u;
+          memcpy(&u, &f, 4);
+          put32(p, u);
+        }
         break;
-      }
       case OP_FLOAT:
-      case OP_INT: {
-        uint32_t u;
-        memcpy(&u, c->ptr, 4);
-        put32(p, u);
-        p += 4;
+      case OP_INT:
+        for (; ptr < end; ptr++, p += 4) {
+          uint32_t u;
+          memcpy(&u, *ptr, 4);
+          put32(p, u);
+        }
         break;
-      }
       default:
-        *p++ = *(const unsigned char*)c->ptr;
+        for (; ptr < end; ptr++) *p++ = *(const unsigned char*)*ptr;
         break;
     }
   }
