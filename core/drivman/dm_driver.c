@@ -146,6 +146,11 @@ static double wrapPi(double a) {
 
 double cm_dmPreview(const cmDmDrvPrm* p, double v) { return p->tPreview * fabs(v); }
 
+/* atan and asin without the call for a zero argument (a straight road, a steady lane offset):
+ * C11 F.10.1.1-2 (IEC 60559) fixes atan(+-0) = asin(+-0) = +-0, so the result is the same */
+static double atanZ(double x) { return x == 0.0 ? x : atan(x); }
+static double asinZ(double x) { return x == 0.0 ? x : asin(x); }
+
 double cm_dmSteerStep(cmDmDrv* d, double x, double y, double yaw, double v, const cmDmPath* path,
                       double prev, double dt) {
   const cmDmDrvPrm* p = &d->prm;
@@ -177,9 +182,9 @@ double cm_dmSteerStep(cmDmDrv* d, double x, double y, double yaw, double v, cons
    * curvature only: inside a lane change the offset path's curvature changes too fast for a
    * steady state, and taking it made the double lane change worse) */
   double kF = clamp(p->wheelbase * kFront, -1.0, 1.0);
-  double psiErr = wrapPi(head + atan(path->slope) - yaw - asin(kF));
+  double psiErr = wrapPi(head + atanZ(path->slope) - yaw - asinZ(kF));
   double kPath = kRoad + path->curvAhead;
-  double delta = atan(p->wheelbase * kPath) + psiErr + atan(p->kLat * e / (fabs(v) + p->vSoft));
+  double delta = atanZ(p->wheelbase * kPath) + psiErr + atan(p->kLat * e / (fabs(v) + p->vSoft));
   /* understeer: the road wheel angle grows by U ay with ay = v^2 kappa the lateral
    * acceleration the path asks for ahead; U [rad/(m/s^2)] is learned from the lateral
    * error while the lane offset path is steady and the road curves, within

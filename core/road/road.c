@@ -693,10 +693,11 @@ static inline double height(const cmRoad* r, const Seg* g, double s, double t, d
   return zc + q * tc;
 }
 
-void cm_roadPoint(const cmRoad* r, double s, double t, double* x, double* y, double* z,
-                  double* heading, double* curv) {
+/* cm_roadPoint on segment i = segOf(s) (out of line: the straight case is inlined) */
+static __attribute__((noinline)) void pointGeneral(const cmRoad* r, int i, double s, double t,
+                                                   double* x, double* y, double* z,
+                                                   double* heading, double* curv) {
   double px, py, c, sn, h, k;
-  int i = segOf(r, s);
   const Seg* g = &r->seg[i];
   if (s < 0.0) {
     px = g->x0 + s * g->c0;
@@ -724,6 +725,24 @@ void cm_roadPoint(const cmRoad* r, double s, double t, double* x, double* y, dou
   if (z) *z = height(r, g, s, t, NULL, NULL);
   if (heading) *heading = h;
   if (curv) *curv = k;
+}
+
+void cm_roadPoint(const cmRoad* r, double s, double t, double* x, double* y, double* z,
+                  double* heading, double* curv) {
+  int i = segOf(r, s);
+  const Seg* g = &r->seg[i];
+  if (g->d.kind != CMR_STRAIGHT || !(s >= 0.0 && s <= r->len)) {
+    pointGeneral(r, i, s, t, x, y, z, heading, curv);
+    return;
+  }
+  /* a straight, s on the road: pointGeneral's last branch with segPos's straight case */
+  double u = s - g->s0;
+  if (u > g->len) u = g->len;
+  if (x) *x = (g->x0 + u * g->c0) - t * g->sn0;
+  if (y) *y = (g->y0 + u * g->sn0) + t * g->c0;
+  if (z) *z = height(r, g, s, t, NULL, NULL);
+  if (heading) *heading = segHeading(g, u);
+  if (curv) *curv = segCurv(g, u);
 }
 
 void cm_roadPointGrad(const cmRoad* r, double s, double t, double* dzds, double* dzdt, double* dkds) {
