@@ -168,42 +168,41 @@ static void addLinear(const cmKcModel* m, acc* a, double q0, double q1) {
 }
 
 /* quantities q0 .. q0 + n - 1 of a chain of one Linear / Linear2D model straight into the
- * output arrays: the same values as addLinear on a zeroed sum (0 + x, which turns -0 into +0) */
+ * output arrays: the same values as addLinear on a zeroed sum (0 + x, which turns -0 into +0).
+ * Each quantity's parameters are read into locals before its three stores: the outputs may
+ * alias the model as far as the compiler knows, so it would read them again after each store */
 static inline void linearOut(const cmKcModel* m, int q0i, int n, double q0, double q1m, double* v,
                       double* d0, double* d1) {
+  const double q1s = m->q1s;
   if (m->kind == CM_KC_LINEAR2D) {
     for (int i = 0; i < n; i++) {
       const int q = q0i + i;
-      const double* k = m->c[q];
-      v[i] = 0.0 + m->s[q] * (k[0] + k[1] * q0 + k[2] * q1m);  /* EQ 18 */
-      d0[i] = 0.0 + m->s[q] * k[1];
-      d1[i] = 0.0 + m->s[q] * m->q1s * k[2];
+      const double s = m->s[q], k0 = m->c[q][0], k1 = m->c[q][1], k2 = m->c[q][2];
+      const double vi = 0.0 + s * (k0 + k1 * q0 + k2 * q1m);      /* EQ 18 */
+      const double d0i = 0.0 + s * k1, d1i = 0.0 + s * q1s * k2;
+      v[i] = vi;
+      d0[i] = d0i;
+      d1[i] = d1i;
     }
   } else {
     for (int i = 0; i < n; i++) {
       const int q = q0i + i;
-      const double* k = m->c[q];
-      v[i] = 0.0 + m->s[q] * (k[0] + k[1] * q0);               /* EQ 17 */
-      d0[i] = 0.0 + m->s[q] * k[1];
+      const double s = m->s[q], k0 = m->c[q][0], k1 = m->c[q][1];
+      const double vi = 0.0 + s * (k0 + k1 * q0);                 /* EQ 17 */
+      const double d0i = 0.0 + s * k1;
+      v[i] = vi;
+      d0[i] = d0i;
       d1[i] = 0.0;
     }
   }
 }
 
-int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
+/* cm_kcEval of any other chain (out of line: the common chain needs no stack frame) */
+static __attribute__((noinline)) int evalGeneral(const cmKcChain* c, double q0, double q1,
+                                                 const cmKcLoad* load, cmKcOut* out) {
   acc kin, com;
   double v[CM_KC_NQ], dv[2][CM_KC_NQ];
   const int withCom = load && c->ncom > 0;
-  if (c->nkin == 1 && !withCom &&
-      (c->kin[0]->kind == CM_KC_LINEAR || c->kin[0]->kind == CM_KC_LINEAR2D)) {
-    /* the common chain: one linear kinematics model, no compliance loads */
-    const cmKcModel* m = c->kin[0];
-    const double q1m = m->q1s * q1;
-    linearOut(m, CM_KC_TX, 3, q0, q1m, out->t, out->dt[0], out->dt[1]);
-    linearOut(m, CM_KC_RX, 3, q0, q1m, out->r, out->dr[0], out->dr[1]);
-    linearOut(m, CM_KC_QSPRING, CM_KC_NLEN, q0, q1m, out->l, out->dl[0], out->dl[1]);
-    return 0;
-  }
   memset(&kin, 0, sizeof kin);
   for (int i = 0; i < c->nkin; i++) {
     const cmKcModel* m = c->kin[i];
@@ -262,6 +261,20 @@ int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cm
     out->dl[1][q] = kin.dv[1][6 + q];
   }
   return 0;
+}
+
+int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
+  if (c->nkin == 1 && !(load && c->ncom > 0) &&
+      (c->kin[0]->kind == CM_KC_LINEAR || c->kin[0]->kind == CM_KC_LINEAR2D)) {
+    /* the common chain: one linear kinematics model, no compliance loads */
+    const cmKcModel* m = c->kin[0];
+    const double q1m = m->q1s * q1;
+    linearOut(m, CM_KC_TX, 3, q0, q1m, out->t, out->dt[0], out->dt[1]);
+    linearOut(m, CM_KC_RX, 3, q0, q1m, out->r, out->dr[0], out->dr[1]);
+    linearOut(m, CM_KC_QSPRING, CM_KC_NLEN, q0, q1m, out->l, out->dl[0], out->dl[1]);
+    return 0;
+  }
+  return evalGeneral(c, q0, q1, load, out);
 }
 
 int cm_kcInterval(const double* x, int n, double at) {
