@@ -362,6 +362,38 @@ static void hint_bitwise(void) {
   ENSURE(nfast > 1000);  /* the flat segments' points inside the band took the fast path */
 }
 
+/* cm_roadPointAll: the bits of cm_roadPoint + cm_roadPointGrad, on every kind of segment,
+ * sloped and cambered, and beyond both ends */
+static void point_all(void) {
+  const cmRoadSeg seg0[] = {
+      lr_straight(50.0),  lr_clothoid(30.0, 0.0, 1.0 / 30), lr_arc(30.0, 60 * DEG),
+      lr_clothoid(40.0, 1.0 / 30, -1.0 / 25),             lr_arc(25.0, -45 * DEG),
+      lr_clothoid(30.0, -1.0 / 25, 0.0),                   lr_straight(20.0)};
+  cmRoadSeg seg[sizeof seg0 / sizeof seg0[0]];
+  const int n = (int)(sizeof seg / sizeof seg[0]);
+  for (int i = 0; i < n; i++) {
+    seg[i] = seg0[i];
+    seg[i].slope0 = 0.01 * (i % 3);
+    seg[i].slope1 = 0.01 * ((i + 1) % 3);
+    seg[i].camber0 = seg[i].camber1 = i % 2 ? 0.02 : -0.01;
+  }
+  cmRoad* r = lr_build(seg, n, 3.0, -2.0, 0.5, 0.4);
+  ENSURE(r);
+  double L = cm_roadLength(r);
+  for (int k = 0; k <= 400; k++) {
+    double s = -10.0 + (L + 20.0) * k / 400.0, t = -4.0 + 0.02 * (k % 400);
+    double x, y, z, h, c, a, b, d;
+    cmRoadPt p;
+    cm_roadPoint(r, s, t, &x, &y, &z, &h, &c);
+    cm_roadPointGrad(r, s, t, &a, &b, &d);
+    cm_roadPointAll(r, s, t, &p);
+    ENSURE(sameBits(p.x, x) && sameBits(p.y, y) && sameBits(p.z, z));
+    ENSURE(sameBits(p.heading, h) && sameBits(p.curv, c));
+    ENSURE(sameBits(p.dzds, a) && sameBits(p.dzdt, b) && sameBits(p.dkds, d));
+  }
+  cm_roadFree(r);
+}
+
 static void build_errors(void) {
   cmRoad* r = (cmRoad*)&r;
   char msg[128];
@@ -624,6 +656,7 @@ const cmtTest test_road[] = {
     {"road.slope_camber", slope_camber},
     {"road.hint", hint_same},
     {"road.hint_bitwise", hint_bitwise},
+    {"road.point_all", point_all},
     {"road.build_errors", build_errors},
     {"road.r45_skidpad", r45_skidpad},
     {"road.r45_fields", r45_fields},

@@ -727,9 +727,9 @@ static __attribute__((noinline)) void pointGeneral(const cmRoad* r, int i, doubl
   if (curv) *curv = k;
 }
 
-void cm_roadPoint(const cmRoad* r, double s, double t, double* x, double* y, double* z,
-                  double* heading, double* curv) {
-  int i = segOf(r, s);
+/* cm_roadPoint on segment i = segOf(s) */
+static inline void pointOn(const cmRoad* r, int i, double s, double t, double* x, double* y,
+                           double* z, double* heading, double* curv) {
   const Seg* g = &r->seg[i];
   if (g->d.kind != CMR_STRAIGHT || !(s >= 0.0 && s <= r->len)) {
     pointGeneral(r, i, s, t, x, y, z, heading, curv);
@@ -745,13 +745,30 @@ void cm_roadPoint(const cmRoad* r, double s, double t, double* x, double* y, dou
   if (curv) *curv = segCurv(g, u);
 }
 
-void cm_roadPointGrad(const cmRoad* r, double s, double t, double* dzds, double* dzdt, double* dkds) {
-  const Seg* g = &r->seg[segOf(r, s)];
+/* cm_roadPointGrad on segment i = segOf(s) */
+static inline void gradOn(const cmRoad* r, int i, double s, double t, double* dzds, double* dzdt,
+                          double* dkds) {
+  const Seg* g = &r->seg[i];
   double a, b;
   height(r, g, s, t, &a, &b);
   if (dzds) *dzds = a;
   if (dzdt) *dzdt = b;
   if (dkds) *dkds = s >= 0.0 && s <= r->len ? g->dk : 0.0;
+}
+
+void cm_roadPoint(const cmRoad* r, double s, double t, double* x, double* y, double* z,
+                  double* heading, double* curv) {
+  pointOn(r, segOf(r, s), s, t, x, y, z, heading, curv);
+}
+
+void cm_roadPointGrad(const cmRoad* r, double s, double t, double* dzds, double* dzdt, double* dkds) {
+  gradOn(r, segOf(r, s), s, t, dzds, dzdt, dkds);
+}
+
+void cm_roadPointAll(const cmRoad* r, double s, double t, cmRoadPt* p) {
+  int i = segOf(r, s);
+  pointOn(r, i, s, t, &p->x, &p->y, &p->z, &p->heading, &p->curv);
+  gradOn(r, i, s, t, &p->dzds, &p->dzdt, &p->dkds);
 }
 
 /* cm_roadSurface on a flat straight without obstacles, the hint's segment, the point

@@ -104,6 +104,14 @@ void cm_roadPoint(const cmRoad* r, double s, double t, double* x, double* y, dou
  * [0, length]); outputs may be NULL */
 void cm_roadPointGrad(const cmRoad* r, double s, double t, double* dzds, double* dzdt, double* dkds);
 
+/* cm_roadPoint and cm_roadPointGrad of one (s, t) with one search for the segment of s:
+ * the same values */
+typedef struct cmRoadPt {
+  double x, y, z, heading, curv;   /* cm_roadPoint */
+  double dzds, dzdt, dkds;         /* cm_roadPointGrad */
+} cmRoadPt;
+void cm_roadPointAll(const cmRoad* r, double s, double t, cmRoadPt* p);
+
 /* surface at (x, y): height, unit normal (z component > 0), friction; any
  * output may be NULL. Returns the cmrtZone (of the road below; an obstacle does not
  * change the zone). Obstacles (cm_roadSetObstacles): the highest one whose footprint

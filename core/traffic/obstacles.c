@@ -475,9 +475,10 @@ static void obstAbs(const tObstcl* o, const State* st, const cmRoad* road, tObst
   double s = st->s + ds, sd = vel + dsd, sdd = a + dsdd, ydot = yd + dyd, ydd = dydd;
   double len = cm_roadLength(road);
   if (o->DriveEndless && len > 0.0 && s >= len) s = fmod(s, len);
-  double x, yy, z, psi, k, zs, zy, ks;
-  cm_roadPoint(road, s, y, &x, &yy, &z, &psi, &k);
-  cm_roadPointGrad(road, s, y, &zs, &zy, &ks);
+  cmRoadPt rp;
+  cm_roadPointAll(road, s, y, &rp);   /* one segment search for both */
+  const double x = rp.x, yy = rp.y, z = rp.z, psi = rp.heading, k = rp.curv;
+  const double zs = rp.dzds, zy = rp.dzdt, ks = rp.dkds;
   double c = cos(psi), sn = sin(psi), f = 1.0 - k * y;
   /* P = c(s) + y n(s): velocity and acceleration in the tangent / normal directions */
   double vt = sd * f, vn = ydot;
