@@ -141,6 +141,46 @@ static void lut1_eval_hint(void) {
   cmu_lut1Free(&c);
 }
 
+/* cmu_lut1EvalSlope gives the bits of cmu_lut1Slope then cmu_lut1Eval with the same hint
+ * (how the spring curves called them) and leaves the same hint; without a hint those of the
+ * two calls without one; both modes, nodes, outside, NaN, a one-point table */
+static void lut1_eval_slope(void) {
+  enum { N = 9 };
+  double x[N], y[N];
+  for (int i = 0; i < N; i++) {
+    x[i] = 0.7 * i * i - 5.0;
+    y[i] = sin(1.3 * i) * 4.0 + 0.5 * i;
+  }
+  for (int mode = 0; mode < 2; mode++) {
+    cmuLut1 t;
+    ENSURE(cmu_lut1Init(&t, x, y, N, mode ? CMU_EXTRAP_LINEAR : CMU_EXTRAP_HOLD) == CMU_LUT_OK);
+    unsigned s = 11;
+    int hint = 2;
+    for (int k = 0; k < 2000; k++) {
+      double q = k % 89 == 0 ? x[k % N] : -12.0 + 70.0 * rnd(&s);
+      if (k % 4) q = 0.03 * k - 8.0;
+      if (k % 501 == 0) q = NAN;
+      int h0 = k % 7 == 0 ? -3 : (k % 17 == 0 ? 50 : hint);
+      int h1 = h0, h2 = h0;
+      double sl1, v1 = cmu_lut1EvalSlope(&t, q, &h1, &sl1);
+      double sl2 = cmu_lut1Slope(&t, q, &h2), v2 = cmu_lut1Eval(&t, q, &h2);
+      ENSURE(memcmp(&v1, &v2, sizeof v1) == 0 && memcmp(&sl1, &sl2, sizeof sl1) == 0);
+      ENSURE(h1 == h2);
+      double sl3, v3 = cmu_lut1EvalSlope(&t, q, NULL, &sl3);
+      double sl4 = cmu_lut1Slope(&t, q, NULL), v4 = cmu_lut1Eval(&t, q, NULL);
+      ENSURE(memcmp(&v3, &v4, sizeof v3) == 0 && memcmp(&sl3, &sl4, sizeof sl3) == 0);
+      hint = h1;
+    }
+    cmu_lut1Free(&t);
+  }
+  static const double x1 = 2.0, y1 = 5.5;
+  cmuLut1 c;
+  ENSURE(cmu_lut1Init(&c, &x1, &y1, 1, CMU_EXTRAP_HOLD) == CMU_LUT_OK);
+  double sl;
+  ENSURE(cmu_lut1EvalSlope(&c, 3.0, NULL, &sl) == 5.5 && sl == 0.0);
+  cmu_lut1Free(&c);
+}
+
 static void lut1_slope(void) {
   cmuLut1 h, l;
   ENSURE(cmu_lut1Init(&h, X3, Y3, 3, CMU_EXTRAP_HOLD) == CMU_LUT_OK);
@@ -481,6 +521,7 @@ const cmtTest test_table[] = {
     {"table.lut1_hint", lut1_hint},
     {"table.lut1_eval_hint", lut1_eval_hint},
     {"table.lut1_slope", lut1_slope},
+    {"table.lut1_eval_slope", lut1_eval_slope},
     {"table.lut1_order", lut1_order},
     {"table.lut1_bridge", lut1_bridge},
     {"table.lut1_bridge_order", lut1_bridge_order},

@@ -64,8 +64,7 @@ double cm_suspCurveEval(const cmSuspCurve* c, double x, double* slope) {
     if (slope) *slope = c->rate;
     return c->rate * x;
   }
-  if (slope) *slope = cmu_lut1Slope(&c->lut, x, NULL);
-  return cmu_lut1Eval(&c->lut, x, NULL);
+  return slope ? cmu_lut1EvalSlope(&c->lut, x, NULL, slope) : cmu_lut1Eval(&c->lut, x, NULL);
 }
 
 void cm_suspCurveFree(cmSuspCurve* c) {

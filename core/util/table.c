@@ -112,22 +112,44 @@ void cmu_lut1Free(cmuLut1* t) {
   memset(t, 0, sizeof *t);
 }
 
+
+/* the segment of x: the hinted one if it holds x (what findSeg answers first), else seg.
+ * For a number x the segment is unique (x[i] <= x < x[i+1], 0 below, n - 2 at or above the
+ * last node), whatever the hint; NaN takes the hinted path of findSeg (n >= 2) */
+static int lut1Seg(const cmuLut1* t, double x, int* hint) {
+  const int n = t->n;
+  const double* xs = t->x;
+  int i = hint ? *hint : -1;
+  if (!(i >= 0 && i <= n - 2 && x >= xs[i] && (i == n - 2 || x < xs[i + 1])))
+    i = seg(xs, n, x, hint);
+  return i;
+}
+
 double cmu_lut1Eval(const cmuLut1* t, double x, int* hint) {
   const int n = t->n;
   if (n < 2) return n == 1 ? t->y[0] : NAN;
-  const double* xs = t->x;
-  int i = hint ? *hint : -1;
   /* the hinted segment still holds x (findSeg's first answer, without the call) */
-  if (!(i >= 0 && i <= n - 2 && x >= xs[i] && (i == n - 2 || x < xs[i + 1])))
-    i = seg(xs, n, x, hint);
-  return cmu_lut1OnSeg(t, i, x);
+  return cmu_lut1OnSeg(t, lut1Seg(t, x, hint), x);
+}
+
+static double lut1SlopeOnSeg(const cmuLut1* t, int i, double x) {
+  if (t->extrap == CMU_EXTRAP_HOLD && (x < t->x[0] || x > t->x[t->n - 1])) return 0.0;
+  return (t->y[i + 1] - t->y[i]) / (t->x[i + 1] - t->x[i]);
 }
 
 double cmu_lut1Slope(const cmuLut1* t, double x, int* hint) {
   if (t->n < 2) return t->n == 1 ? 0.0 : NAN;
-  int i = seg(t->x, t->n, x, hint);
-  if (t->extrap == CMU_EXTRAP_HOLD && (x < t->x[0] || x > t->x[t->n - 1])) return 0.0;
-  return (t->y[i + 1] - t->y[i]) / (t->x[i + 1] - t->x[i]);
+  return lut1SlopeOnSeg(t, lut1Seg(t, x, hint), x);
+}
+
+double cmu_lut1EvalSlope(const cmuLut1* t, double x, int* hint, double* slope) {
+  if (t->n < 2) {
+    *slope = t->n == 1 ? 0.0 : NAN;
+    return t->n == 1 ? t->y[0] : NAN;
+  }
+  int i = lut1Seg(t, x, hint);
+  *slope = lut1SlopeOnSeg(t, i, x);
+  return cmu_lut1OnSeg(t, i, x);
 }
 
 /* --- errors ------------------------------------------------------------------------ */

@@ -73,6 +73,8 @@ static inline double cmu_lut1EvalHint(const cmuLut1* t, double x, int* hint) {
 /* dy/dx at x: the slope of the segment holding x (at a node the one to its
  * right, at the last node the last one); 0 where the value is held */
 double cmu_lut1Slope(const cmuLut1* t, double x, int* hint);
+/* cmu_lut1Eval and (*slope) cmu_lut1Slope at x with one segment search: the same values */
+double cmu_lut1EvalSlope(const cmuLut1* t, double x, int* hint, double* slope);
 
 /* --- 2-D maps ------------------------------------------------------------------ */
 
