@@ -168,6 +168,16 @@ int cmo_ergRow(void* be) {
     const void* const* end = ptr + r->n;
     switch (r->op) {
       case OP_DOUBLE:
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+        /* a little-endian host stores a double as its record bytes: plain copies, four at a
+         * time (the loop's own instructions are most of the cost of a column) */
+        for (; end - ptr >= 4; ptr += 4, p += 32) {
+          memcpy(p, ptr[0], 8);
+          memcpy(p + 8, ptr[1], 8);
+          memcpy(p + 16, ptr[2], 8);
+          memcpy(p + 24, ptr[3], 8);
+        }
+#endif
         for (; ptr < end; ptr++, p += 8) {
           uint64_t u;
           memcpy(&u, *ptr, 8);
