@@ -20,6 +20,8 @@ typedef struct Plant {
   double ax;
   int gearbox;                /* 1: rotv from the gear, drive force by the ratio */
   double under;               /* [rad/(m/s^2)] understeer of the bicycle (0: kinematic) */
+  int floatVx;                /* Car.vx registered as a float (vxf, set from vx each cycle) */
+  float vxf;
 } Plant;
 
 typedef struct Rig {
@@ -37,18 +39,21 @@ typedef struct Rig {
 
 static const double ratio[6] = {0, 3.6, 2.1, 1.4, 1.0, 0.8};
 
-/* 0 built and resolved; -1 read error; -2 resolve error or warning */
-static int rigNew(Rig* r, const char* text, int gearbox) {
+/* 0 built and resolved; -1 read error; -2 resolve error or warning; floatVx: Car.vx is a
+ * float quantity */
+static int rigNewF(Rig* r, const char* text, int gearbox, int floatVx) {
   memset(r, 0, sizeof *r);
   cmi_diagInit(&r->dg);
   r->p.gearbox = gearbox;
+  r->p.floatVx = floatVx;
   if (cmi_readMem("tr", text, strlen(text), &r->dg, &r->f) < 0) return -1;
   if (cmi_buildDrivMan(r->f, &r->dm, &r->dg) < 0) return -1;
   r->dict = cm_dictNew();
   r->dva = cm_dvaNew(0);
   if (cm_kindDrivMan.reg(r->dm, r->dict, "", r->err, sizeof r->err) < 0) return -2;
   cm_dictAdd(r->dict, "Car.Distance", "m", CM_QDOUBLE, &r->p.dist);
-  cm_dictAdd(r->dict, "Car.vx", "m/s", CM_QDOUBLE, &r->p.vx);
+  if (floatVx) cm_dictAdd(r->dict, "Car.vx", "m/s", CM_QFLOAT, &r->p.vxf);
+  else cm_dictAdd(r->dict, "Car.vx", "m/s", CM_QDOUBLE, &r->p.vx);
   cm_dictAdd(r->dict, "Car.tx", "m", CM_QDOUBLE, &r->p.tx);
   cm_dictAdd(r->dict, "Car.ty", "m", CM_QDOUBLE, &r->p.ty);
   cm_dictAdd(r->dict, "Car.Yaw", "rad", CM_QDOUBLE, &r->p.yaw);
@@ -57,6 +62,8 @@ static int rigNew(Rig* r, const char* text, int gearbox) {
   if (cm_kindDrivMan.start(r->dm, r->err, sizeof r->err) < 0) return -2;
   return 0;
 }
+
+static int rigNew(Rig* r, const char* text, int gearbox) { return rigNewF(r, text, gearbox, 0); }
 
 static void rigFree(Rig* r) {
   cm_dmFree(r->dm);
@@ -99,6 +106,7 @@ static void plantStep(Plant* p, const cmDmInputs* o) {
 static void rigStep(Rig* r) {
   cmStepCtx ctx = {(double)r->cycle * DT, DT, r->cycle, r->err, sizeof r->err, &r->end,
                    r->endmsg, sizeof r->endmsg};
+  r->p.vxf = (float)r->p.vx;
   cm_kindDrivMan.calc(r->dm, &ctx);
   cm_dvaApply(r->dva, r->dict, CM_DVA_DM);
   if (r->dm->out.gas > 0.0 && r->dm->out.brake > 0.0) r->both++;
@@ -177,6 +185,26 @@ static void t_speed_control(void) {
   ENSURE(rigNew(&r, "DrivMan.SpeedUnit = ms\nDrivMan.nDMan = 1\n"
                     "DrivMan.0.LongDyn = VelControl 10 0 1 0 1 0\n", 0) == 0);
   ENSURE_NEAR(r.dm->man[0].vTrgt, 10, 0);
+  rigFree(&r);
+}
+
+/* the quantities the driver reads each cycle need not be doubles (drivman.c reads doubles
+ * through a pointer, others by cm_qGet): VelControl with a float Car.vx settles as with a
+ * double one, and the target speed is the same */
+static void t_float_quantities(void) {
+  Rig r;
+  static const char* const text = "DrivMan.nDMan = 1\n"
+                                   "DrivMan.0.LongDyn = VelControl 60 0.0 1.0 0 1 0\n";
+  ENSURE(rigNewF(&r, text, 0, 1) == 0);
+  ENSURE(r.dm->vxIdx >= 0 && r.dm->vxP == NULL);
+  rigTo(&r, 25);
+  ENSURE_NEAR(r.p.vx, 60 / 3.6, 0.05);
+  double vf = r.p.vx;
+  rigFree(&r);
+  ENSURE(rigNew(&r, text, 0) == 0);
+  ENSURE(r.dm->vxP == &r.p.vx);
+  rigTo(&r, 25);
+  ENSURE_NEAR(r.p.vx, vf, 1e-3);                       /* float rounding of the speed only */
   rigFree(&r);
 }
 
@@ -556,6 +584,7 @@ static void t_ext_input(void) {
 }
 
 const cmtTest test_driver[] = {
+    {"float quantities", t_float_quantities},
     {"external input", t_ext_input},
     {"backward", t_backward},
     {"stop distance", t_stop_distance},

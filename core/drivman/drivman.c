@@ -29,6 +29,7 @@ cmDrivMan* cm_dmNew(double initSteer, int initGear) {
   dm->sRoadIdx = -1;
   dm->distIdx = -1;
   dm->vxIdx = dm->txIdx = dm->tyIdx = dm->yawIdx = dm->rotvIdx = -1;
+  dm->vxP = dm->txP = dm->tyP = dm->yawP = dm->rotvP = dm->distP = NULL;
   cm_dmDrvInit(&dm->drv);
   return dm;
 }
@@ -155,6 +156,18 @@ static int bindEval(cmDmCmd* c, const cmDict* dict, char* err, size_t nerr) {
   return 0;
 }
 
+/* the value of quantity i if it is a double (what cm_qGet would read), else NULL */
+static const double* dblPtr(const cmDict* dict, int i) {
+  cmColumn col;
+  if (i < 0 || cm_dictColumn(dict, i, &col) != CM_DICT_OK || col.type != CM_QDOUBLE) return NULL;
+  return (const double*)col.ptr;
+}
+
+/* cm_qGet(dm->dict, i) through the resolved pointer p when there is one */
+static inline double qv(const cmDrivMan* dm, const double* p, int i) {
+  return p ? *p : cm_qGet(dm->dict, i);
+}
+
 int cm_dmResolve(cmDrivMan* dm, cmDict* dict, cmDva* dva, char* err, size_t nerr) {
   if (!dm || !dict) {
     snprintf(err, nerr, "DrivMan: no dictionary to resolve against");
@@ -190,6 +203,11 @@ int cm_dmResolve(cmDrivMan* dm, cmDict* dict, cmDva* dva, char* err, size_t nerr
   dm->yawIdx = cm_dictFind(dict, "Car.Yaw");
   dm->rotvIdx = cm_dictFind(dict, "PT.Engine.rotv");
   dm->sRoadIdx = cm_dictFind(dict, "Car.Road.sRoad");
+  dm->vxP = dblPtr(dict, dm->vxIdx);
+  dm->txP = dblPtr(dict, dm->txIdx);
+  dm->tyP = dblPtr(dict, dm->tyIdx);
+  dm->yawP = dblPtr(dict, dm->yawIdx);
+  dm->rotvP = dblPtr(dict, dm->rotvIdx);
   /* any negative index means absent */
   dm->noSpeed = dm->vxIdx < 0;
   dm->noPose = dm->vxIdx < 0 || dm->txIdx < 0 || dm->tyIdx < 0 || dm->yawIdx < 0;
@@ -204,6 +222,7 @@ int cm_dmResolve(cmDrivMan* dm, cmDict* dict, cmDva* dva, char* err, size_t nerr
     rc = 1;
   }
   dm->distIdx = cm_dictFind(dict, "Car.Distance");
+  dm->distP = dblPtr(dict, dm->distIdx);
   if (dm->distIdx < 0) {
     dm->distIdx = -1;
     if (usesDist(dm)) {
@@ -291,7 +310,7 @@ static int dmStart(void* self, char* err, size_t nerr) {
 }
 
 static double curDist(const cmDrivMan* dm) {
-  return dm->distIdx >= 0 ? cm_qGet(dm->dict, dm->distIdx) : 0.0;
+  return dm->distIdx >= 0 ? qv(dm, dm->distP, dm->distIdx) : 0.0;
 }
 
 /* a maneuver begins: the ramps start from the values the previous one left */
@@ -307,7 +326,7 @@ static void startMan(cmDrivMan* dm, int k, double t, double s) {
   dm->v0[CM_DM_GEAR] = o->gearNo;
   dm->steer0 = o->steerAng;
   dm->laneOff0 = o->laneOffset;
-  dm->vStart = dm->vxIdx >= 0 ? cm_qGet(dm->dict, dm->vxIdx) : 0.0;
+  dm->vStart = dm->vxIdx >= 0 ? qv(dm, dm->vxP, dm->vxIdx) : 0.0;
   cm_dmDrvRestart(&dm->drv);
   const cmDmMan* m = &dm->man[k];
   if (dm->done) memset(dm->done + m->cmd0, 0, (size_t)m->ncmd);
@@ -615,8 +634,8 @@ static void outputs(cmDrivMan* dm, double tm, double dt) {
     }
   }
   if ((m->lon == CM_DM_LONG_SPEED || m->lon == CM_DM_LONG_STOP) && !dm->noSpeed) {
-    double v = cm_qGet(dm->dict, dm->vxIdx);
-    double rotv = dm->rotvIdx >= 0 ? cm_qGet(dm->dict, dm->rotvIdx) : NAN;
+    double v = qv(dm, dm->vxP, dm->vxIdx);
+    double rotv = dm->rotvIdx >= 0 ? qv(dm, dm->rotvP, dm->rotvIdx) : NAN;
     double vt = m->vTrgt, decel = m->decel;
     /* no speed given: keep the one at the start, or move off at the cruising speed */
     if (vt < 0.0) vt = dm->vStart > dm->drv.prm.vStand ? dm->vStart : dm->drv.prm.vCruise;
@@ -629,8 +648,8 @@ static void outputs(cmDrivMan* dm, double tm, double dt) {
     o->selectorCtrl = 1;
   }
   if (m->lon == CM_DM_LONG_EXTV && !dm->noSpeed && dm->owN > 0) {
-    double v = cm_qGet(dm->dict, dm->vxIdx);
-    double rotv = dm->rotvIdx >= 0 ? cm_qGet(dm->dict, dm->rotvIdx) : NAN;
+    double v = qv(dm, dm->vxP, dm->vxIdx);
+    double rotv = dm->rotvIdx >= 0 ? qv(dm, dm->rotvP, dm->rotvIdx) : NAN;
     cm_dmSpeedStep(&dm->drv, CM_DM_SPD_TRACK, dm->owVNow > 0.0 ? dm->owVNow : 0.0, 0.0, v, rotv,
                    dt, o);
     o->selectorCtrl = 1;
@@ -638,7 +657,7 @@ static void outputs(cmDrivMan* dm, double tm, double dt) {
   if (m->lon == CM_DM_LONG_BACK && !dm->noSpeed) {
     /* backwards: the speed controller on -vx in the reverse gear, no gear choice; the
      * clutch slips below vClutch as in gear 1 */
-    double v = -cm_qGet(dm->dict, dm->vxIdx);
+    double v = -qv(dm, dm->vxP, dm->vxIdx);
     dm->drv.aUpMan = m->decel;
     cm_dmSpeedStep(&dm->drv, CM_DM_SPD_TRACK, m->vTrgt, 0.0, v, NAN, dt, o);
     const cmDmDrvPrm* p = &dm->drv.prm;
@@ -650,7 +669,7 @@ static void outputs(cmDrivMan* dm, double tm, double dt) {
   else if (m->lat == CM_DM_LAT_SWEEP) o->steerAng = cm_dmSweepAt(&m->sweep, dm->steer0, tm);
   else if (m->lat == CM_DM_LAT_SINUS) o->steerAng = cm_dmSinusAt(&m->sinus, dm->steer0, tm);
   else if (m->lat == CM_DM_LAT_DRIVER && !dm->noPose) {
-    double v = cm_qGet(dm->dict, dm->vxIdx), sl, sl2, cv;
+    double v = qv(dm, dm->vxP, dm->vxIdx), sl, sl2, cv;
     const cmDmDrvPrm* p = &dm->drv.prm;
     /* the path at the front axle and its curvature at the preview point */
     double xf = dm->manDist + p->wheelbase, xa = xf + cm_dmPreview(p, v);
@@ -659,9 +678,8 @@ static void outputs(cmDrivMan* dm, double tm, double dt) {
     path.off = laneOffAt(dm, xf, &path.slope, &cv);
     double offA = laneOffAt(dm, xa, &sl2, &path.curvAhead);
     path.steady = sl == 0.0 && path.slope == 0.0 && sl2 == 0.0 && offA == path.off;
-    o->steerAng = cm_dmSteerStep(&dm->drv, cm_qGet(dm->dict, dm->txIdx),
-                                 cm_qGet(dm->dict, dm->tyIdx), cm_qGet(dm->dict, dm->yawIdx), v,
-                                 &path, o->steerAng, dt);
+    o->steerAng = cm_dmSteerStep(&dm->drv, qv(dm, dm->txP, dm->txIdx), qv(dm, dm->tyP, dm->tyIdx),
+                                 qv(dm, dm->yawP, dm->yawIdx), v, &path, o->steerAng, dt);
   }
 }
 

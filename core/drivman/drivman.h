@@ -164,6 +164,9 @@ typedef struct cmDrivMan {
   double sRoadPrev, steerPrev;
   int sRoadSet, nstep;
   int vxIdx, txIdx, tyIdx, yawIdx, rotvIdx;   /* Car.*, PT.Engine.rotv; -1: none */
+  /* the same quantities' values where they are doubles (NULL: read by cm_qGet), read every
+   * cycle without the call, as the output writer reads its columns */
+  const double *vxP, *txP, *tyP, *yawP, *rotvP, *distP;
   int noSpeed, noPose;        /* a speed / steering controller lacks its inputs: holds */
   double vStart;              /* Car.vx at the maneuver start */
   cmDmDrv drv;                /* controller parameters and state */
