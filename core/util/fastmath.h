@@ -43,6 +43,28 @@
 #define CMU_FM_ULP_TRIG 2.0
 #define CMU_FM_ULP_TAN 4.0
 
+/* the polynomial coefficients and reduction constants (tools/fastmath_coef.py), shared with
+ * the vector versions of util/vec4.h:
+ * sin r = r + r^3 g(r^2), g = S0 + z S1 + ... + z^5 S5; cos r = 1 - r^2/2 + r^4 h(r^2),
+ * h = C0 + ... + z^5 C5 on |r| <= pi/4; pi/2 = PIO2_1 + PIO2_2 + PIO2_3 (Cody-Waite, the
+ * first two of 33 bits); 2OPI = 2/pi */
+#define CMU_FM_S0 -0x1.5555555555555p-3
+#define CMU_FM_S1 0x1.1111111110bb2p-7
+#define CMU_FM_S2 -0x1.a01a019e83aaep-13
+#define CMU_FM_S3 0x1.71de37968a100p-19
+#define CMU_FM_S4 -0x1.ae600b02b6262p-26
+#define CMU_FM_S5 0x1.5e0b19f8b1451p-33
+#define CMU_FM_C0 0x1.5555555555555p-5
+#define CMU_FM_C1 -0x1.6c16c16c16967p-10
+#define CMU_FM_C2 0x1.a01a019f4eb01p-16
+#define CMU_FM_C3 -0x1.27e4fa17da09ep-22
+#define CMU_FM_C4 0x1.1eeb68e93b64cp-29
+#define CMU_FM_C5 -0x1.907da367a37cbp-37
+#define CMU_FM_PIO2_1 0x1.921fb54400000p+0
+#define CMU_FM_PIO2_2 0x1.0b4611a600000p-34
+#define CMU_FM_PIO2_3 0x1.3198a2e037073p-69
+#define CMU_FM_2OPI 0x1.45f306dc9c883p-1
+
 #ifndef CMU_FASTMATH_LIBM
 /* k = 0..32: {k/32, atan(k/32) as hi + lo, pi/2 - atan(k/32) as hi + lo} */
 static const double cmu_fmAtanTab[33][5] = {
@@ -162,33 +184,33 @@ CMU_FM_INLINE double cmu_atan(double x) {
 
 /* sin r = r + r^3 g(r^2), cos r = 1 - r^2/2 + r^4 h(r^2) on |r| <= pi/4 */
 CMU_FM_INLINE double cmu_fmSinG(double z) {
-  double g = 0x1.5e0b19f8b1451p-33;
-  g = -0x1.ae600b02b6262p-26 + z * g;
-  g = 0x1.71de37968a100p-19 + z * g;
-  g = -0x1.a01a019e83aaep-13 + z * g;
-  g = 0x1.1111111110bb2p-7 + z * g;
-  return -0x1.5555555555555p-3 + z * g;
+  double g = CMU_FM_S5;
+  g = CMU_FM_S4 + z * g;
+  g = CMU_FM_S3 + z * g;
+  g = CMU_FM_S2 + z * g;
+  g = CMU_FM_S1 + z * g;
+  return CMU_FM_S0 + z * g;
 }
 
 /* sin r as r (1 + z g): -0 stays -0 */
 CMU_FM_INLINE double cmu_fmSinPoly(double r, double z) { return r * (1 + z * cmu_fmSinG(z)); }
 
 CMU_FM_INLINE double cmu_fmCosPoly(double z) {
-  double h = -0x1.907da367a37cbp-37;
-  h = 0x1.1eeb68e93b64cp-29 + z * h;
-  h = -0x1.27e4fa17da09ep-22 + z * h;
-  h = 0x1.a01a019f4eb01p-16 + z * h;
-  h = -0x1.6c16c16c16967p-10 + z * h;
-  h = 0x1.5555555555555p-5 + z * h;
+  double h = CMU_FM_C5;
+  h = CMU_FM_C4 + z * h;
+  h = CMU_FM_C3 + z * h;
+  h = CMU_FM_C2 + z * h;
+  h = CMU_FM_C1 + z * h;
+  h = CMU_FM_C0 + z * h;
   return 1 - 0.5 * z + z * z * h;
 }
 
 /* x = n pi/2 + r, |r| <= pi/4 (Cody-Waite: pi/2 = P1 + P2 + P3, n P1 and n P2 exact for
  * |n| < 2^20); returns n */
 CMU_FM_INLINE int cmu_fmReduce(double x, double* r) {
-  int n = (int)(x * 0x1.45f306dc9c883p-1 + copysign(0.5, x));   /* no branch on the sign */
+  int n = (int)(x * CMU_FM_2OPI + copysign(0.5, x));   /* no branch on the sign */
   double fn = n;
-  *r = ((x - fn * 0x1.921fb54400000p+0) - fn * 0x1.0b4611a600000p-34) - fn * 0x1.3198a2e037073p-69;
+  *r = ((x - fn * CMU_FM_PIO2_1) - fn * CMU_FM_PIO2_2) - fn * CMU_FM_PIO2_3;
   return n;
 }
 

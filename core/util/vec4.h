@@ -1,0 +1,265 @@
+/* vec4.h - four double lanes (GCC/clang vector extensions) and branch-free elementary
+ * functions on them, for the batched tire model (core/tire/tire_mf52.c evaluates up to four
+ * MF 5.2 tires in one pass, one tire a lane).
+ *
+ * Every operation is lane-wise IEEE double arithmetic (no FMA: ISO C mode implies
+ * -ffp-contract=off, and the AVX2 clone of the kernel does not enable FMA), so a lane's
+ * result does not depend on the other lanes nor on the instruction set the compiler picked
+ * (SSE2: two 2-lane instructions per operation; AVX2: one): lane k of a four-tire batch and
+ * a one-tire call give the same bits.
+ *
+ * Masks are lane vectors of all-ones / all-zeros (what a vector compare yields); C has no
+ * vector ?:, so a choice is cmv_sel(mask, a, b), a bitwise blend. NaN compares false, as in
+ * the scalar code: cmv_sel(cmv_lt(x, 0), 0, x) keeps a NaN like "if (x < 0) x = 0".
+ *
+ * Accuracy, measured against libm by tests/test_fastmath_vec.c (dense grid, random points,
+ * edge cases 0, -0, subnormal, interval limits, huge, inf, NaN), in ulp of the libm result:
+ *   cmv_atan             all doubles within CMV_ULP_ATAN (0, -0, +-inf exact, NaN propagates)
+ *   cmv_sincos/sin/cos   |x| <= CMU_FM_TRIGMAX within CMV_ULP_TRIG, libm (per lane) outside
+ *   cmv_tan              |x| <= CMU_FM_TRIGMAX within CMV_ULP_TAN, libm outside
+ *   cmv_sqrt, cmv_exp    correctly rounded sqrt, libm's exp (per lane)
+ * Method: docs/MODELS.md, tire chapter, "Evaluation cost: identities and fast elementary
+ * functions"; constants: tools/fastmath_coef.py. CMU_FASTMATH_LIBM (tests/test_tire_libm.c)
+ * makes every function libm's, lane by lane. */
+#ifndef CMSIM_UTIL_VEC4_H
+#define CMSIM_UTIL_VEC4_H
+
+#include <math.h>
+#include <string.h>
+
+#include "util/fastmath.h"
+
+#if !defined(__GNUC__)
+#error "util/vec4.h needs the GCC/clang vector extensions"
+#endif
+
+/* the functions here are all inlined: GCC's note that a 32-byte vector passed by value
+ * without AVX has another ABI does not apply (no such call exists). GCC emits it at the
+ * call sites, so it stays off for the rest of a file that includes this header. */
+#if !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
+typedef double cmv4d __attribute__((vector_size(32)));
+typedef unsigned long long cmv4u __attribute__((vector_size(32)));   /* masks, bit patterns */
+
+#define CMV_INLINE static inline __attribute__((always_inline))
+
+#define CMV_ULP_ATAN 1.0    /* asserted error bounds (tests/test_fastmath_vec.c) */
+#define CMV_ULP_TRIG 2.0
+#define CMV_ULP_TAN 4.0
+
+CMV_INLINE cmv4d cmv_set1(double x) { return (cmv4d){x, x, x, x}; }
+/* from / to four doubles at any alignment (the lane blocks live in the caller's structs) */
+CMV_INLINE cmv4d cmv_load(const double* p) {
+  cmv4d v;
+  memcpy(&v, p, sizeof v);
+  return v;
+}
+CMV_INLINE void cmv_store(double* p, cmv4d v) { memcpy(p, &v, sizeof v); }
+
+CMV_INLINE cmv4u cmv_gt(cmv4d a, cmv4d b) { return (cmv4u)(a > b); }
+CMV_INLINE cmv4u cmv_ge(cmv4d a, cmv4d b) { return (cmv4u)(a >= b); }
+CMV_INLINE cmv4u cmv_lt(cmv4d a, cmv4d b) { return (cmv4u)(a < b); }
+CMV_INLINE cmv4u cmv_le(cmv4d a, cmv4d b) { return (cmv4u)(a <= b); }
+CMV_INLINE cmv4u cmv_eq(cmv4d a, cmv4d b) { return (cmv4u)(a == b); }
+CMV_INLINE cmv4u cmv_ne(cmv4d a, cmv4d b) { return (cmv4u)(a != b); }
+
+/* m ? a : b per lane */
+CMV_INLINE cmv4d cmv_sel(cmv4u m, cmv4d a, cmv4d b) {
+  return (cmv4d)(((cmv4u)a & m) | ((cmv4u)b & ~m));
+}
+/* m ? a : +0 per lane */
+CMV_INLINE cmv4d cmv_and(cmv4u m, cmv4d a) { return (cmv4d)((cmv4u)a & m); }
+/* any lane of m set */
+CMV_INLINE int cmv_any(cmv4u m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+
+#define CMV_SIGN 0x8000000000000000ull
+CMV_INLINE cmv4d cmv_abs(cmv4d x) { return (cmv4d)((cmv4u)x & ~CMV_SIGN); }
+/* |a| with the sign bit of b */
+CMV_INLINE cmv4d cmv_copysign(cmv4d a, cmv4d b) {
+  return (cmv4d)(((cmv4u)a & ~CMV_SIGN) | ((cmv4u)b & CMV_SIGN));
+}
+/* x with its sign flipped where the sign bit of s is set */
+CMV_INLINE cmv4d cmv_xorsign(cmv4d x, cmv4u s) { return (cmv4d)((cmv4u)x ^ (s & CMV_SIGN)); }
+/* a > b ? a : b and a < b ? a : b, the operand order of the scalar "x > y ? x : y" */
+CMV_INLINE cmv4d cmv_max(cmv4d a, cmv4d b) { return cmv_sel(cmv_gt(a, b), a, b); }
+CMV_INLINE cmv4d cmv_min(cmv4d a, cmv4d b) { return cmv_sel(cmv_lt(a, b), a, b); }
+
+/* correctly rounded per lane; with -fno-math-errno the loop becomes (v)sqrtpd */
+CMV_INLINE cmv4d cmv_sqrt(cmv4d x) {
+  cmv4d r;
+  for (int k = 0; k < 4; k++) r[k] = sqrt(x[k]);
+  return r;
+}
+
+/* libm's exp on the lanes set in active (bit k: lane k), 1 elsewhere: the model needs one
+ * exp per tire, not worth a vector version */
+CMV_INLINE cmv4d cmv_exp(cmv4d x, unsigned active) {
+  cmv4d r = cmv_set1(1.0);
+  for (int k = 0; k < 4; k++)
+    if (active >> k & 1u) r[k] = exp(x[k]);
+  return r;
+}
+
+#ifdef CMU_FASTMATH_LIBM
+/* libm lane by lane (the reference build of tests/test_tire_libm.c) */
+CMV_INLINE cmv4d cmv_atan(cmv4d x) {
+  cmv4d r;
+  for (int k = 0; k < 4; k++) r[k] = atan(x[k]);
+  return r;
+}
+CMV_INLINE void cmv_sincos(cmv4d x, cmv4d* s, cmv4d* c) {
+  for (int k = 0; k < 4; k++) {
+    (*s)[k] = sin(x[k]);
+    (*c)[k] = cos(x[k]);
+  }
+}
+CMV_INLINE cmv4d cmv_tan(cmv4d x) {
+  cmv4d r;
+  for (int k = 0; k < 4; k++) r[k] = tan(x[k]);
+  return r;
+}
+#else
+
+/* atan t = t + t^3 g(t^2) on |t| <= 7/16, g = A0 + z A1 + ... + z^10 A10 */
+#define CMV_A0 -0x1.5555555555554p-2
+#define CMV_A1 0x1.9999999998863p-3
+#define CMV_A2 -0x1.24924923b09bfp-3
+#define CMV_A3 0x1.c71c71366bfc2p-4
+#define CMV_A4 -0x1.745cff64fb1e8p-4
+#define CMV_A5 0x1.3b1161c0261b4p-4
+#define CMV_A6 -0x1.10ed20cc03917p-4
+#define CMV_A7 0x1.df0bad09fa62cp-5
+#define CMV_A8 -0x1.9c616e7e61a95p-5
+#define CMV_A9 0x1.35dd3ba3a06adp-5
+#define CMV_A10 -0x1.1f7e7048b0a6fp-6
+
+/* atan x, branch-free: a = |x| (inf held at 2^60, where atan rounds to pi/2) falls in one of
+ * five intervals with a = c + ... and atan a = atan c + atan t, t = (a - c)/(1 + a c):
+ *   a < 7/16          c = 0    t = a
+ *   7/16 <= a < 11/16 c = 1/2  t = (2a - 1)/(2 + a)
+ *   11/16 <= a < 19/16 c = 1   t = (a - 1)/(a + 1)
+ *   19/16 <= a < 39/16 c = 3/2 t = (2a - 3)/(2 + 3a)
+ *   39/16 <= a         c = inf t = -1/a            (atan a = pi/2 + atan(-1/a))
+ * each numerator is exact (Sterbenz), |t| <= 7/16; every lane computes all candidates and
+ * keeps its own by blends; atan c as hi + lo. NaN compares false: t = NaN/1 stays NaN. */
+CMV_INLINE cmv4d cmv_atan(cmv4d x) {
+  cmv4d a = cmv_abs(x);
+  a = cmv_sel(cmv_gt(a, cmv_set1(0x1p60)), cmv_set1(0x1p60), a);
+  cmv4u m1 = cmv_ge(a, cmv_set1(0.4375)), m2 = cmv_ge(a, cmv_set1(0.6875));
+  cmv4u m3 = cmv_ge(a, cmv_set1(1.1875)), m4 = cmv_ge(a, cmv_set1(2.4375));
+  cmv4d one = cmv_set1(1.0), two = cmv_set1(2.0);
+  cmv4d num = cmv_sel(m4, -one,
+                      cmv_sel(m3, 2.0 * a - 3.0, cmv_sel(m2, a - 1.0, cmv_sel(m1, 2.0 * a - 1.0, a))));
+  cmv4d den = cmv_sel(m4, a,
+                      cmv_sel(m3, two + 3.0 * a, cmv_sel(m2, a + 1.0, cmv_sel(m1, two + a, one))));
+  cmv4d hi = cmv_sel(m4, cmv_set1(0x1.921fb54442d18p+0),
+                     cmv_sel(m3, cmv_set1(0x1.f730bd281f69bp-1),
+                             cmv_sel(m2, cmv_set1(0x1.921fb54442d18p-1),
+                                     cmv_and(m1, cmv_set1(0x1.dac670561bb4fp-2)))));
+  cmv4d lo = cmv_sel(m4, cmv_set1(0x1.1a62633145c07p-54),
+                     cmv_sel(m3, cmv_set1(0x1.007887af0cbbdp-56),
+                             cmv_sel(m2, cmv_set1(0x1.1a62633145c07p-55),
+                                     cmv_and(m1, cmv_set1(0x1.a2b7f222f65e2p-56)))));
+  cmv4d t = num / den, z = t * t;
+  cmv4d g = cmv_set1(CMV_A10);
+  g = CMV_A9 + z * g;
+  g = CMV_A8 + z * g;
+  g = CMV_A7 + z * g;
+  g = CMV_A6 + z * g;
+  g = CMV_A5 + z * g;
+  g = CMV_A4 + z * g;
+  g = CMV_A3 + z * g;
+  g = CMV_A2 + z * g;
+  g = CMV_A1 + z * g;
+  g = CMV_A0 + z * g;
+  /* atan c + t + t z g, smallest terms first; the interval c = 0 gives (t z g + 0) + t */
+  cmv4d r = hi + ((t * z * g + lo) + t);
+  return cmv_copysign(r, x);
+}
+
+/* x = n pi/2 + r, |r| <= pi/4 (slightly more at the rounding ties): n is x 2/pi rounded by
+ * adding 1.5 2^52 (round to nearest, valid for |x| < 2^51), whose low bits are n mod 4;
+ * Cody-Waite as the scalar cmu_fmReduce (exact products for |n| < 2^20). Returns r, *q the
+ * bit patterns holding n in their low bits. */
+CMV_INLINE cmv4d cmv_fmReduce(cmv4d x, cmv4u* q) {
+  cmv4d y = x * CMU_FM_2OPI + 0x1.8p52;
+  cmv4d fn = y - 0x1.8p52;
+  *q = (cmv4u)y;
+  return ((x - fn * CMU_FM_PIO2_1) - fn * CMU_FM_PIO2_2) - fn * CMU_FM_PIO2_3;
+}
+
+CMV_INLINE cmv4d cmv_fmSinG(cmv4d z) {
+  cmv4d g = cmv_set1(CMU_FM_S5);
+  g = CMU_FM_S4 + z * g;
+  g = CMU_FM_S3 + z * g;
+  g = CMU_FM_S2 + z * g;
+  g = CMU_FM_S1 + z * g;
+  return CMU_FM_S0 + z * g;
+}
+
+CMV_INLINE cmv4d cmv_fmCosPoly(cmv4d z) {
+  cmv4d h = cmv_set1(CMU_FM_C5);
+  h = CMU_FM_C4 + z * h;
+  h = CMU_FM_C3 + z * h;
+  h = CMU_FM_C2 + z * h;
+  h = CMU_FM_C1 + z * h;
+  h = CMU_FM_C0 + z * h;
+  return 1.0 - 0.5 * z + z * z * h;
+}
+
+/* lanes out of the range (|x| > TRIGMAX, inf, NaN): libm, lane by lane (never in the model) */
+CMV_INLINE cmv4u cmv_fmOut(cmv4d x) {
+  return ~cmv_le(cmv_abs(x), cmv_set1(CMU_FM_TRIGMAX));
+}
+
+/* sin and cos: quadrant n mod 4 picks (sin r, cos r), (cos r, -sin r), (-sin r, -cos r),
+ * (-cos r, sin r); sin r as r (1 + z g), so -0 stays -0 */
+CMV_INLINE void cmv_sincos(cmv4d x, cmv4d* s, cmv4d* c) {
+  cmv4u q;
+  cmv4d r = cmv_fmReduce(x, &q), z = r * r;
+  cmv4d sr = r * (1.0 + z * cmv_fmSinG(z)), cr = cmv_fmCosPoly(z);
+  cmv4u odd = -(q & 1);
+  *s = cmv_xorsign(cmv_sel(odd, cr, sr), q << 62);
+  *c = cmv_xorsign(cmv_sel(odd, sr, cr), (q + 1) << 62);
+  cmv4u out = cmv_fmOut(x);
+  if (cmv_any(out))
+    for (int k = 0; k < 4; k++)
+      if (out[k]) {
+        (*s)[k] = sin(x[k]);
+        (*c)[k] = cos(x[k]);
+      }
+}
+
+/* tan: sin r / cos r, or -cos r / sin r in the odd quadrants; sin r as r + r z g (half an
+ * ulp better for the quotient, as cmu_tan); 0 and -0 returned as they are */
+CMV_INLINE cmv4d cmv_tan(cmv4d x) {
+  cmv4u q;
+  cmv4d r = cmv_fmReduce(x, &q), z = r * r;
+  cmv4d sr = r + r * z * cmv_fmSinG(z), cr = cmv_fmCosPoly(z);
+  cmv4u odd = -(q & 1);
+  cmv4d t = cmv_sel(odd, -cr, sr) / cmv_sel(odd, sr, cr);
+  t = cmv_sel(cmv_eq(x, cmv_set1(0)), x, t);
+  cmv4u out = cmv_fmOut(x);
+  if (cmv_any(out))
+    for (int k = 0; k < 4; k++)
+      if (out[k]) t[k] = tan(x[k]);
+  return t;
+}
+
+#endif /* CMU_FASTMATH_LIBM */
+
+CMV_INLINE cmv4d cmv_sin(cmv4d x) {
+  cmv4d s, c;
+  cmv_sincos(x, &s, &c);
+  return s;
+}
+
+CMV_INLINE cmv4d cmv_cos(cmv4d x) {
+  cmv4d s, c;
+  cmv_sincos(x, &s, &c);
+  return c;
+}
+
+#endif

@@ -1,0 +1,230 @@
+/* test_fastmath_vec.c - the lane functions of core/util/vec4.h against libm, as
+ * test_fastmath.c does for the scalar ones: a dense grid, random points (fixed seed) and the
+ * edge cases (0, -0, subnormal, the interval limits of the atan reduction and their
+ * neighbours, multiples of pi/4, the range limit, huge, inf, NaN), four different points a
+ * call so that every lane is exercised; the error in ulp of the libm result must stay within
+ * the bounds the header states. Also: a lane's result does not depend on its neighbours,
+ * and the blends keep NaN like the scalar comparisons do. */
+#include <float.h>
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "test.h"
+#include "util/vec4.h"
+
+static uint64_t rng = 0x2545f4914f6cdd1du;
+
+static double urand(void) {   /* xorshift64*: uniform in [0, 1) */
+  rng ^= rng >> 12;
+  rng ^= rng << 25;
+  rng ^= rng >> 27;
+  return (double)((rng * 0x2545f4914f6cdd1du) >> 11) * 0x1p-53;
+}
+
+/* |f - ref| in ulp of ref; inf/NaN must match exactly (same class, same sign) */
+static double ulpErr(double f, double ref) {
+  if (isnan(ref)) return isnan(f) ? 0 : INFINITY;
+  if (isinf(ref)) return f == ref ? 0 : INFINITY;
+  if (!isfinite(f)) return INFINITY;
+  double a = fabs(ref);
+  double u = nextafter(a, INFINITY) - a;
+  return fabs(f - ref) / u;
+}
+
+typedef struct Worst {
+  double err, x;
+} Worst;
+
+static void note(Worst* w, double x, double f, double ref) {
+  double e = ulpErr(f, ref);
+  if (e > w->err || e != e) { w->err = e; w->x = x; }
+  /* zero signs must match too */
+  if (f == 0 && ref == 0 && signbit(f) != signbit(ref)) { w->err = INFINITY; w->x = x; }
+}
+
+static int within(const char* what, const Worst* w, double bound) {
+  if (getenv("CMT_FM_VERBOSE")) printf("%s: max %.3f ulp at %.17g\n", what, w->err, w->x);
+  if (w->err <= bound) return 1;
+  cmt_fail(__FILE__, __LINE__, "%s: %.3g ulp at x = %.17g (bound %g)", what, w->err, w->x, bound);
+  return 0;
+}
+
+/* four points a call: x, -x and two others the caller gives (lanes rotate through them) */
+typedef struct AtanAcc {
+  Worst w;
+  double pend[4];
+  int n;
+} AtanAcc;
+
+static void atanFlush(AtanAcc* A) {
+  if (A->n == 0) return;
+  cmv4d x = cmv_set1(0);
+  for (int k = 0; k < 4; k++) x[k] = A->pend[k < A->n ? k : 0];
+  cmv4d r = cmv_atan(x);
+  for (int k = 0; k < A->n; k++) note(&A->w, x[k], r[k], atan(x[k]));
+  A->n = 0;
+}
+
+static void atanPt(AtanAcc* A, double x) {
+  A->pend[A->n++] = x;
+  if (A->n == 4) atanFlush(A);
+  A->pend[A->n++] = -x;
+  if (A->n == 4) atanFlush(A);
+}
+
+static void atan_range(void) {
+  AtanAcc A = {{0, 0}, {0, 0, 0, 0}, 0};
+  for (int i = 0; i <= 800000; i++) atanPt(&A, -40 + i * 1e-4);
+  for (int i = 0; i < 200000; i++) {
+    atanPt(&A, 4 * urand() - 2);
+    atanPt(&A, pow(10, -320 + 620 * urand()));
+  }
+  /* the interval limits of the reduction, their neighbours; and 1/64 steps through [0, 4] */
+  const double lim[] = {0.4375, 0.6875, 1.1875, 2.4375, 0x1p60};
+  for (size_t i = 0; i < sizeof lim / sizeof lim[0]; i++) {
+    double b = lim[i], p = b, q = b;
+    for (int j = 0; j < 50; j++) {
+      atanPt(&A, p);
+      atanPt(&A, q);
+      p = nextafter(p, 0);
+      q = nextafter(q, INFINITY);
+    }
+  }
+  for (int k = 0; k <= 256; k++) atanPt(&A, k / 64.0);
+  double edge[] = {0, DBL_MIN, DBL_MIN / 3, 4.9e-324, 1e-300, 1e-8, 1, 1e20, 1e300, DBL_MAX,
+                   INFINITY};
+  for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) atanPt(&A, edge[i]);
+  atanFlush(&A);
+  if (!within("cmv_atan", &A.w, CMV_ULP_ATAN)) return;
+  cmv4d e = cmv_atan((cmv4d){0.0, -0.0, INFINITY, -INFINITY});
+  ENSURE(e[0] == 0 && !signbit(e[0]) && e[1] == 0 && signbit(e[1]));
+  ENSURE(e[2] == atan(INFINITY) && e[3] == atan(-INFINITY));
+  e = cmv_atan((cmv4d){NAN, 5e-324, -5e-324, 1});
+  ENSURE(isnan(e[0]) && e[1] == 5e-324 && e[2] == -5e-324 && e[3] == atan(1.0));
+}
+
+typedef struct TrigWorst {
+  Worst s, c, sc, t;
+} TrigWorst;
+
+typedef struct TrigAcc {
+  TrigWorst w;
+  double pend[4];
+  int n;
+} TrigAcc;
+
+static void trigFlush(TrigAcc* A) {
+  if (A->n == 0) return;
+  cmv4d x = cmv_set1(0), s, c;
+  for (int k = 0; k < 4; k++) x[k] = A->pend[k < A->n ? k : 0];
+  cmv_sincos(x, &s, &c);
+  cmv4d vs = cmv_sin(x), vc = cmv_cos(x), vt = cmv_tan(x);
+  for (int k = 0; k < A->n; k++) {
+    note(&A->w.s, x[k], vs[k], sin(x[k]));
+    note(&A->w.c, x[k], vc[k], cos(x[k]));
+    note(&A->w.sc, x[k], s[k], sin(x[k]));
+    note(&A->w.sc, x[k], c[k], cos(x[k]));
+    note(&A->w.t, x[k], vt[k], tan(x[k]));
+  }
+  A->n = 0;
+}
+
+static void trigPt(TrigAcc* A, double x) {
+  A->pend[A->n++] = x;
+  if (A->n == 4) trigFlush(A);
+}
+
+static void trig_range(void) {
+  TrigAcc A;
+  memset(&A, 0, sizeof A);
+  for (int i = 0; i <= 400000; i++) trigPt(&A, -10 + i * 5e-5);
+  for (int i = 0; i < 100000; i++) {
+    trigPt(&A, 8 * urand() - 4);
+    trigPt(&A, CMU_FM_TRIGMAX * (2 * urand() - 1));
+    trigPt(&A, (urand() < 0.5 ? -1 : 1) * pow(10, -320 + 320 * urand()));
+  }
+  for (int k = -130000; k <= 130000; k++) {
+    double b = k * (M_PI / 4);
+    if (fabs(b) > CMU_FM_TRIGMAX) continue;
+    trigPt(&A, b);
+    trigPt(&A, nextafter(b, -INFINITY));
+    trigPt(&A, nextafter(b, INFINITY));
+  }
+  double edge[] = {0, DBL_MIN, 4.9e-324, 1e-300, 1e-8, CMU_FM_TRIGMAX,
+                   nextafter(CMU_FM_TRIGMAX, 0)};
+  for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) {
+    trigPt(&A, edge[i]);
+    trigPt(&A, -edge[i]);
+  }
+  /* outside the range: libm's values, lanes in and out mixed */
+  double out[] = {nextafter(CMU_FM_TRIGMAX, INFINITY), 1e6, 1e22, 1e300, INFINITY};
+  for (size_t i = 0; i < sizeof out / sizeof out[0]; i++) {
+    trigPt(&A, out[i]);
+    trigPt(&A, 0.5);
+    trigPt(&A, -out[i]);
+  }
+  trigFlush(&A);
+  if (!within("cmv_sin", &A.w.s, CMV_ULP_TRIG) || !within("cmv_cos", &A.w.c, CMV_ULP_TRIG) ||
+      !within("cmv_sincos", &A.w.sc, CMV_ULP_TRIG) || !within("cmv_tan", &A.w.t, CMV_ULP_TAN))
+    return;
+  cmv4d x = {1e6, -1e22, INFINITY, 2.0}, s, c;
+  cmv_sincos(x, &s, &c);
+  cmv4d t = cmv_tan(x);
+  for (int k = 0; k < 3; k++)   /* outside: exactly libm's */
+    ENSURE(ulpErr(s[k], sin(x[k])) == 0 && ulpErr(c[k], cos(x[k])) == 0 &&
+           ulpErr(t[k], tan(x[k])) == 0);
+  x = (cmv4d){NAN, -0.0, 0.0, -0.0};
+  cmv_sincos(x, &s, &c);
+  t = cmv_tan(x);
+  ENSURE(isnan(s[0]) && isnan(c[0]) && isnan(t[0]));
+  ENSURE(s[1] == 0 && signbit(s[1]) && t[1] == 0 && signbit(t[1]));
+  ENSURE(c[1] == 1 && c[2] == 1 && !signbit(s[2]) && !signbit(t[2]));
+}
+
+/* a lane's value is the same whatever its neighbours hold (here: values of every kind) */
+static void lanes_independent(void) {
+  const double xs[] = {0.3, -2.5, 1e-9, 7.0, 40.0, -0.0, 1e6, NAN, INFINITY, 0.4375};
+  const int n = (int)(sizeof xs / sizeof xs[0]);
+  for (int i = 0; i < n; i++) {
+    cmv4d ref = cmv_set1(xs[i]);
+    cmv4d ra = cmv_atan(ref), rt = cmv_tan(ref), rs, rc;
+    cmv_sincos(ref, &rs, &rc);
+    for (int j = 0; j < n; j++)
+      for (int lane = 0; lane < 4; lane++) {
+        cmv4d x = cmv_set1(xs[j]);
+        x[lane] = xs[i];
+        cmv4d a = cmv_atan(x), t = cmv_tan(x), s, c;
+        cmv_sincos(x, &s, &c);
+        ENSURE(memcmp(&a[lane], &ra[0], sizeof(double)) == 0);
+        ENSURE(memcmp(&t[lane], &rt[0], sizeof(double)) == 0);
+        ENSURE(memcmp(&s[lane], &rs[0], sizeof(double)) == 0);
+        ENSURE(memcmp(&c[lane], &rc[0], sizeof(double)) == 0);
+      }
+  }
+}
+
+/* the helpers: blends, NaN through compares, min/max operand order, sqrt, exp's lanes */
+static void helpers(void) {
+  cmv4d x = {-1.5, NAN, 2.0, -0.0}, z = cmv_set1(0);
+  cmv4d r = cmv_sel(cmv_lt(x, z), z, x);   /* "if (x < 0) x = 0" */
+  ENSURE(r[0] == 0 && isnan(r[1]) && r[2] == 2 && r[3] == 0 && signbit(r[3]));
+  r = cmv_max(x, cmv_set1(1.0));
+  ENSURE(r[0] == 1 && r[1] == 1 && r[2] == 2 && r[3] == 1);   /* NaN > 1 false: 1 */
+  r = cmv_abs(x);
+  ENSURE(r[0] == 1.5 && isnan(r[1]) && r[2] == 2 && !signbit(r[3]));
+  r = cmv_copysign(cmv_set1(3.0), x);
+  ENSURE(r[0] == -3 && r[2] == 3 && r[3] == -3);
+  r = cmv_sqrt((cmv4d){2.0, 0.25, 0.0, 1e300});
+  ENSURE(r[0] == sqrt(2.0) && r[1] == 0.5 && r[2] == 0 && r[3] == 1e150);
+  r = cmv_exp((cmv4d){1.0, 2.0, 3.0, 4.0}, 0x5u);
+  ENSURE(r[0] == exp(1.0) && r[1] == 1 && r[2] == exp(3.0) && r[3] == 1);
+  ENSURE(cmv_any(cmv_gt(x, cmv_set1(1.9))) && !cmv_any(cmv_gt(x, cmv_set1(2.0))));
+}
+
+const cmtTest test_fastmath_vec[] = {
+    {"fastmath_vec.helpers", helpers},
+    {"fastmath_vec.atan_range", atan_range},
+    {"fastmath_vec.trig_range", trig_range},
+    {"fastmath_vec.lanes_independent", lanes_independent},
+    {NULL, NULL},
+};
