@@ -22,6 +22,10 @@
 #define cm_tireMF52Steady libm_tireMF52Steady
 #define cm_tireMF52Init libm_tireMF52Init
 #define cm_tireMF52Eval libm_tireMF52Eval
+#define cm_tireMF52BatchInit libm_tireMF52BatchInit
+#define cm_tireMF52BatchEval libm_tireMF52BatchEval
+#define cm_tireMF52BatchEvalIsa libm_tireMF52BatchEvalIsa
+#define cm_tireMF52HaveAvx2 libm_tireMF52HaveAvx2
 #define cm_tireSlip libm_tireSlip
 #define cm_tireLagLong libm_tireLagLong
 #define cm_tireLagLat libm_tireLagLat
@@ -38,6 +42,12 @@ double cm_tireMF52Re(const cmTireMF52Coef* c, double fz);
 void cm_tireMF52Steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut* out);
 void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg* cfg);
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
+void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n);
+void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
+                          cmTireOut out[]);
+void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
+                             cmTireOut out[], int isa);
+int cm_tireMF52HaveAvx2(void);
 void cm_tireSlip(const cmTireIn* in, double m, double re, double vMinSlip, double vMinAlpha,
                  cmTireSlip* s);
 double cm_tireLagLong(double u, double vsx, double ax, double sigma, double h);
@@ -56,6 +66,10 @@ void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v
 #undef cm_tireMF52Steady
 #undef cm_tireMF52Init
 #undef cm_tireMF52Eval
+#undef cm_tireMF52BatchInit
+#undef cm_tireMF52BatchEval
+#undef cm_tireMF52BatchEvalIsa
+#undef cm_tireMF52HaveAvx2
 #undef cm_tireSlip
 #undef cm_tireLagLong
 #undef cm_tireLagLat

@@ -137,7 +137,66 @@ typedef struct cmTireMF52 {
 void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg* cfg);
 
 /* one evaluation from the interface inputs; advances the relaxation states by
- * in->dt when cfg.transient is set. Never produces NaN from finite inputs. */
+ * in->dt when cfg.transient is set. Never produces NaN from finite inputs. It is the batch
+ * evaluation below with one lane (a lane block built on the stack from t->c each call). */
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
+
+/* ---- batches: up to four tires evaluated together, one tire a SIMD lane ----
+ * The steady state (EQ 94-189, 202) runs once for all lanes on util/vec4.h (branches as
+ * blends); slip, relaxation and mirroring stay per lane. Lane k gives exactly, bit for bit,
+ * what cm_tireMF52Eval(t[k], &in[k], &out[k]) gives: cm_tireMF52Eval is this code with
+ * one lane (docs/MODELS.md, tire chapter, "Batches"). */
+
+/* the coefficients the steady state reads, a lane per tire */
+#define CM_MF52_LANE_COEFS(X)                                                             \
+  X(UNLOADED_RADIUS) X(LMUX) X(LMUY) X(LGAX) X(PHX1) X(PHX2) X(LHX) X(PCX1) X(LCX)       \
+  X(PDX1) X(PDX2) X(PDX3) X(PEX1) X(PEX2) X(PEX3) X(PEX4) X(LEX) X(PKX1) X(PKX2) X(PKX3) \
+  X(LKX) X(PVX1) X(PVX2) X(LVX) X(LGAY) X(PHY1) X(PHY2) X(LHY) X(PHY3) X(PCY1) X(LCY)    \
+  X(PDY1) X(PDY2) X(PDY3) X(PEY1) X(PEY2) X(PEY3) X(PEY4) X(LEY) X(PKY1) X(PKY2) X(PKY3) \
+  X(LKY) X(PVY1) X(PVY2) X(LVY) X(PVY3) X(PVY4) X(LGAZ) X(QHZ1) X(QHZ2) X(QHZ3) X(QHZ4)  \
+  X(QBZ1) X(QBZ2) X(QBZ3) X(QBZ4) X(QBZ5) X(QCZ1) X(QDZ1) X(QDZ2) X(LTR) X(QDZ3) X(QDZ4) \
+  X(QEZ1) X(QEZ2) X(QEZ3) X(QEZ4) X(QEZ5) X(QBZ10) X(QDZ6) X(QDZ7) X(LRES) X(QDZ8)      \
+  X(QDZ9) X(RHX1) X(RBX1) X(RBX2) X(LXAL) X(RCX1) X(REX1) X(REX2) X(RHY1) X(RHY2) X(RBY1) \
+  X(RBY2) X(RBY3) X(LYKA) X(RCY1) X(REY1) X(REY2) X(RVY1) X(RVY2) X(RVY3) X(RVY4) X(RVY5) \
+  X(RVY6) X(LVYKA) X(SSZ1) X(SSZ2) X(SSZ3) X(SSZ4) X(LS) X(QSX1) X(LVMX) X(QSX2) X(QSX3) \
+  X(LMX) X(QSY1) X(QSY2) X(QSY3) X(QSY4) X(LMY)
+
+/* structure of arrays: name[k] is the coefficient of lane k; plain doubles (any allocator's
+ * alignment will do) */
+typedef struct cmTireMF52Lanes {
+#define CM_MF52_LANE_FIELD(name) double name[4];
+  CM_MF52_LANE_COEFS(CM_MF52_LANE_FIELD)
+#undef CM_MF52_LANE_FIELD
+  double fz0[4];              /* LFZO FNOMIN, EQ 94 */
+  double brc[4];              /* QBZ9 LKY / LMUY (LMUY 0: 1), the constant part of EQ 147 */
+  double vref[4];             /* LONGVL (<= 0: 10 m/s), EQ 188 */
+  double vlow[4];             /* VXLOW floored at CM_TIRE_VFLOOR, the rolling-resistance ramp */
+} cmTireMF52Lanes;
+
+/* coefficient lanes (structure of arrays), prepared once, and the tires of the lanes */
+typedef struct cmTireMF52Batch {
+  cmTireMF52Lanes L;
+  cmTireMF52* t[4];
+  int n;
+} cmTireMF52Batch;
+
+/* lanes 0..n-1 are tires t[0..n-1] (n <= 4; the tires keep their own cfg and relaxation
+ * states u, v). Call after the tires are initialised and again whenever a tire's
+ * coefficients or cfg change. */
+void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n);
+
+/* evaluates lane k for every bit k set in active (active < 1u << n): exactly what
+ * cm_tireMF52Eval(t[k], &in[k], &out[k]) gives, bit for bit (out[k] of inactive lanes
+ * untouched, their relaxation states untouched) */
+void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
+                          cmTireOut out[]);
+
+/* for tests and benchmarks: the same with the kernel's instruction set chosen, isa 0 as
+ * cm_tireMF52BatchEval (AVX2 where the processor has it), 1 the baseline (SSE2 on x86-64),
+ * 2 AVX2 (the baseline where there is no AVX2 clone or processor support);
+ * cm_tireMF52HaveAvx2() says whether isa 2 runs the AVX2 clone */
+void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
+                             cmTireOut out[], int isa);
+int cm_tireMF52HaveAvx2(void);
 
 #endif
