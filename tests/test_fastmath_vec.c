@@ -80,7 +80,7 @@ static void atan_range(void) {
     atanPt(&A, pow(10, -320 + 620 * urand()));
   }
   /* the interval limits of the reduction, their neighbours; and 1/64 steps through [0, 4] */
-  const double lim[] = {0.4375, 0.6875, 1.1875, 2.4375, 0x1p60};
+  const double lim[] = {0.4375, 0.5, 2.4375, 0x1p60};
   for (size_t i = 0; i < sizeof lim / sizeof lim[0]; i++) {
     double b = lim[i], p = b, q = b;
     for (int j = 0; j < 50; j++) {

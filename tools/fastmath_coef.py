@@ -16,8 +16,9 @@ functions"):
       sin:   g(z) = (sin(sqrt z) - sqrt z) / (z sqrt z)     so sin r  = r + r^3 g(r^2)
       cos:   g(z) = (cos(sqrt z) - 1 + z/2) / z^2           so cos r  = 1 - r^2/2 + r^4 g(r^2)
   on the reduced ranges the headers use (util/vec4.h: the vector atan on |t| <= 7/16 after
-  the branch-free five-interval reduction, offsets atan(1/2), pi/4, atan(3/2), pi/2); the error of g times the leading power is the
-  error of the function, relative to its value at most z * err(g).
+  its branch-free three-interval reduction, offsets pi/4 and pi/2); the error of g times
+  the leading power is the error of the function, relative to its value at most
+  z * err(g).
 - The table values atan(k/32) and pi/2 - atan(k/32), k = 0..32, and the constants pi/2,
   2/pi are rounded to double (hi) with the rounding error kept as a second double (lo).
 - Cody-Waite splits: pi/2 = P1 + P2 + P3 with P1, P2 of 33 significant bits, so that
@@ -65,8 +66,7 @@ def main():
     fit("vector atan (util/vec4.h), t in [-7/16, 7/16]",
         lambda z: (mp.atan(mp.sqrt(z)) - mp.sqrt(z)) / (z * mp.sqrt(z)), mp.mpf(0),
         (mp.mpf(7) / 16) ** 2, 11)
-    for nm, v in (("atan(1/2)", mp.atan(mp.mpf(1) / 2)), ("pi/4", mp.pi / 4),
-                  ("atan(3/2)", mp.atan(mp.mpf(3) / 2)), ("pi/2", mp.pi / 2)):
+    for nm, v in (("pi/4", mp.pi / 4), ("pi/2", mp.pi / 2)):
         hi = mp.mpf(float(v))
         print("/* %s (vector atan offsets) */ hi %s lo %s" % (nm, h(hi), h(v - hi)))
 

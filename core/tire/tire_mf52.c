@@ -75,13 +75,15 @@ static void lanesSet(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c) {
   L->vlow[k] = c->VXLOW > CM_TIRE_VFLOOR ? c->VXLOW : CM_TIRE_VFLOOR;
 }
 
-/* all four lanes from one set (the one-tire paths) */
+/* all four lanes from one set (the one-tire paths): a broadcast store a coefficient */
 static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c) {
-  lanesSet(L, 0, c);
-#define CM_MF52_LANE_DUP(name) L->name[1] = L->name[2] = L->name[3] = L->name[0];
-  CM_MF52_LANE_COEFS(CM_MF52_LANE_DUP) CM_MF52_LANE_DUP(fz0) CM_MF52_LANE_DUP(brc)
-  CM_MF52_LANE_DUP(vref) CM_MF52_LANE_DUP(vlow)
-#undef CM_MF52_LANE_DUP
+#define CM_MF52_LANE_FILL(name) cmv_store(L->name, cmv_set1(c->name));
+  CM_MF52_LANE_COEFS(CM_MF52_LANE_FILL)
+#undef CM_MF52_LANE_FILL
+  cmv_store(L->fz0, cmv_set1(c->LFZO * c->FNOMIN));                       /* EQ 94 */
+  cmv_store(L->brc, cmv_set1(c->QBZ9 * c->LKY / (c->LMUY != 0 ? c->LMUY : 1))); /* EQ 147 */
+  cmv_store(L->vref, cmv_set1(c->LONGVL > 0 ? c->LONGVL : 10));
+  cmv_store(L->vlow, cmv_set1(c->VXLOW > CM_TIRE_VFLOOR ? c->VXLOW : CM_TIRE_VFLOOR));
 }
 
 /* the steady-state operating points of the lanes (already in the coefficients' side
@@ -106,7 +108,8 @@ static void ptsIdle(MFPts* P, int k) {
 
 /* x > 0: 1, x < 0: -1, else 0 (NaN: 0) */
 CMV_INLINE cmv4d vSgn(cmv4d x) {
-  return cmv_sel(cmv_gt(x, V1(0)), V1(1), cmv_and(cmv_lt(x, V1(0)), V1(-1)));
+  return (cmv4d)((cmv4u)cmv_and(cmv_gt(x, V1(0)), V1(1)) |
+                 (cmv4u)cmv_and(cmv_lt(x, V1(0)), V1(-1)));
 }
 /* epsilon added away from zero, so the sum never vanishes (x >= 0: x + eps, else x - eps) */
 CMV_INLINE cmv4d vPlusEps(cmv4d x) {
@@ -115,7 +118,7 @@ CMV_INLINE cmv4d vPlusEps(cmv4d x) {
 /* the spec marks curvature factors (<= 1) */
 CMV_INLINE cmv4d vCapE(cmv4d e) { return cmv_sel(cmv_gt(e, V1(1)), V1(1), e); }
 /* x < 0: 0 (the spec's "(> 0)"; NaN stays) */
-CMV_INLINE cmv4d vPos(cmv4d x) { return cmv_sel(cmv_lt(x, V1(0)), V1(0), x); }
+CMV_INLINE cmv4d vPos(cmv4d x) { return cmv_andnot(cmv_lt(x, V1(0)), x); }
 CMV_INLINE cmv4d vCosAtan(cmv4d x) { return 1.0 / cmv_sqrt(1.0 + x * x); }
 CMV_INLINE cmv4d vSin2Atan(cmv4d u) { return 2.0 / (u + 1.0 / u); }
 

@@ -45,7 +45,7 @@ typedef unsigned long long cmv4u __attribute__((vector_size(32)));   /* masks, b
 
 #define CMV_INLINE static inline __attribute__((always_inline))
 
-#define CMV_ULP_ATAN 1.0    /* asserted error bounds (tests/test_fastmath_vec.c) */
+#define CMV_ULP_ATAN 2.0    /* asserted error bounds (tests/test_fastmath_vec.c) */
 #define CMV_ULP_TRIG 2.0
 #define CMV_ULP_TAN 4.0
 
@@ -69,8 +69,9 @@ CMV_INLINE cmv4u cmv_ne(cmv4d a, cmv4d b) { return (cmv4u)(a != b); }
 CMV_INLINE cmv4d cmv_sel(cmv4u m, cmv4d a, cmv4d b) {
   return (cmv4d)(((cmv4u)a & m) | ((cmv4u)b & ~m));
 }
-/* m ? a : +0 per lane */
+/* m ? a : +0 per lane, and m ? +0 : a */
 CMV_INLINE cmv4d cmv_and(cmv4u m, cmv4d a) { return (cmv4d)((cmv4u)a & m); }
+CMV_INLINE cmv4d cmv_andnot(cmv4u m, cmv4d a) { return (cmv4d)((cmv4u)a & ~m); }
 /* any lane of m set */
 CMV_INLINE int cmv_any(cmv4u m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
 
@@ -135,33 +136,26 @@ CMV_INLINE cmv4d cmv_tan(cmv4d x) {
 #define CMV_A9 0x1.35dd3ba3a06adp-5
 #define CMV_A10 -0x1.1f7e7048b0a6fp-6
 
-/* atan x, branch-free: a = |x| (inf held at 2^60, where atan rounds to pi/2) falls in one of
- * five intervals with a = c + ... and atan a = atan c + atan t, t = (a - c)/(1 + a c):
- *   a < 7/16          c = 0    t = a
- *   7/16 <= a < 11/16 c = 1/2  t = (2a - 1)/(2 + a)
- *   11/16 <= a < 19/16 c = 1   t = (a - 1)/(a + 1)
- *   19/16 <= a < 39/16 c = 3/2 t = (2a - 3)/(2 + 3a)
- *   39/16 <= a         c = inf t = -1/a            (atan a = pi/2 + atan(-1/a))
- * each numerator is exact (Sterbenz), |t| <= 7/16; every lane computes all candidates and
- * keeps its own by blends; atan c as hi + lo. NaN compares false: t = NaN/1 stays NaN. */
+/* atan x, branch-free: a = |x| falls in one of three intervals, and with
+ * atan a = atan c + atan t, t = (a - c)/(1 + a c):
+ *   a < 7/16              c = 0    t = a
+ *   7/16 <= a < 39/16     c = 1    t = (a - 1)/(a + 1)   (-9/23 <= t < 23/55)
+ *   39/16 <= a            c = inf  t = -1/a              (atan a = pi/2 + atan(-1/a))
+ * so |t| < 7/16 for one polynomial; every lane computes its candidate by masks (0 or 1
+ * added, a or 1 chosen) and adds atan c as hi + lo. a - 1 is exact for a >= 1/2 (Sterbenz),
+ * rounded below: with the rounding of a + 1 and of the quotient the error stays within
+ * CMV_ULP_ATAN (the five-interval reduction with exact numerators, 1 ulp, cost 40 more
+ * operations a call). inf gives t = -0 and pi/2; NaN compares false: t = NaN/1 stays NaN. */
 CMV_INLINE cmv4d cmv_atan(cmv4d x) {
   cmv4d a = cmv_abs(x);
-  a = cmv_sel(cmv_gt(a, cmv_set1(0x1p60)), cmv_set1(0x1p60), a);
-  cmv4u m1 = cmv_ge(a, cmv_set1(0.4375)), m2 = cmv_ge(a, cmv_set1(0.6875));
-  cmv4u m3 = cmv_ge(a, cmv_set1(1.1875)), m4 = cmv_ge(a, cmv_set1(2.4375));
-  cmv4d one = cmv_set1(1.0), two = cmv_set1(2.0);
-  cmv4d num = cmv_sel(m4, -one,
-                      cmv_sel(m3, 2.0 * a - 3.0, cmv_sel(m2, a - 1.0, cmv_sel(m1, 2.0 * a - 1.0, a))));
-  cmv4d den = cmv_sel(m4, a,
-                      cmv_sel(m3, two + 3.0 * a, cmv_sel(m2, a + 1.0, cmv_sel(m1, two + a, one))));
-  cmv4d hi = cmv_sel(m4, cmv_set1(0x1.921fb54442d18p+0),
-                     cmv_sel(m3, cmv_set1(0x1.f730bd281f69bp-1),
-                             cmv_sel(m2, cmv_set1(0x1.921fb54442d18p-1),
-                                     cmv_and(m1, cmv_set1(0x1.dac670561bb4fp-2)))));
-  cmv4d lo = cmv_sel(m4, cmv_set1(0x1.1a62633145c07p-54),
-                     cmv_sel(m3, cmv_set1(0x1.007887af0cbbdp-56),
-                             cmv_sel(m2, cmv_set1(0x1.1a62633145c07p-55),
-                                     cmv_and(m1, cmv_set1(0x1.a2b7f222f65e2p-56)))));
+  cmv4u m1 = cmv_ge(a, cmv_set1(0.4375)), m2 = cmv_ge(a, cmv_set1(2.4375));
+  cmv4u mid = m1 & ~m2;
+  cmv4d num = cmv_sel(m2, cmv_set1(-1.0), a - cmv_and(m1, cmv_set1(1.0)));
+  cmv4d den = cmv_sel(m2, a, cmv_and(m1, a) + 1.0);
+  cmv4d hi = (cmv4d)((cmv4u)cmv_and(m2, cmv_set1(0x1.921fb54442d18p+0)) |
+                     (cmv4u)cmv_and(mid, cmv_set1(0x1.921fb54442d18p-1)));
+  cmv4d lo = (cmv4d)((cmv4u)cmv_and(m2, cmv_set1(0x1.1a62633145c07p-54)) |
+                     (cmv4u)cmv_and(mid, cmv_set1(0x1.1a62633145c07p-55)));
   cmv4d t = num / den, z = t * t;
   cmv4d g = cmv_set1(CMV_A10);
   g = CMV_A9 + z * g;
@@ -174,9 +168,10 @@ CMV_INLINE cmv4d cmv_atan(cmv4d x) {
   g = CMV_A2 + z * g;
   g = CMV_A1 + z * g;
   g = CMV_A0 + z * g;
-  /* atan c + t + t z g, smallest terms first; the interval c = 0 gives (t z g + 0) + t */
+  /* atan c + t + t z g, smallest terms first; c = 0 gives (t z g + 0) + t, never -0; the
+   * sign of x set on the nonnegative result */
   cmv4d r = hi + ((t * z * g + lo) + t);
-  return cmv_copysign(r, x);
+  return (cmv4d)((cmv4u)r | ((cmv4u)x & CMV_SIGN));
 }
 
 /* x = n pi/2 + r, |r| <= pi/4 (slightly more at the rounding ties): n is x 2/pi rounded by
