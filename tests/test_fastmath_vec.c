@@ -181,6 +181,39 @@ static void trig_range(void) {
   ENSURE(c[1] == 1 && c[2] == 1 && !signbit(s[2]) && !signbit(t[2]));
 }
 
+static void exp_range(void) {
+  Worst w = {0, 0};
+  double xs[4];
+  int n = 0;
+  for (int i = 0; i < 1400000 + 4 * 300000 + 4 * 2000; i++) {
+    double x;
+    if (i < 1400000) x = -700 + i * 1e-3;                     /* dense over [-700, 700] */
+    else if (i < 1400000 + 4 * 300000) x = (urand() - 0.5) * (urand() < 0.5 ? 2 : 1400);
+    else {   /* around the rounding ties of n: (k + 1/2) ln 2, and the range limit */
+      int j = i - 1400000 - 4 * 300000;
+      double b = (j / 4 - 1000 + 0.5) * M_LN2;
+      x = j % 4 == 0 ? b : j % 4 == 1 ? nextafter(b, 0) : j % 4 == 2 ? nextafter(b, 1e9) : -b;
+      if (fabs(x) > CMV_EXPMAX) x = CMV_EXPMAX * (x < 0 ? -1 : 1);
+    }
+    xs[n++] = x;
+    if (n == 4) {
+      cmv4d r = cmv_exp((cmv4d){xs[0], xs[1], xs[2], xs[3]});
+      for (int k = 0; k < 4; k++) note(&w, xs[k], r[k], exp(xs[k]));
+      n = 0;
+    }
+  }
+  if (!within("cmv_exp", &w, CMV_ULP_EXP)) return;
+  cmv4d r = cmv_exp((cmv4d){0.0, -0.0, 1e-300, -5e-324});
+  ENSURE(r[0] == 1 && r[1] == 1 && r[2] == 1 && r[3] == 1);
+  /* outside: libm's, lanes in and out mixed */
+  const double out[] = {700.5, -700.5, 709.7, 710, -745, -746, 1e300, INFINITY, -INFINITY, NAN};
+  for (size_t i = 0; i < sizeof out / sizeof out[0]; i++) {
+    r = cmv_exp((cmv4d){0.5, out[i], -0.25, out[i]});
+    ENSURE(ulpErr(r[1], exp(out[i])) == 0 && ulpErr(r[3], exp(out[i])) == 0);
+    ENSURE(ulpErr(r[0], exp(0.5)) <= CMV_ULP_EXP && ulpErr(r[2], exp(-0.25)) <= CMV_ULP_EXP);
+  }
+}
+
 /* a lane's value is the same whatever its neighbours hold (here: values of every kind) */
 static void lanes_independent(void) {
   const double xs[] = {0.3, -2.5, 1e-9, 7.0, 40.0, -0.0, 1e6, NAN, INFINITY, 0.4375};
@@ -216,8 +249,6 @@ static void helpers(void) {
   ENSURE(r[0] == -3 && r[2] == 3 && r[3] == -3);
   r = cmv_sqrt((cmv4d){2.0, 0.25, 0.0, 1e300});
   ENSURE(r[0] == sqrt(2.0) && r[1] == 0.5 && r[2] == 0 && r[3] == 1e150);
-  r = cmv_exp((cmv4d){1.0, 2.0, 3.0, 4.0}, 0x5u);
-  ENSURE(r[0] == exp(1.0) && r[1] == 1 && r[2] == exp(3.0) && r[3] == 1);
   ENSURE(cmv_any(cmv_gt(x, cmv_set1(1.9))) && !cmv_any(cmv_gt(x, cmv_set1(2.0))));
 }
 
@@ -225,6 +256,7 @@ const cmtTest test_fastmath_vec[] = {
     {"fastmath_vec.helpers", helpers},
     {"fastmath_vec.atan_range", atan_range},
     {"fastmath_vec.trig_range", trig_range},
+    {"fastmath_vec.exp_range", exp_range},
     {"fastmath_vec.lanes_independent", lanes_independent},
     {NULL, NULL},
 };

@@ -15,6 +15,7 @@ functions"):
       atan:  g(z) = (atan(sqrt z) - sqrt z) / (z sqrt z)    so atan t = t + t^3 g(t^2)
       sin:   g(z) = (sin(sqrt z) - sqrt z) / (z sqrt z)     so sin r  = r + r^3 g(r^2)
       cos:   g(z) = (cos(sqrt z) - 1 + z/2) / z^2           so cos r  = 1 - r^2/2 + r^4 g(r^2)
+      exp:   g(r) = (exp r - 1 - r - r^2/2) / r^3           so exp r  = 1 + r + r^2/2 + r^3 g(r)
   on the reduced ranges the headers use (util/vec4.h: the vector atan on |t| <= 7/16 after
   its branch-free three-interval reduction, offsets pi/4 and pi/2); the error of g times
   the leading power is the error of the function, relative to its value at most
@@ -69,6 +70,14 @@ def main():
     for nm, v in (("pi/4", mp.pi / 4), ("pi/2", mp.pi / 2)):
         hi = mp.mpf(float(v))
         print("/* %s (vector atan offsets) */ hi %s lo %s" % (nm, h(hi), h(v - hi)))
+
+    L2 = mp.log(2) / 2
+    fit("vector exp (util/vec4.h), r in [-ln2/2, ln2/2] (widened by 1e-3)",
+        lambda r: (mp.exp(r) - 1 - r - r * r / 2) / r ** 3 if r != 0 else mp.mpf(1) / 6,
+        -L2 * mp.mpf(1.001), L2 * mp.mpf(1.001), 11)
+    l2hi = cut(mp.log(2), 42)
+    print("/* ln2 = LN2HI (42 bits) + LN2LO; log2(e) */ LN2HI %s LN2LO %s LOG2E %s" %
+          (h(l2hi), h(mp.log(2) - l2hi), h(1 / mp.log(2))))
 
     print("/* k = 0..32: {k/32, atan(k/32) hi, lo, pi/2 - atan(k/32) hi, lo} (cmu_fmAtanTab) */")
     for k in range(33):

@@ -90,6 +90,7 @@ static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c) {
  * convention); calpha = cos(alpha) */
 typedef struct MFPts {
   double kappa[4], alpha[4], gamma[4], fz[4], mu[4], vcx[4], vr[4], calpha[4];
+  double ekx[4];              /* exp(PKX3 dfz) of EQ 113 (ptsExp) */
 } MFPts;
 
 /* what the kernel gives: F, T, fx0, fy0, mz0 and cos[atan(Br alpha_r,eq)] for EQ 198 */
@@ -101,6 +102,15 @@ typedef struct MFRes {
 static void ptsIdle(MFPts* P, int k) {
   P->kappa[k] = P->alpha[k] = P->gamma[k] = P->fz[k] = P->mu[k] = P->vcx[k] = P->vr[k] = 0;
   P->calpha[k] = 1;
+}
+
+/* the load's exponentials of all lanes in one vector pass, from P->fz: exp(PKX3 dfz) of
+ * EQ 113 into P->ekx, exp(-PTX3 dfz) of EQ 192 into etx */
+static void ptsExp(const cmTireMF52Lanes* L, MFPts* P, double etx[4]) {
+  cmv4d fz0 = cmv_load(L->fz0);
+  cmv4d dfz = (cmv_load(P->fz) - fz0) / fz0;                              /* EQ 95 */
+  cmv_store(P->ekx, cmv_exp(cmv_load(L->PKX3) * dfz));
+  cmv_store(etx, cmv_exp(-cmv_load(L->PTX3) * dfz));
 }
 
 #define V1(x) cmv_set1(x)
@@ -136,10 +146,8 @@ CMV_INLINE cmv4d vMfCos(cmv4d b, cmv4d cc, cmv4d e, cmv4d x) {
 }
 
 /* the steady state (EQ 94-189, 202) of four lanes; the scalar model's branches are blends
- * (a lane with Fz <= 0 computes like the others and is zeroed at the end); libm's exp only
- * on the lanes in active. docs/MODELS.md says how the flattened equations were read. */
-CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, unsigned active,
-                            MFRes* R) {
+ * (a lane with Fz <= 0 computes like the others and is zeroed at the end). docs/MODELS.md says how the flattened equations were read. */
+CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) {
   const cmv4d zero = V1(0), one = V1(1);
   cmv4d fz = cmv_load(P->fz), kappa = cmv_load(P->kappa), alpha = cmv_load(P->alpha);
   cmv4d gamma = cmv_load(P->gamma), calpha = cmv_load(P->calpha);
@@ -161,8 +169,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, unsigned a
   cmv4d dx = mux * fz;                                                    /* EQ 110, zeta1 = 1 */
   cmv4d ex = vCapE((LC(PEX1) + LC(PEX2) * dfz + LC(PEX3) * dfz * dfz) *
                    (1.0 - LC(PEX4) * vSgn(kx)) * LC(LEX));                /* EQ 112 */
-  cmv4d kxk = fz * (LC(PKX1) + LC(PKX2) * dfz) * cmv_exp(LC(PKX3) * dfz, active) *
-              LC(LKX);                                                    /* EQ 113 */
+  cmv4d kxk = fz * (LC(PKX1) + LC(PKX2) * dfz) * cmv_load(P->ekx) * LC(LKX); /* EQ 113 */
   cmv4d bx = kxk / vPlusEps(cx * dx);                                     /* EQ 114 */
   cmv4d svx = fz * (LC(PVX1) + LC(PVX2) * dfz) * LC(LVX) * lmux;          /* EQ 116 */
   cmv4d fx0 = vMfSin(bx, cx, dx, ex, kx) + svx;                           /* EQ 107 */
@@ -288,15 +295,14 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, unsigned a
 #define CM_MF52_AVX2 0
 #endif
 
-static void kernelBase(const cmTireMF52Lanes* L, const MFPts* P, unsigned active, MFRes* R) {
-  steadyLanes(L, P, active, R);
+static void kernelBase(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) {
+  steadyLanes(L, P, R);
 }
 
 #if CM_MF52_AVX2
 __attribute__((target("avx2"))) static void kernelAvx2(const cmTireMF52Lanes* L,
-                                                       const MFPts* P, unsigned active,
-                                                       MFRes* R) {
-  steadyLanes(L, P, active, R);
+                                                       const MFPts* P, MFRes* R) {
+  steadyLanes(L, P, R);
 }
 #endif
 
@@ -308,17 +314,16 @@ int cm_tireMF52HaveAvx2(void) {
 #endif
 }
 
-static void kernel(const cmTireMF52Lanes* L, const MFPts* P, unsigned active, MFRes* R,
-                   int isa) {
+static void kernel(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, int isa) {
 #if CM_MF52_AVX2
   if (isa != 1 && __builtin_cpu_supports("avx2")) {
-    kernelAvx2(L, P, active, R);
+    kernelAvx2(L, P, R);
     return;
   }
 #else
   (void)isa;
 #endif
-  kernelBase(L, P, active, R);
+  kernelBase(L, P, R);
 }
 
 /* lane k of the kernel's result into an interface output (F, T, fx0, fy0, mz0) */
@@ -348,7 +353,9 @@ void cm_tireMF52Steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTire
   P.vcx[0] = p->vcx;
   P.vr[0] = p->vr;
   P.calpha[0] = cmu_cos(p->alpha);                                        /* EQ 135/149/175/181 */
-  kernel(&L, &P, 1u, &R, 0);
+  double etx[4];
+  ptsExp(&L, &P, etx);
+  kernel(&L, &P, &R, 0);
   memset(out, 0, sizeof *out);
   resOut(&R, 0, out);
   out->slip = p->kappa;
@@ -369,7 +376,8 @@ typedef struct MFLane {
 } MFLane;
 
 /* slip and relaxation of one tire (EQ 95, 101-106, 190-197): its kernel point in lane k */
-static void lanePre(cmTireMF52* t, const cmTireIn* in, MFLane* ln, MFPts* P, int k) {
+static void lanePre(cmTireMF52* t, const cmTireIn* in, double etx, MFLane* ln, MFPts* P,
+                    int k) {
   const cmTireMF52Coef* c = t->c;
   /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
   double m = t->cfg.side != c->TYRESIDE ? -1.0 : 1.0;
@@ -387,8 +395,7 @@ static void lanePre(cmTireMF52* t, const cmTireIn* in, MFLane* ln, MFPts* P, int
 
   if (t->cfg.transient && in->dt > 0 && fz > 0 && fz0 > 0) {
     double dfz = (fz - fz0) / fz0;                                        /* EQ 95 */
-    double sk = fz * (c->PTX1 + c->PTX2 * dfz) * exp(-c->PTX3 * dfz) * (r0 / fz0) *
-                c->LSGKP;                                                 /* EQ 192 */
+    double sk = fz * (c->PTX1 + c->PTX2 * dfz) * etx * (r0 / fz0) * c->LSGKP; /* EQ 192 */
     double sa = c->PTY1 * sin2Atan(fz / (c->PTY2 * fz0)) *
                 (1 - c->PKY3 * fabs(gamma)) * r0 * c->LFZO * c->LSGAL;    /* EQ 193 */
     double h = in->dt;
@@ -400,7 +407,7 @@ static void lanePre(cmTireMF52* t, const cmTireIn* in, MFLane* ln, MFPts* P, int
       double vlow = c->VXLOW > 0 ? c->VXLOW : 1.0;
       kappaT = cm_tireKappaLag(t->u, u0, sk, ax, vlow, h);
       if (ax < vlow) {   /* for the implicit spin step: dkappa'/domega, the force slope below */
-        kxkLow = fz * (c->PKX1 + c->PKX2 * dfz) * exp(c->PKX3 * dfz) * c->LKX; /* EQ 113 */
+        kxkLow = fz * (c->PKX1 + c->PKX2 * dfz) * P->ekx[k] * c->LKX;   /* EQ 113 */
         dFxdOm = cm_tireKappaLagDOm(re, sk, ax, vlow, h);
       }
     }
@@ -464,13 +471,17 @@ static void evalLanes(cmTireMF52* const t[], const cmTireMF52Lanes* L, unsigned 
   MFPts P;
   MFRes R;
   MFLane ln[4];
+  double etx[4];
   active &= 0xfu;
   if (!active) return;
   for (int k = 0; k < 4; k++) {
-    if (active >> k & 1u) lanePre(t[k], &in[k], &ln[k], &P, k);
-    else ptsIdle(&P, k);
+    ptsIdle(&P, k);
+    if (active >> k & 1u) P.fz[k] = in[k].fz > 0 ? in[k].fz : 0;
   }
-  kernel(L, &P, active, &R, isa);
+  ptsExp(L, &P, etx);
+  for (int k = 0; k < 4; k++)
+    if (active >> k & 1u) lanePre(t[k], &in[k], etx[k], &ln[k], &P, k);
+  kernel(L, &P, &R, isa);
   for (int k = 0; k < 4; k++)
     if (active >> k & 1u) lanePost(t[k], &in[k], &ln[k], &R, k, &out[k]);
 }

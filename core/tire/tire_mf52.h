@@ -147,7 +147,7 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
  * what cm_tireMF52Eval(t[k], &in[k], &out[k]) gives: cm_tireMF52Eval is this code with
  * one lane (docs/MODELS.md, tire chapter, "Batches"). */
 
-/* the coefficients the steady state reads, a lane per tire */
+/* the coefficients the steady state reads (and PTX3 of EQ 192), a lane per tire */
 #define CM_MF52_LANE_COEFS(X)                                                             \
   X(UNLOADED_RADIUS) X(LMUX) X(LMUY) X(LGAX) X(PHX1) X(PHX2) X(LHX) X(PCX1) X(LCX)       \
   X(PDX1) X(PDX2) X(PDX3) X(PEX1) X(PEX2) X(PEX3) X(PEX4) X(LEX) X(PKX1) X(PKX2) X(PKX3) \
@@ -159,7 +159,7 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
   X(QDZ9) X(RHX1) X(RBX1) X(RBX2) X(LXAL) X(RCX1) X(REX1) X(REX2) X(RHY1) X(RHY2) X(RBY1) \
   X(RBY2) X(RBY3) X(LYKA) X(RCY1) X(REY1) X(REY2) X(RVY1) X(RVY2) X(RVY3) X(RVY4) X(RVY5) \
   X(RVY6) X(LVYKA) X(SSZ1) X(SSZ2) X(SSZ3) X(SSZ4) X(LS) X(QSX1) X(LVMX) X(QSX2) X(QSX3) \
-  X(LMX) X(QSY1) X(QSY2) X(QSY3) X(QSY4) X(LMY)
+  X(LMX) X(QSY1) X(QSY2) X(QSY3) X(QSY4) X(LMY) X(PTX3)
 
 /* structure of arrays: name[k] is the coefficient of lane k; plain doubles (any allocator's
  * alignment will do) */

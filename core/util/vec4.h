@@ -17,7 +17,8 @@
  *   cmv_atan             all doubles within CMV_ULP_ATAN (0, -0, +-inf exact, NaN propagates)
  *   cmv_sincos/sin/cos   |x| <= CMU_FM_TRIGMAX within CMV_ULP_TRIG, libm (per lane) outside
  *   cmv_tan              |x| <= CMU_FM_TRIGMAX within CMV_ULP_TAN, libm outside
- *   cmv_sqrt, cmv_exp    correctly rounded sqrt, libm's exp (per lane)
+ *   cmv_exp              |x| <= CMV_EXPMAX within CMV_ULP_EXP, libm outside
+ *   cmv_sqrt             correctly rounded (per lane; (v)sqrtpd with -fno-math-errno)
  * Method: docs/MODELS.md, tire chapter, "Evaluation cost: identities and fast elementary
  * functions"; constants: tools/fastmath_coef.py. CMU_FASTMATH_LIBM (tests/test_tire_libm.c)
  * makes every function libm's, lane by lane. */
@@ -48,6 +49,7 @@ typedef unsigned long long cmv4u __attribute__((vector_size(32)));   /* masks, b
 #define CMV_ULP_ATAN 2.0    /* asserted error bounds (tests/test_fastmath_vec.c) */
 #define CMV_ULP_TRIG 2.0
 #define CMV_ULP_TAN 4.0
+#define CMV_ULP_EXP 1.0
 
 CMV_INLINE cmv4d cmv_set1(double x) { return (cmv4d){x, x, x, x}; }
 /* from / to four doubles at any alignment (the lane blocks live in the caller's structs) */
@@ -94,15 +96,6 @@ CMV_INLINE cmv4d cmv_sqrt(cmv4d x) {
   return r;
 }
 
-/* libm's exp on the lanes set in active (bit k: lane k), 1 elsewhere: the model needs one
- * exp per tire, not worth a vector version */
-CMV_INLINE cmv4d cmv_exp(cmv4d x, unsigned active) {
-  cmv4d r = cmv_set1(1.0);
-  for (int k = 0; k < 4; k++)
-    if (active >> k & 1u) r[k] = exp(x[k]);
-  return r;
-}
-
 #ifdef CMU_FASTMATH_LIBM
 /* libm lane by lane (the reference build of tests/test_tire_libm.c) */
 CMV_INLINE cmv4d cmv_atan(cmv4d x) {
@@ -119,6 +112,11 @@ CMV_INLINE void cmv_sincos(cmv4d x, cmv4d* s, cmv4d* c) {
 CMV_INLINE cmv4d cmv_tan(cmv4d x) {
   cmv4d r;
   for (int k = 0; k < 4; k++) r[k] = tan(x[k]);
+  return r;
+}
+CMV_INLINE cmv4d cmv_exp(cmv4d x) {
+  cmv4d r;
+  for (int k = 0; k < 4; k++) r[k] = exp(x[k]);
   return r;
 }
 #else
@@ -241,6 +239,51 @@ CMV_INLINE cmv4d cmv_tan(cmv4d x) {
     for (int k = 0; k < 4; k++)
       if (out[k]) t[k] = tan(x[k]);
   return t;
+}
+
+/* exp r = 1 + r + r^2/2 + r^3 g(r) on |r| <= ln2/2, g = E0 + r E1 + ... + r^10 E10 */
+#define CMV_E0 0x1.5555555555555p-3
+#define CMV_E1 0x1.5555555555556p-5
+#define CMV_E2 0x1.1111111111111p-7
+#define CMV_E3 0x1.6c16c16c162c3p-10
+#define CMV_E4 0x1.a01a01a019b21p-13
+#define CMV_E5 0x1.a01a01a6e1e2ap-16
+#define CMV_E6 0x1.71de3a590a1cap-19
+#define CMV_E7 0x1.27e4db46cddd1p-22
+#define CMV_E8 0x1.ae64342a69544p-26
+#define CMV_E9 0x1.1f7340dbc337ep-29
+#define CMV_E10 0x1.61b2f90b0b0a6p-33
+#define CMV_LN2HI 0x1.62e42fefa3800p-1   /* 42 bits: n LN2HI exact for |n| < 2^11 */
+#define CMV_LN2LO 0x1.ef35793c76730p-45
+#define CMV_LOG2E 0x1.71547652b82fep+0
+#define CMV_EXPMAX 700.0                 /* |x| beyond: libm, lane by lane */
+
+/* exp x = 2^n exp r, n = x log2(e) rounded (by adding 1.5 2^52), r = x - n ln2 with ln2 in
+ * two parts (Cody-Waite); 2^n built in the exponent bits, |n| <= 1010 so never subnormal.
+ * |x| > CMV_EXPMAX, inf and NaN: libm */
+CMV_INLINE cmv4d cmv_exp(cmv4d x) {
+  cmv4d y = x * CMV_LOG2E + 0x1.8p52;
+  cmv4d fn = y - 0x1.8p52;
+  cmv4d r = (x - fn * CMV_LN2HI) - fn * CMV_LN2LO;
+  cmv4d g = cmv_set1(CMV_E10);
+  g = CMV_E9 + r * g;
+  g = CMV_E8 + r * g;
+  g = CMV_E7 + r * g;
+  g = CMV_E6 + r * g;
+  g = CMV_E5 + r * g;
+  g = CMV_E4 + r * g;
+  g = CMV_E3 + r * g;
+  g = CMV_E2 + r * g;
+  g = CMV_E1 + r * g;
+  g = CMV_E0 + r * g;
+  cmv4d e = 1.0 + (r + r * r * (0.5 + r * g));
+  cmv4u n = (cmv4u)y - (cmv4u)cmv_set1(0x1.8p52);   /* n, two's complement */
+  e *= (cmv4d)((n + 1023u) << 52);
+  cmv4u out = ~cmv_le(cmv_abs(x), cmv_set1(CMV_EXPMAX));
+  if (cmv_any(out))
+    for (int k = 0; k < 4; k++)
+      if (out[k]) e[k] = exp(x[k]);
+  return e;
 }
 
 #endif /* CMU_FASTMATH_LIBM */
