@@ -214,6 +214,8 @@ static void exp_range(void) {
   }
 }
 
+static int sameBits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
 /* a lane's value is the same whatever its neighbours hold (here: values of every kind) */
 static void lanes_independent(void) {
   const double xs[] = {0.3, -2.5, 1e-9, 7.0, 40.0, -0.0, 1e6, NAN, INFINITY, 0.4375};
@@ -228,10 +230,8 @@ static void lanes_independent(void) {
         x[lane] = xs[i];
         cmv4d a = cmv_atan(x), t = cmv_tan(x), s, c;
         cmv_sincos(x, &s, &c);
-        ENSURE(memcmp(&a[lane], &ra[0], sizeof(double)) == 0);
-        ENSURE(memcmp(&t[lane], &rt[0], sizeof(double)) == 0);
-        ENSURE(memcmp(&s[lane], &rs[0], sizeof(double)) == 0);
-        ENSURE(memcmp(&c[lane], &rc[0], sizeof(double)) == 0);
+        ENSURE(sameBits(a[lane], ra[0]) && sameBits(t[lane], rt[0]));
+        ENSURE(sameBits(s[lane], rs[0]) && sameBits(c[lane], rc[0]));
       }
   }
 }

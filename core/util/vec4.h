@@ -35,10 +35,14 @@
 #endif
 
 /* the functions here are all inlined: GCC's note that a 32-byte vector passed by value
- * without AVX has another ABI does not apply (no such call exists). GCC emits it at the
- * call sites, so it stays off for the rest of a file that includes this header. */
-#if !defined(__clang__)
+ * without AVX has another ABI does not apply (no such call exists). GCC and clang emit it at
+ * the call sites, so it stays off for the rest of a file that includes this header. */
 #pragma GCC diagnostic ignored "-Wpsabi"
+
+/* no contraction to FMA: a lane's bits must not depend on the instruction set (GCC: ISO C
+ * mode implies -ffp-contract=off; clang's default "on" would contract on an FMA target) */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
 #endif
 
 typedef double cmv4d __attribute__((vector_size(32)));
