@@ -49,69 +49,69 @@ void cm_tireMF52CfgDefaults(cmTireMF52Cfg* cfg) {
 
 /* cos(atan x) = 1/sqrt(1 + x^2) and sin(2 atan u) = 2u/(1 + u^2) = 2/(u + 1/u): the same
  * functions without two libm calls each (sqrt and division are correctly rounded; the
- * results differ from the composed calls by rounding only, ~1e-16 relative) */
-static double cosAtan(double x) { return 1 / sqrt(1 + x * x); }
-static double sin2Atan(double u) { return 2 / (u + 1 / u); }
+ * results differ from the composed calls by rounding only, ~1e-16 relative). The lane
+ * versions vCosAtan, vSin2Atan below. */
 
-double cm_tireMF52Re(const cmTireMF52Coef* c, double fz) {
-  double r0 = c->UNLOADED_RADIUS, cz = c->VERTICAL_STIFFNESS;
-  if (!(cz > 0) || !(c->FNOMIN > 0)) return r0;
-  double rho = (fz > 0 ? fz : 0) / cz;                                    /* EQ 97 */
-  double rhofz0 = c->FNOMIN / cz;                                         /* EQ 99 */
-  double rhod = rho / rhofz0;                                             /* EQ 100 */
-  return r0 - rhofz0 * (c->FREFF * rhod + c->DREFF * cmu_atan(c->BREFF * rhod)); /* EQ 98 */
-}
+/* ------------------------------------------------------------ the lane block */
 
-/* ------------------------------------------------------------ the lane kernel */
-
-/* lane k of the lane block from one coefficient set */
-static void lanesSet(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c) {
-#define CM_MF52_LANE_SET(name) L->name[k] = c->name;
-  CM_MF52_LANE_COEFS(CM_MF52_LANE_SET)
-#undef CM_MF52_LANE_SET
+/* the derived values of lane k (CM_MF52_LANE_DERIVED) from a coefficient set and options */
+static void lanesDerived(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c,
+                         const cmTireMF52Cfg* g) {
   L->fz0[k] = c->LFZO * c->FNOMIN;                                        /* EQ 94 */
   L->brc[k] = c->QBZ9 * c->LKY / (c->LMUY != 0 ? c->LMUY : 1);            /* EQ 147 */
   L->vref[k] = c->LONGVL > 0 ? c->LONGVL : 10;
   L->vlow[k] = c->VXLOW > CM_TIRE_VFLOOR ? c->VXLOW : CM_TIRE_VFLOOR;
+  L->vlowT[k] = c->VXLOW > 0 ? c->VXLOW : 1.0;
+  L->mirror[k] = g->side != c->TYRESIDE ? -1.0 : 1.0;
+  L->transient[k] = g->transient ? 1.0 : 0.0;
+  L->vmk[k] = g->vMinSlip > CM_TIRE_VFLOOR ? g->vMinSlip : CM_TIRE_VFLOOR;
+  L->vma[k] = g->vMinAlpha > CM_TIRE_VFLOOR ? g->vMinAlpha : CM_TIRE_VFLOOR;
 }
 
-/* all four lanes from one set (the one-tire paths): a broadcast store a coefficient */
-static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c) {
+/* lane k of the lane block from one coefficient set and the tire's options */
+static void lanesSet(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c, const cmTireMF52Cfg* g) {
+#define CM_MF52_LANE_SET(name) L->name[k] = c->name;
+  CM_MF52_LANE_COEFS(CM_MF52_LANE_SET)
+#undef CM_MF52_LANE_SET
+  lanesDerived(L, k, c, g);
+}
+
+/* all four lanes from one set (the one-tire paths): a broadcast store a value */
+static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireMF52Cfg* g) {
 #define CM_MF52_LANE_FILL(name) cmv_store(L->name, cmv_set1(c->name));
   CM_MF52_LANE_COEFS(CM_MF52_LANE_FILL)
 #undef CM_MF52_LANE_FILL
-  cmv_store(L->fz0, cmv_set1(c->LFZO * c->FNOMIN));                       /* EQ 94 */
-  cmv_store(L->brc, cmv_set1(c->QBZ9 * c->LKY / (c->LMUY != 0 ? c->LMUY : 1))); /* EQ 147 */
-  cmv_store(L->vref, cmv_set1(c->LONGVL > 0 ? c->LONGVL : 10));
-  cmv_store(L->vlow, cmv_set1(c->VXLOW > CM_TIRE_VFLOOR ? c->VXLOW : CM_TIRE_VFLOOR));
+  lanesDerived(L, 0, c, g);
+#define CM_MF52_LANE_DUP(name) cmv_store(L->name, cmv_set1(L->name[0]));
+  CM_MF52_LANE_DERIVED(CM_MF52_LANE_DUP)
+#undef CM_MF52_LANE_DUP
 }
 
 /* the steady-state operating points of the lanes (already in the coefficients' side
- * convention); calpha = cos(alpha) */
+ * convention); calpha = cos(alpha), ekx = exp(PKX3 dfz) of EQ 113 */
 typedef struct MFPts {
-  double kappa[4], alpha[4], gamma[4], fz[4], mu[4], vcx[4], vr[4], calpha[4];
-  double ekx[4];              /* exp(PKX3 dfz) of EQ 113 (ptsExp) */
+  double kappa[4], alpha[4], gamma[4], fz[4], mu[4], vcx[4], vr[4], calpha[4], ekx[4];
 } MFPts;
 
-/* what the kernel gives: F, T, fx0, fy0, mz0 and cos[atan(Br alpha_r,eq)] for EQ 198 */
+/* what the steady state gives: F, T, fx0, fy0, mz0 and cos[atan(Br alpha_r,eq)] for EQ 198 */
 typedef struct MFRes {
   double fx[4], fy[4], fz[4], mx[4], my[4], mz[4], fx0[4], fy0[4], mz0[4], cosBr[4];
 } MFRes;
 
-/* a benign point for lanes without a tire: unloaded, at rest */
-static void ptsIdle(MFPts* P, int k) {
-  P->kappa[k] = P->alpha[k] = P->gamma[k] = P->fz[k] = P->mu[k] = P->vcx[k] = P->vr[k] = 0;
-  P->calpha[k] = 1;
-}
+/* the interface inputs of the lanes and the relaxation states before the step */
+typedef struct MFIn {
+  double vx[4], vy[4], omega[4], fz[4], camber[4], mu[4], dt[4], u[4], v[4];
+} MFIn;
 
-/* the load's exponentials of all lanes in one vector pass, from P->fz: exp(PKX3 dfz) of
- * EQ 113 into P->ekx, exp(-PTX3 dfz) of EQ 192 into etx */
-static void ptsExp(const cmTireMF52Lanes* L, MFPts* P, double etx[4]) {
-  cmv4d fz0 = cmv_load(L->fz0);
-  cmv4d dfz = (cmv_load(P->fz) - fz0) / fz0;                              /* EQ 95 */
-  cmv_store(P->ekx, cmv_exp(cmv_load(L->PKX3) * dfz));
-  cmv_store(etx, cmv_exp(-cmv_load(L->PTX3) * dfz));
-}
+/* X(field of cmTireOut): every output, one lane array each in MFOut */
+#define MF_OUTS(X)                                                                        \
+  X(F0) X(F1) X(F2) X(T0) X(T1) X(T2) X(slip) X(alpha) X(slipSS) X(alphaSS) X(vsx) X(vsy) \
+  X(vBelt) X(re) X(u) X(v) X(fx0) X(fy0) X(mz0) X(mzGyr) X(dFxdOm)
+typedef struct MFOut {
+#define MF_OUT_FIELD(name) double name[4];
+  MF_OUTS(MF_OUT_FIELD)
+#undef MF_OUT_FIELD
+} MFOut;
 
 #define V1(x) cmv_set1(x)
 #define LC(name) cmv_load(L->name)
@@ -281,28 +281,167 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv_store(R->cosBr, cmv_sel(valid, cosBr, one));
 }
 
+
+/* the steady state alone (cm_tireMF52Steady): the point's exponential first */
+CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
+  cmv4d fz0 = LC(fz0);
+  cmv_store(P->ekx, cmv_exp(LC(PKX3) * ((cmv_load(P->fz) - fz0) / fz0)));  /* EQ 95, EQ 113 */
+  steadyLanes(L, P, R);
+}
+
+/* |x| <= lim, the sign kept (relaxation states, tire_slip.c) */
+CMV_INLINE cmv4d vClampAbs(cmv4d x, cmv4d lim) {
+  return cmv_sel(cmv_gt(x, lim), lim, cmv_sel(cmv_lt(x, -lim), -lim, x));
+}
+
+/* the effective rolling radius of four lanes (cm_tireMF52Re), EQ 97-100 */
+CMV_INLINE cmv4d vRe(const cmTireMF52Lanes* L, cmv4d fz) {
+  cmv4d cz = LC(VERTICAL_STIFFNESS), r0 = LC(UNLOADED_RADIUS);
+  cmv4d rho = cmv_max(fz, V1(0)) / cz;                                    /* EQ 97 */
+  cmv4d rhofz0 = LC(FNOMIN) / cz;                                         /* EQ 99 */
+  cmv4d rhod = rho / rhofz0;                                              /* EQ 100 */
+  return cmv_sel(cmv_gt(cz, V1(0)) & cmv_gt(LC(FNOMIN), V1(0)),
+                 r0 - rhofz0 * (LC(FREFF) * rhod + LC(DREFF) * cmv_atan(LC(BREFF) * rhod)),
+                 r0);                                                     /* EQ 98 */
+}
+
+/* one evaluation of four lanes from the interface inputs: the lane form of the scalar
+ * helpers of tire_slip.c (cm_tireSlip, cm_tireLagLong/Lat, cm_tireKappaLag,
+ * cm_tireKappaLagDOm, cm_tireSlopeLow, cm_tireSlipOut, same operations in the same order,
+ * branches as blends), the effective rolling radius (EQ 97-100), the relaxation (EQ
+ * 190-197), the steady state and the gyroscopic couple (EQ 198-201). Lanes with Fz <= 0 or
+ * without the transient option compute the same and keep what the scalar code keeps. */
+CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
+  const cmv4d zero = V1(0);
+  /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
+  cmv4d m = LC(mirror);
+  cmv4d gamma = m * cmv_load(I->camber);
+  cmv4d fz = cmv_max(cmv_load(I->fz), zero);
+  cmv4d r0 = LC(UNLOADED_RADIUS), fz0 = LC(fz0);
+
+  cmv4d re = vRe(L, fz);                                                  /* EQ 97-100 */
+
+  /* slip, EQ 101-106 (cm_tireSlip) */
+  cmv4d vx = cmv_load(I->vx), vy = m * cmv_load(I->vy);
+  cmv4d vr = re * cmv_load(I->omega);                                     /* EQ 106 */
+  cmv4d vsx = vx - vr;                                                    /* EQ 101 */
+  cmv4d vsy = vy;                                                         /* EQ 103 */
+  cmv4d ax = cmv_abs(vx);
+  cmv4d kappa = -vsx / cmv_max(ax, LC(vmk));                              /* EQ 102 */
+  cmv4d tanAlpha = vsy / cmv_max(ax, LC(vma));
+  cmv4d alpha = cmv_atan(tanAlpha);                                       /* EQ 104, EQ 105 */
+
+  /* relaxation, EQ 190-197 */
+  cmv4d h = cmv_load(I->dt);
+  cmv4u trOpt = cmv_ne(LC(transient), zero);
+  cmv4u tr = trOpt & cmv_gt(h, zero) & cmv_gt(fz, zero) & cmv_gt(fz0, zero);
+  cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
+  cmv4d ekx = cmv_exp(LC(PKX3) * dfz);                                    /* of EQ 113 */
+  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * cmv_exp(-LC(PTX3) * dfz) * (r0 / fz0) *
+             LC(LSGKP);                                                   /* EQ 192 */
+  cmv4d sa = LC(PTY1) * vSin2Atan(fz / (LC(PTY2) * fz0)) *
+             (1.0 - LC(PKY3) * cmv_abs(gamma)) * r0 * LC(LFZO) * LC(LSGAL); /* EQ 193 */
+  cmv4d u0 = cmv_load(I->u), v0 = cmv_load(I->v);
+  /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
+  cmv4u trk = tr & cmv_gt(sk, V1(MF_EPS));
+  cmv4d uN = vClampAbs((u0 - h * vsx) / (1.0 + h * ax / sk), CM_TIRE_MAXSLIP * sk);
+  /* EQ 194, with the low-speed damping below VXLOW (tire_slip.h) */
+  cmv4d vlowT = LC(vlowT);
+  cmv4u low = cmv_lt(ax, vlowT);
+  cmv4d kL = uN / sk;
+  kL = cmv_sel(low, kL + CM_TIRE_TAULOW * (1.0 - ax / vlowT) * (uN - u0) / h / sk, kL);
+  cmv4d kappaT = cmv_sel(trk, kL, kappa);
+  cmv4d u = cmv_sel(trk, uN, u0);
+  /* for the implicit spin step: dkappa'/domega and the force slope below */
+  cmv4u lowk = trk & low;
+  cmv4d kxkLow = cmv_and(lowk, fz * (LC(PKX1) + LC(PKX2) * dfz) * ekx * LC(LKX)); /* EQ 113 */
+  cmv4d dudom = h * re / (1.0 + h * ax / sk);
+  cmv4d dFxdOm = cmv_and(lowk, dudom / sk * (1.0 + CM_TIRE_TAULOW * (1.0 - ax / vlowT) / h));
+  /* EQ 191 sigma dv/dt + |Vcx| v = sigma Vsy */
+  cmv4u tra = tr & cmv_gt(sa, V1(MF_EPS));
+  cmv4d vN = vClampAbs((v0 + h * vsy) / (1.0 + h * ax / sa), CM_TIRE_MAXSLIP * sa);
+  cmv4d v = cmv_sel(tra, vN, v0);
+  cmv4d tanAlphaT = cmv_sel(tra, vN / sa, tanAlpha);
+  cmv4d alphaT = cmv_sel(tra, cmv_atan(tanAlphaT), alpha);               /* EQ 195 */
+  cmv4d dvdt = cmv_and(tra, (vN - v0) / h);
+
+  /* the steady state at the relaxed slips; cos(alpha') = 1/sqrt(1 + tan^2 alpha') */
+  MFPts P;
+  MFRes R;
+  cmv_store(P.kappa, kappaT);
+  cmv_store(P.alpha, alphaT);
+  cmv_store(P.gamma, gamma);
+  cmv_store(P.fz, fz);
+  cmv_store(P.mu, cmv_load(I->mu));
+  cmv_store(P.vcx, vx);
+  cmv_store(P.vr, vr);
+  cmv_store(P.calpha, vCosAtan(tanAlphaT));                               /* EQ 135/149/175/181 */
+  cmv_store(P.ekx, ekx);
+  steadyLanes(L, &P, &R);
+
+  cmv4d fx = cmv_load(R.fx);
+  /* cm_tireSlopeLow: Kxk in the linear range, max(|Fx|, mu Fz) / |kappa'| once sliding */
+  cmv4d ka = cmv_abs(kappaT), afx = cmv_abs(fx);
+  cmv4d fpeak = cmv_max(cmv_load(I->mu), zero) * fz;
+  cmv4d f = cmv_sel(cmv_gt(afx, fpeak), afx, fpeak);
+  cmv4d slope = cmv_sel(cmv_gt(ka * kxkLow, f), f / ka, kxkLow);
+  dFxdOm = cmv_sel(cmv_gt(dFxdOm, zero), dFxdOm * slope, dFxdOm);
+  /* gyroscopic couple, EQ 198-201 */
+  cmv4u gyr = trOpt & cmv_gt(fz, zero);
+  cmv4d mzg = cmv_and(gyr, LC(QTZ1) * LC(LGYR) * LC(MBELT) * vr * dvdt *
+                               cmv_load(R.cosBr));                        /* EQ 198, EQ 199 */
+  cmv4d mz = cmv_load(R.mz);
+  mz = cmv_sel(gyr, mz + mzg, mz);                                        /* EQ 201 */
+
+  /* the outputs, lateral ones mirrored back (cm_tireSlipOut) */
+  cmv_store(O->F0, fx);
+  cmv_store(O->F1, cmv_load(R.fy) * m);
+  cmv_store(O->F2, cmv_load(R.fz));
+  cmv_store(O->T0, cmv_load(R.mx) * m);
+  cmv_store(O->T1, cmv_load(R.my));
+  cmv_store(O->T2, mz * m);
+  cmv_store(O->slip, kappaT);
+  cmv_store(O->alpha, m * alphaT);
+  cmv_store(O->slipSS, kappa);
+  cmv_store(O->alphaSS, m * alpha);
+  cmv_store(O->vsx, vsx);
+  cmv_store(O->vsy, m * vsy);
+  cmv_store(O->vBelt, vr);
+  cmv_store(O->re, re);
+  cmv_store(O->u, u);
+  cmv_store(O->v, v);   /* the state; the output is m v */
+  cmv_store(O->fx0, cmv_load(R.fx0));
+  cmv_store(O->fy0, cmv_load(R.fy0) * m);
+  cmv_store(O->mz0, cmv_load(R.mz0) * m);
+  cmv_store(O->mzGyr, mzg * m);
+  cmv_store(O->dFxdOm, dFxdOm);
+}
+
 #undef LC
 #undef V1
 
-/* the kernel twice: the baseline instruction set, and on x86-64 an AVX2 clone (one
+/* the kernels twice: the baseline instruction set, and on x86-64 an AVX2 clone (one
  * instruction per four-lane operation instead of two). Both are lane-wise IEEE arithmetic
- * without FMA (-ffp-contract=off of ISO C; target "avx2" does not enable FMA), so they give
- * the same bits (tests/test_tire_batch.c checks). Chosen per call by the processor's
- * feature bits (one load and test). */
+ * without FMA (-ffp-contract=off of ISO C, STDC FP_CONTRACT OFF for clang in util/vec4.h;
+ * target "avx2" does not enable FMA), so they give the same bits (tests/test_tire_batch.c
+ * checks). Chosen per call by the processor's feature bits (one load and test). */
 #if defined(__x86_64__) && !defined(__AVX2__) && !defined(CM_MF52_NO_AVX2)
 #define CM_MF52_AVX2 1
 #else
 #define CM_MF52_AVX2 0
 #endif
 
-static void kernelBase(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) {
-  steadyLanes(L, P, R);
-}
+static void evalBase(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) { evalBody(L, I, O); }
+static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) { steadyOnly(L, P, R); }
 
 #if CM_MF52_AVX2
-__attribute__((target("avx2"))) static void kernelAvx2(const cmTireMF52Lanes* L,
-                                                       const MFPts* P, MFRes* R) {
-  steadyLanes(L, P, R);
+__attribute__((target("avx2"))) static void evalAvx2(const cmTireMF52Lanes* L, const MFIn* I,
+                                                     MFOut* O) {
+  evalBody(L, I, O);
+}
+__attribute__((target("avx2"))) static void steadyAvx2(const cmTireMF52Lanes* L, MFPts* P,
+                                                       MFRes* R) {
+  steadyOnly(L, P, R);
 }
 #endif
 
@@ -314,50 +453,71 @@ int cm_tireMF52HaveAvx2(void) {
 #endif
 }
 
-static void kernel(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, int isa) {
+/* isa 1: the baseline; else AVX2 where there is a clone and the processor has it */
+static int useAvx2(int isa) {
 #if CM_MF52_AVX2
-  if (isa != 1 && __builtin_cpu_supports("avx2")) {
-    kernelAvx2(L, P, R);
-    return;
-  }
+  return isa != 1 && __builtin_cpu_supports("avx2");
 #else
   (void)isa;
+  return 0;
 #endif
-  kernelBase(L, P, R);
 }
 
-/* lane k of the kernel's result into an interface output (F, T, fx0, fy0, mz0) */
-static void resOut(const MFRes* R, int k, cmTireOut* o) {
-  o->F[0] = R->fx[k];
-  o->F[1] = R->fy[k];
-  o->F[2] = R->fz[k];
-  o->T[0] = R->mx[k];
-  o->T[1] = R->my[k];
-  o->T[2] = R->mz[k];
-  o->fx0 = R->fx0[k];
-  o->fy0 = R->fy0[k];
-  o->mz0 = R->mz0[k];
+static void kernelEval(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, int isa) {
+#if CM_MF52_AVX2
+  if (useAvx2(isa)) {
+    evalAvx2(L, I, O);
+    return;
+  }
+#endif
+  (void)isa;
+  evalBase(L, I, O);
+}
+
+static void kernelSteady(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
+#if CM_MF52_AVX2
+  if (useAvx2(0)) {
+    steadyAvx2(L, P, R);
+    return;
+  }
+#endif
+  steadyBase(L, P, R);
+}
+
+double cm_tireMF52Re(const cmTireMF52Coef* c, double fz) {
+  cmTireMF52Lanes L;
+  cmTireMF52Cfg g;
+  cm_tireMF52CfgDefaults(&g);
+  lanesFill(&L, c, &g);
+  return vRe(&L, cmv_set1(fz))[0];
 }
 
 void cm_tireMF52Steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut* out) {
   cmTireMF52Lanes L;
   MFPts P;
   MFRes R;
-  lanesFill(&L, c);
-  for (int k = 1; k < 4; k++) ptsIdle(&P, k);
-  P.kappa[0] = p->kappa;
-  P.alpha[0] = p->alpha;
-  P.gamma[0] = p->gamma;
-  P.fz[0] = p->fz;
-  P.mu[0] = p->mu;
-  P.vcx[0] = p->vcx;
-  P.vr[0] = p->vr;
-  P.calpha[0] = cmu_cos(p->alpha);                                        /* EQ 135/149/175/181 */
-  double etx[4];
-  ptsExp(&L, &P, etx);
-  kernel(&L, &P, &R, 0);
+  cmTireMF52Cfg g;
+  cm_tireMF52CfgDefaults(&g);
+  lanesFill(&L, c, &g);
+  cmv_store(P.kappa, cmv_set1(p->kappa));
+  cmv_store(P.alpha, cmv_set1(p->alpha));
+  cmv_store(P.gamma, cmv_set1(p->gamma));
+  cmv_store(P.fz, cmv_set1(p->fz));
+  cmv_store(P.mu, cmv_set1(p->mu));
+  cmv_store(P.vcx, cmv_set1(p->vcx));
+  cmv_store(P.vr, cmv_set1(p->vr));
+  cmv_store(P.calpha, cmv_set1(cmu_cos(p->alpha)));                       /* EQ 135/149/175/181 */
+  kernelSteady(&L, &P, &R);
   memset(out, 0, sizeof *out);
-  resOut(&R, 0, out);
+  out->F[0] = R.fx[0];
+  out->F[1] = R.fy[0];
+  out->F[2] = R.fz[0];
+  out->T[0] = R.mx[0];
+  out->T[1] = R.my[0];
+  out->T[2] = R.mz[0];
+  out->fx0 = R.fx0[0];
+  out->fy0 = R.fy0[0];
+  out->mz0 = R.mz0[0];
   out->slip = p->kappa;
   out->alpha = p->alpha;
 }
@@ -369,126 +529,61 @@ void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg
   t->u = t->v = 0;
 }
 
-/* what a lane keeps between its slip (before the kernel) and its outputs (after) */
-typedef struct MFLane {
-  cmTireSlip sl;
-  double m, re, fz, vr, kappaT, alphaT, dvdt, dFxdOm, kxkLow;
-} MFLane;
-
-/* slip and relaxation of one tire (EQ 95, 101-106, 190-197): its kernel point in lane k */
-static void lanePre(cmTireMF52* t, const cmTireIn* in, double etx, MFLane* ln, MFPts* P,
-                    int k) {
-  const cmTireMF52Coef* c = t->c;
-  /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
-  double m = t->cfg.side != c->TYRESIDE ? -1.0 : 1.0;
-  double gamma = m * in->camber;
-  double fz = in->fz > 0 ? in->fz : 0;
-  double r0 = c->UNLOADED_RADIUS;
-  double fz0 = c->LFZO * c->FNOMIN;
-
-  double re = cm_tireMF52Re(c, fz);
-  cm_tireSlip(in, m, re, t->cfg.vMinSlip, t->cfg.vMinAlpha, &ln->sl);
-  const cmTireSlip* sl = &ln->sl;
-  double vsx = sl->vsx, vsy = sl->vsy, ax = sl->ax;
-  double kappaT = sl->kappa, alphaT = sl->alpha, dvdt = 0, tanAlphaT = sl->tanAlpha;
-  double dFxdOm = 0, kxkLow = 0;
-
-  if (t->cfg.transient && in->dt > 0 && fz > 0 && fz0 > 0) {
-    double dfz = (fz - fz0) / fz0;                                        /* EQ 95 */
-    double sk = fz * (c->PTX1 + c->PTX2 * dfz) * etx * (r0 / fz0) * c->LSGKP; /* EQ 192 */
-    double sa = c->PTY1 * sin2Atan(fz / (c->PTY2 * fz0)) *
-                (1 - c->PKY3 * fabs(gamma)) * r0 * c->LFZO * c->LSGAL;    /* EQ 193 */
-    double h = in->dt;
-    if (sk > MF_EPS) {
-      double u0 = t->u;
-      /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
-      t->u = cm_tireLagLong(t->u, vsx, ax, sk, h);
-      /* EQ 194, with the low-speed damping below VXLOW (tire_slip.h) */
-      double vlow = c->VXLOW > 0 ? c->VXLOW : 1.0;
-      kappaT = cm_tireKappaLag(t->u, u0, sk, ax, vlow, h);
-      if (ax < vlow) {   /* for the implicit spin step: dkappa'/domega, the force slope below */
-        kxkLow = fz * (c->PKX1 + c->PKX2 * dfz) * P->ekx[k] * c->LKX;   /* EQ 113 */
-        dFxdOm = cm_tireKappaLagDOm(re, sk, ax, vlow, h);
-      }
-    }
-    if (sa > MF_EPS) {
-      double v0 = t->v;
-      /* EQ 191 sigma dv/dt + |Vcx| v = sigma Vsy */
-      t->v = cm_tireLagLat(t->v, vsy, ax, sa, h);
-      tanAlphaT = t->v / sa;
-      alphaT = cmu_atan(tanAlphaT);                                       /* EQ 195 */
-      dvdt = (t->v - v0) / h;
-    }
-  }
-  ln->m = m;
-  ln->re = re;
-  ln->fz = fz;
-  ln->vr = sl->vr;
-  ln->kappaT = kappaT;
-  ln->alphaT = alphaT;
-  ln->dvdt = dvdt;
-  ln->dFxdOm = dFxdOm;
-  ln->kxkLow = kxkLow;
-  P->kappa[k] = kappaT;
-  P->alpha[k] = alphaT;
-  P->gamma[k] = gamma;
-  P->fz[k] = fz;
-  P->mu[k] = in->mu;
-  P->vcx[k] = sl->vx;
-  P->vr[k] = sl->vr;
-  /* cos(alpha') = cos(atan tan alpha') = 1/sqrt(1 + tan^2 alpha'), EQ 135/149/175/181 */
-  P->calpha[k] = cosAtan(tanAlphaT);
-}
-
-/* the outputs of lane k: the kernel's forces, the gyroscopic couple, slip and mirroring */
-static void lanePost(cmTireMF52* t, const cmTireIn* in, const MFLane* ln, const MFRes* R,
-                     int k, cmTireOut* out) {
-  const cmTireMF52Coef* c = t->c;
-  /* every output field is set here: resOut (F, T, fx0, fy0, mz0), slip and alpha,
-   * cm_tireSlipOut (the rest) and mzGyr */
-  resOut(R, k, out);
-  out->slip = ln->kappaT;
-  out->alpha = ln->alphaT;
-  double dFxdOm = ln->dFxdOm;
-  if (dFxdOm > 0) {
-    dFxdOm *= cm_tireSlopeLow(out->F[0], ln->kappaT, ln->kxkLow,
-                              (in->mu > 0 ? in->mu : 0) * ln->fz);
-  }
-  out->mzGyr = 0;
-  if (t->cfg.transient && ln->fz > 0) {
-    double mzg = c->QTZ1 * c->LGYR * c->MBELT * ln->vr * ln->dvdt * R->cosBr[k]; /* EQ 198, EQ 199 */
-    out->mzGyr = mzg;
-    out->T[2] += mzg;                                                     /* EQ 201 */
-  }
-  cm_tireSlipOut(&ln->sl, ln->m, ln->re, t->u, t->v, out);
-  out->mzGyr *= ln->m;
-  out->dFxdOm = dFxdOm;
-}
-
-/* lanes of active (bit k: tire t[k], in[k], out[k]) through the kernel with block L */
+/* the lanes of active (bit k: tire t[k], in[k], out[k]) through the kernel with block L;
+ * the other lanes evaluate an unloaded tire at rest and are dropped */
 static void evalLanes(cmTireMF52* const t[], const cmTireMF52Lanes* L, unsigned active,
                       const cmTireIn in[], cmTireOut out[], int isa) {
-  MFPts P;
-  MFRes R;
-  MFLane ln[4];
-  double etx[4];
+  MFIn I;
+  MFOut O;
   active &= 0xfu;
   if (!active) return;
+  memset(&I, 0, sizeof I);
   for (int k = 0; k < 4; k++) {
-    ptsIdle(&P, k);
-    if (active >> k & 1u) P.fz[k] = in[k].fz > 0 ? in[k].fz : 0;
+    if (!(active >> k & 1u)) continue;
+    const cmTireIn* x = &in[k];
+    I.vx[k] = x->vP[0];
+    I.vy[k] = x->vP[1];
+    I.omega[k] = x->omega;
+    I.fz[k] = x->fz;
+    I.camber[k] = x->camber;
+    I.mu[k] = x->mu;
+    I.dt[k] = x->dt;
+    I.u[k] = t[k]->u;
+    I.v[k] = t[k]->v;
   }
-  ptsExp(L, &P, etx);
-  for (int k = 0; k < 4; k++)
-    if (active >> k & 1u) lanePre(t[k], &in[k], etx[k], &ln[k], &P, k);
-  kernel(L, &P, &R, isa);
-  for (int k = 0; k < 4; k++)
-    if (active >> k & 1u) lanePost(t[k], &in[k], &ln[k], &R, k, &out[k]);
+  kernelEval(L, &I, &O, isa);
+  for (int k = 0; k < 4; k++) {
+    if (!(active >> k & 1u)) continue;
+    cmTireOut* o = &out[k];
+    o->F[0] = O.F0[k];
+    o->F[1] = O.F1[k];
+    o->F[2] = O.F2[k];
+    o->T[0] = O.T0[k];
+    o->T[1] = O.T1[k];
+    o->T[2] = O.T2[k];
+    o->slip = O.slip[k];
+    o->alpha = O.alpha[k];
+    o->slipSS = O.slipSS[k];
+    o->alphaSS = O.alphaSS[k];
+    o->vsx = O.vsx[k];
+    o->vsy = O.vsy[k];
+    o->vBelt = O.vBelt[k];
+    o->re = O.re[k];
+    o->u = O.u[k];
+    o->v = L->mirror[k] * O.v[k];
+    o->fx0 = O.fx0[k];
+    o->fy0 = O.fy0[k];
+    o->mz0 = O.mz0[k];
+    o->mzGyr = O.mzGyr[k];
+    o->dFxdOm = O.dFxdOm[k];
+    t[k]->u = O.u[k];
+    t[k]->v = O.v[k];
+  }
 }
 
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
   cmTireMF52Lanes L;
-  lanesFill(&L, t->c);
+  lanesFill(&L, t->c, &t->cfg);
   cmTireMF52* const one[4] = {t, t, t, t};
   evalLanes(one, &L, 1u, in, out, 0);
 }
@@ -500,7 +595,7 @@ void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n) {
   b->n = n;
   for (int k = 0; k < 4; k++) {
     b->t[k] = n > 0 ? t[k < n ? k : 0] : NULL;
-    if (n > 0) lanesSet(&b->L, k, b->t[k]->c);   /* lanes beyond n: copies of lane 0 */
+    if (n > 0) lanesSet(&b->L, k, b->t[k]->c, &b->t[k]->cfg);   /* beyond n: copies of lane 0 */
   }
 }
 

@@ -142,12 +142,13 @@ void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
 
 /* ---- batches: up to four tires evaluated together, one tire a SIMD lane ----
- * The steady state (EQ 94-189, 202) runs once for all lanes on util/vec4.h (branches as
- * blends); slip, relaxation and mirroring stay per lane. Lane k gives exactly, bit for bit,
+ * Slip, rolling radius, relaxation, steady state (EQ 94-202) and mirroring run once for all
+ * lanes on util/vec4.h (branches as blends); the tires' coefficients and options are copied
+ * into a lane block (cmTireMF52Lanes). Lane k gives exactly, bit for bit,
  * what cm_tireMF52Eval(t[k], &in[k], &out[k]) gives: cm_tireMF52Eval is this code with
  * one lane (docs/MODELS.md, tire chapter, "Batches"). */
 
-/* the coefficients the steady state reads (and PTX3 of EQ 192), a lane per tire */
+/* the coefficients an evaluation reads, a lane per tire */
 #define CM_MF52_LANE_COEFS(X)                                                             \
   X(UNLOADED_RADIUS) X(LMUX) X(LMUY) X(LGAX) X(PHX1) X(PHX2) X(LHX) X(PCX1) X(LCX)       \
   X(PDX1) X(PDX2) X(PDX3) X(PEX1) X(PEX2) X(PEX3) X(PEX4) X(LEX) X(PKX1) X(PKX2) X(PKX3) \
@@ -159,7 +160,12 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
   X(QDZ9) X(RHX1) X(RBX1) X(RBX2) X(LXAL) X(RCX1) X(REX1) X(REX2) X(RHY1) X(RHY2) X(RBY1) \
   X(RBY2) X(RBY3) X(LYKA) X(RCY1) X(REY1) X(REY2) X(RVY1) X(RVY2) X(RVY3) X(RVY4) X(RVY5) \
   X(RVY6) X(LVYKA) X(SSZ1) X(SSZ2) X(SSZ3) X(SSZ4) X(LS) X(QSX1) X(LVMX) X(QSX2) X(QSX3) \
-  X(LMX) X(QSY1) X(QSY2) X(QSY3) X(QSY4) X(LMY) X(PTX3)
+  X(LMX) X(QSY1) X(QSY2) X(QSY3) X(QSY4) X(LMY) X(PTX3) X(VERTICAL_STIFFNESS) X(FNOMIN)  \
+  X(FREFF) X(DREFF) X(BREFF) X(PTX1) X(PTX2) X(PTY1) X(PTY2) X(LSGKP) X(LSGAL) X(LFZO)    \
+  X(QTZ1) X(LGYR) X(MBELT)
+
+/* the values derived from the coefficients and the tire's options, a lane per tire */
+#define CM_MF52_LANE_DERIVED(X) X(fz0) X(brc) X(vref) X(vlow) X(vlowT) X(mirror) X(transient) X(vmk) X(vma)
 
 /* structure of arrays: name[k] is the coefficient of lane k; plain doubles (any allocator's
  * alignment will do) */
@@ -171,6 +177,10 @@ typedef struct cmTireMF52Lanes {
   double brc[4];              /* QBZ9 LKY / LMUY (LMUY 0: 1), the constant part of EQ 147 */
   double vref[4];             /* LONGVL (<= 0: 10 m/s), EQ 188 */
   double vlow[4];             /* VXLOW floored at CM_TIRE_VFLOOR, the rolling-resistance ramp */
+  double vlowT[4];            /* VXLOW (<= 0: 1 m/s), the low-speed damping of the relaxation */
+  double mirror[4];           /* -1: cfg.side differs from TYRESIDE (mirrored), else 1 */
+  double transient[4];        /* cfg.transient as 1 or 0 */
+  double vmk[4], vma[4];      /* cfg.vMinSlip, cfg.vMinAlpha floored at CM_TIRE_VFLOOR */
 } cmTireMF52Lanes;
 
 /* coefficient lanes (structure of arrays), prepared once, and the tires of the lanes */
