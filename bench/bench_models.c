@@ -198,7 +198,7 @@ static void benchTire(void) {
     in[i] = (cmTireIn){{20, 20 * tan(alpha), 0}, 20 * (1 + kappa) / re, 4000 + 1500 * sin(2 * ph),
                        0.017 * cos(ph), 1, 0.001};
   }
-  double t[MREP], tss[MREP];
+  double t[MREP], tss[MREP], tb[MREP], tb1[MREP];
   for (int r = 0; r < MREP; r++) {
     cmTireMF52 tire;
     cm_tireMF52Init(&tire, &c, &cfg);
@@ -209,6 +209,26 @@ static void benchTire(void) {
       acc += o.F[0];
     }
     t[r] = (wall() - t0) / NCALL;
+    /* the same points four at a time through one batch (the car's four wheels) */
+    cmTireMF52 tb4[4];
+    for (int j = 0; j < 4; j++) cm_tireMF52Init(&tb4[j], &c, &cfg);
+    cmTireMF52* const tp[4] = {&tb4[0], &tb4[1], &tb4[2], &tb4[3]};
+    cmTireMF52Batch batch;
+    cm_tireMF52BatchInit(&batch, tp, 4);
+    cmTireOut o4[4];
+    t0 = wall();
+    for (int k = 0; k < NCALL / 4; k++) {
+      cm_tireMF52BatchEval(&batch, 0xfu, &in[(4 * k) & (NP - 4)], o4);
+      acc += o4[0].F[0] + o4[3].F[0];
+    }
+    tb[r] = (wall() - t0) / NCALL;   /* per tire */
+    /* the baseline (SSE2) kernel, for the gain of the AVX2 clone */
+    t0 = wall();
+    for (int k = 0; k < NCALL / 4; k++) {
+      cm_tireMF52BatchEvalIsa(&batch, 0xfu, &in[(4 * k) & (NP - 4)], o4, 1);
+      acc += o4[0].F[0] + o4[3].F[0];
+    }
+    tb1[r] = (wall() - t0) / NCALL;
     cmTireMF52Point pt = {0.03, 0.05, 0.0, 4000, 1, 20, 20.6};
     t0 = wall();
     for (int k = 0; k < NCALL; k++) {
@@ -221,6 +241,11 @@ static void benchTire(void) {
   }
   printf("%-34s %8.1f ns per call (median of %d x %d; target < 1000 ns)\n",
          "MF 5.2 combined slip + transient", 1e9 * median(t, MREP), MREP, NCALL);
+  printf("%-34s %8.1f ns per tire (median of %d x %d; AVX2 clone %s)\n",
+         "MF 5.2 batch of 4 (BatchEval)", 1e9 * median(tb, MREP), MREP, NCALL,
+         cm_tireMF52HaveAvx2() ? "in use" : "not available");
+  printf("%-34s %8.1f ns per tire (median of %d x %d)\n", "MF 5.2 batch of 4, SSE2 kernel",
+         1e9 * median(tb1, MREP), MREP, NCALL);
   printf("%-34s %8.1f ns per call (median of %d x %d)\n", "MF 5.2 steady state only",
          1e9 * median(tss, MREP), MREP, NCALL);
 }
