@@ -100,6 +100,23 @@ CMV_INLINE cmv4d cmv_sqrt(cmv4d x) {
   return r;
 }
 
+/* polynomials by Estrin's scheme: c0 + c1 z + ... in pairs and powers z^2, z^4, z^8, so the
+ * dependent chain is ~7 operations long instead of Horner's 2 a coefficient (the lane
+ * kernels are bound by latency, not by the number of operations) */
+CMV_INLINE cmv4d cmv_poly6(cmv4d z, double c0, double c1, double c2, double c3, double c4,
+                           double c5) {
+  cmv4d z2 = z * z;
+  cmv4d p01 = c0 + c1 * z, p23 = c2 + c3 * z, p45 = c4 + c5 * z;
+  return (p01 + p23 * z2) + p45 * (z2 * z2);
+}
+CMV_INLINE cmv4d cmv_poly11(cmv4d z, const double c[11]) {
+  cmv4d z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  cmv4d q0 = (c[0] + c[1] * z) + (c[2] + c[3] * z) * z2;
+  cmv4d q1 = (c[4] + c[5] * z) + (c[6] + c[7] * z) * z2;
+  cmv4d q2 = (c[8] + c[9] * z) + c[10] * z2;
+  return (q0 + q1 * z4) + q2 * z8;
+}
+
 #ifdef CMU_FASTMATH_LIBM
 /* libm lane by lane (the reference build of tests/test_tire_libm.c) */
 CMV_INLINE cmv4d cmv_atan(cmv4d x) {
@@ -159,17 +176,9 @@ CMV_INLINE cmv4d cmv_atan(cmv4d x) {
   cmv4d lo = (cmv4d)((cmv4u)cmv_and(m2, cmv_set1(0x1.1a62633145c07p-54)) |
                      (cmv4u)cmv_and(mid, cmv_set1(0x1.1a62633145c07p-55)));
   cmv4d t = num / den, z = t * t;
-  cmv4d g = cmv_set1(CMV_A10);
-  g = CMV_A9 + z * g;
-  g = CMV_A8 + z * g;
-  g = CMV_A7 + z * g;
-  g = CMV_A6 + z * g;
-  g = CMV_A5 + z * g;
-  g = CMV_A4 + z * g;
-  g = CMV_A3 + z * g;
-  g = CMV_A2 + z * g;
-  g = CMV_A1 + z * g;
-  g = CMV_A0 + z * g;
+  static const double A[11] = {CMV_A0, CMV_A1, CMV_A2, CMV_A3, CMV_A4, CMV_A5,
+                               CMV_A6, CMV_A7, CMV_A8, CMV_A9, CMV_A10};
+  cmv4d g = cmv_poly11(z, A);
   /* atan c + t + t z g, smallest terms first; c = 0 gives (t z g + 0) + t, never -0; the
    * sign of x set on the nonnegative result */
   cmv4d r = hi + ((t * z * g + lo) + t);
@@ -188,21 +197,11 @@ CMV_INLINE cmv4d cmv_fmReduce(cmv4d x, cmv4u* q) {
 }
 
 CMV_INLINE cmv4d cmv_fmSinG(cmv4d z) {
-  cmv4d g = cmv_set1(CMU_FM_S5);
-  g = CMU_FM_S4 + z * g;
-  g = CMU_FM_S3 + z * g;
-  g = CMU_FM_S2 + z * g;
-  g = CMU_FM_S1 + z * g;
-  return CMU_FM_S0 + z * g;
+  return cmv_poly6(z, CMU_FM_S0, CMU_FM_S1, CMU_FM_S2, CMU_FM_S3, CMU_FM_S4, CMU_FM_S5);
 }
 
 CMV_INLINE cmv4d cmv_fmCosPoly(cmv4d z) {
-  cmv4d h = cmv_set1(CMU_FM_C5);
-  h = CMU_FM_C4 + z * h;
-  h = CMU_FM_C3 + z * h;
-  h = CMU_FM_C2 + z * h;
-  h = CMU_FM_C1 + z * h;
-  h = CMU_FM_C0 + z * h;
+  cmv4d h = cmv_poly6(z, CMU_FM_C0, CMU_FM_C1, CMU_FM_C2, CMU_FM_C3, CMU_FM_C4, CMU_FM_C5);
   return 1.0 - 0.5 * z + z * z * h;
 }
 
@@ -269,17 +268,9 @@ CMV_INLINE cmv4d cmv_exp(cmv4d x) {
   cmv4d y = x * CMV_LOG2E + 0x1.8p52;
   cmv4d fn = y - 0x1.8p52;
   cmv4d r = (x - fn * CMV_LN2HI) - fn * CMV_LN2LO;
-  cmv4d g = cmv_set1(CMV_E10);
-  g = CMV_E9 + r * g;
-  g = CMV_E8 + r * g;
-  g = CMV_E7 + r * g;
-  g = CMV_E6 + r * g;
-  g = CMV_E5 + r * g;
-  g = CMV_E4 + r * g;
-  g = CMV_E3 + r * g;
-  g = CMV_E2 + r * g;
-  g = CMV_E1 + r * g;
-  g = CMV_E0 + r * g;
+  static const double E[11] = {CMV_E0, CMV_E1, CMV_E2, CMV_E3, CMV_E4, CMV_E5,
+                               CMV_E6, CMV_E7, CMV_E8, CMV_E9, CMV_E10};
+  cmv4d g = cmv_poly11(r, E);
   cmv4d e = 1.0 + (r + r * r * (0.5 + r * g));
   cmv4u n = (cmv4u)y - (cmv4u)cmv_set1(0x1.8p52);   /* n, two's complement */
   e *= (cmv4d)((n + 1023u) << 52);
