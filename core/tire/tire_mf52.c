@@ -76,8 +76,10 @@ static void lanesSet(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c, const c
   lanesDerived(L, k, c, g);
 }
 
-/* all four lanes from one set (the one-tire paths): a broadcast store a value */
-static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireMF52Cfg* g) {
+/* all four lanes from one set (the one-tire paths): a broadcast store a value (lanesFill
+ * below picks the AVX2 clone where it can: one broadcast and one store a value) */
+CMV_INLINE void lanesFillBody(cmTireMF52Lanes* L, const cmTireMF52Coef* c,
+                              const cmTireMF52Cfg* g) {
 #define CM_MF52_LANE_FILL(name) cmv_store(L->name, cmv_set1(c->name));
   CM_MF52_LANE_COEFS(CM_MF52_LANE_FILL)
 #undef CM_MF52_LANE_FILL
@@ -86,6 +88,8 @@ static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireM
   CM_MF52_LANE_DERIVED(CM_MF52_LANE_DUP)
 #undef CM_MF52_LANE_DUP
 }
+
+static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireMF52Cfg* g);
 
 /* the steady-state operating points of the lanes (already in the coefficients' side
  * convention); calpha = cos(alpha), ekx = exp(PKX3 dfz) of EQ 113 */
@@ -445,6 +449,18 @@ __attribute__((target("avx2"))) static void steadyAvx2(const cmTireMF52Lanes* L,
 }
 #endif
 
+static void lanesFillBase(cmTireMF52Lanes* L, const cmTireMF52Coef* c,
+                          const cmTireMF52Cfg* g) {
+  lanesFillBody(L, c, g);
+}
+#if CM_MF52_AVX2
+__attribute__((target("avx2"))) static void lanesFillAvx2(cmTireMF52Lanes* L,
+                                                          const cmTireMF52Coef* c,
+                                                          const cmTireMF52Cfg* g) {
+  lanesFillBody(L, c, g);
+}
+#endif
+
 int cm_tireMF52HaveAvx2(void) {
 #if CM_MF52_AVX2
   return __builtin_cpu_supports("avx2") ? 1 : 0;
@@ -461,6 +477,16 @@ static int useAvx2(int isa) {
   (void)isa;
   return 0;
 #endif
+}
+
+static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireMF52Cfg* g) {
+#if CM_MF52_AVX2
+  if (useAvx2(0)) {
+    lanesFillAvx2(L, c, g);
+    return;
+  }
+#endif
+  lanesFillBase(L, c, g);
 }
 
 static void kernelEval(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, int isa) {
