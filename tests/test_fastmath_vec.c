@@ -96,10 +96,10 @@ static void atan_range(void) {
   for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) atanPt(&A, edge[i]);
   atanFlush(&A);
   if (!within("cmv_atan", &A.w, CMV_ULP_ATAN)) return;
-  cmv4d e = cmv_atan((cmv4d){0.0, -0.0, INFINITY, -INFINITY});
+  cmv4d e = cmv_atan(((cmv4d){0.0, -0.0, INFINITY, -INFINITY}));
   ENSURE(e[0] == 0 && !signbit(e[0]) && e[1] == 0 && signbit(e[1]));
   ENSURE(e[2] == atan(INFINITY) && e[3] == atan(-INFINITY));
-  e = cmv_atan((cmv4d){NAN, 5e-324, -5e-324, 1});
+  e = cmv_atan(((cmv4d){NAN, 5e-324, -5e-324, 1}));
   ENSURE(isnan(e[0]) && e[1] == 5e-324 && e[2] == -5e-324 && e[3] == atan(1.0));
 }
 
@@ -197,18 +197,18 @@ static void exp_range(void) {
     }
     xs[n++] = x;
     if (n == 4) {
-      cmv4d r = cmv_exp((cmv4d){xs[0], xs[1], xs[2], xs[3]});
+      cmv4d r = cmv_exp(((cmv4d){xs[0], xs[1], xs[2], xs[3]}));
       for (int k = 0; k < 4; k++) note(&w, xs[k], r[k], exp(xs[k]));
       n = 0;
     }
   }
   if (!within("cmv_exp", &w, CMV_ULP_EXP)) return;
-  cmv4d r = cmv_exp((cmv4d){0.0, -0.0, 1e-300, -5e-324});
+  cmv4d r = cmv_exp(((cmv4d){0.0, -0.0, 1e-300, -5e-324}));
   ENSURE(r[0] == 1 && r[1] == 1 && r[2] == 1 && r[3] == 1);
   /* outside: libm's, lanes in and out mixed */
   const double out[] = {700.5, -700.5, 709.7, 710, -745, -746, 1e300, INFINITY, -INFINITY, NAN};
   for (size_t i = 0; i < sizeof out / sizeof out[0]; i++) {
-    r = cmv_exp((cmv4d){0.5, out[i], -0.25, out[i]});
+    r = cmv_exp(((cmv4d){0.5, out[i], -0.25, out[i]}));
     ENSURE(ulpErr(r[1], exp(out[i])) == 0 && ulpErr(r[3], exp(out[i])) == 0);
     ENSURE(ulpErr(r[0], exp(0.5)) <= CMV_ULP_EXP && ulpErr(r[2], exp(-0.25)) <= CMV_ULP_EXP);
   }
@@ -247,7 +247,7 @@ static void helpers(void) {
   ENSURE(r[0] == 1.5 && isnan(r[1]) && r[2] == 2 && !signbit(r[3]));
   r = cmv_copysign(cmv_set1(3.0), x);
   ENSURE(r[0] == -3 && r[2] == 3 && r[3] == -3);
-  r = cmv_sqrt((cmv4d){2.0, 0.25, 0.0, 1e300});
+  r = cmv_sqrt(((cmv4d){2.0, 0.25, 0.0, 1e300}));
   ENSURE(r[0] == sqrt(2.0) && r[1] == 0.5 && r[2] == 0 && r[3] == 1e150);
   ENSURE(cmv_any(cmv_gt(x, cmv_set1(1.9))) && !cmv_any(cmv_gt(x, cmv_set1(2.0))));
 }

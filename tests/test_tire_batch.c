@@ -236,8 +236,9 @@ static void isa_identical(void) {
     for (int k = 0; k < 4; k++) {
       if (!sameBits(&oa[k], &os[k], sizeof os[k]) || !sameBits(&a[k].u, &s[k].u, sizeof a[k].u) ||
           !sameBits(&a[k].v, &s[k].v, sizeof a[k].v)) {
-        cmt_fail(__FILE__, __LINE__, "step %d lane %d: AVX2 Fx %.17g Fy %.17g, baseline %.17g %.17g",
-                 step, k, oa[k].F[0], oa[k].F[1], os[k].F[0], os[k].F[1]);
+        cmt_fail(__FILE__, __LINE__,
+                 "step %d lane %d: AVX2 Fx %.17g Fy %.17g, baseline %.17g %.17g", step, k,
+                 oa[k].F[0], oa[k].F[1], os[k].F[0], os[k].F[1]);
         return;
       }
     }

@@ -121,36 +121,82 @@ typedef struct MFOut {
 #define LC(name) cmv_load(L->name)
 
 /* x > 0: 1, x < 0: -1, else 0 (NaN: 0) */
-CMV_INLINE cmv4d vSgn(cmv4d x) {
+CMV_INLINE cmv4d vSgn_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   return (cmv4d)((cmv4u)cmv_and(cmv_gt(x, V1(0)), V1(1)) |
                  (cmv4u)cmv_and(cmv_lt(x, V1(0)), V1(-1)));
 }
+#define vSgn(x) vSgn_((const cmv4d[1]){(x)})
 /* epsilon added away from zero, so the sum never vanishes (x >= 0: x + eps, else x - eps) */
-CMV_INLINE cmv4d vPlusEps(cmv4d x) {
+CMV_INLINE cmv4d vPlusEps_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   return x + cmv_sel(cmv_ge(x, V1(0)), V1(MF_EPS), V1(-MF_EPS));
 }
+#define vPlusEps(x) vPlusEps_((const cmv4d[1]){(x)})
 /* the spec marks curvature factors (<= 1) */
-CMV_INLINE cmv4d vCapE(cmv4d e) { return cmv_sel(cmv_gt(e, V1(1)), V1(1), e); }
+CMV_INLINE cmv4d vCapE_(const cmv4d* e_p) {
+  cmv4d e = *e_p;
+  return cmv_sel(cmv_gt(e, V1(1)), V1(1), e);
+}
+#define vCapE(e) vCapE_((const cmv4d[1]){(e)})
 /* x < 0: 0 (the spec's "(> 0)"; NaN stays) */
-CMV_INLINE cmv4d vPos(cmv4d x) { return cmv_andnot(cmv_lt(x, V1(0)), x); }
-CMV_INLINE cmv4d vCosAtan(cmv4d x) { return 1.0 / cmv_sqrt(1.0 + x * x); }
-CMV_INLINE cmv4d vSin2Atan(cmv4d u) { return 2.0 / (u + 1.0 / u); }
+CMV_INLINE cmv4d vPos_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
+  return cmv_andnot(cmv_lt(x, V1(0)), x);
+}
+#define vPos(x) vPos_((const cmv4d[1]){(x)})
+CMV_INLINE cmv4d vCosAtan_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
+  return 1.0 / cmv_sqrt(1.0 + x * x);
+}
+#define vCosAtan(x) vCosAtan_((const cmv4d[1]){(x)})
+CMV_INLINE cmv4d vSin2Atan_(const cmv4d* u_p) {
+  cmv4d u = *u_p;
+  return 2.0 / (u + 1.0 / u);
+}
+#define vSin2Atan(u) vSin2Atan_((const cmv4d[1]){(u)})
 
 /* the argument C atan{Bx - E(Bx - atan Bx)} of EQ 93 */
-CMV_INLINE cmv4d vMfArg(cmv4d b, cmv4d cc, cmv4d e, cmv4d x) {
+CMV_INLINE cmv4d vMfArg_(const cmv4d* b_p, const cmv4d* cc_p, const cmv4d* e_p,
+                         const cmv4d* x_p) {
+  cmv4d b = *b_p;
+  cmv4d cc = *cc_p;
+  cmv4d e = *e_p;
+  cmv4d x = *x_p;
   cmv4d bx = b * x;
   return cc * cmv_atan(bx - e * (bx - cmv_atan(bx)));
 }
+#define vMfArg(b, cc, e, x) \
+  vMfArg_((const cmv4d[1]){(b)}, (const cmv4d[1]){(cc)}, (const cmv4d[1]){(e)}, \
+      (const cmv4d[1]){(x)})
 /* D sin[...], EQ 93, and its cosine version */
-CMV_INLINE cmv4d vMfSin(cmv4d b, cmv4d cc, cmv4d d, cmv4d e, cmv4d x) {
+CMV_INLINE cmv4d vMfSin_(const cmv4d* b_p, const cmv4d* cc_p, const cmv4d* d_p,
+                         const cmv4d* e_p, const cmv4d* x_p) {
+  cmv4d b = *b_p;
+  cmv4d cc = *cc_p;
+  cmv4d d = *d_p;
+  cmv4d e = *e_p;
+  cmv4d x = *x_p;
   return d * cmv_sin(vMfArg(b, cc, e, x));
 }
-CMV_INLINE cmv4d vMfCos(cmv4d b, cmv4d cc, cmv4d e, cmv4d x) {
+#define vMfSin(b, cc, d, e, x) \
+  vMfSin_((const cmv4d[1]){(b)}, (const cmv4d[1]){(cc)}, (const cmv4d[1]){(d)}, \
+      (const cmv4d[1]){(e)}, (const cmv4d[1]){(x)})
+CMV_INLINE cmv4d vMfCos_(const cmv4d* b_p, const cmv4d* cc_p, const cmv4d* e_p,
+                         const cmv4d* x_p) {
+  cmv4d b = *b_p;
+  cmv4d cc = *cc_p;
+  cmv4d e = *e_p;
+  cmv4d x = *x_p;
   return cmv_cos(vMfArg(b, cc, e, x));
 }
+#define vMfCos(b, cc, e, x) \
+  vMfCos_((const cmv4d[1]){(b)}, (const cmv4d[1]){(cc)}, (const cmv4d[1]){(e)}, \
+      (const cmv4d[1]){(x)})
 
 /* the steady state (EQ 94-189, 202) of four lanes; the scalar model's branches are blends
- * (a lane with Fz <= 0 computes like the others and is zeroed at the end). docs/MODELS.md says how the flattened equations were read. */
+ * (a lane with Fz <= 0 computes like the others and is zeroed at the end). docs/MODELS.md
+ * says how the flattened equations were read. */
 CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) {
   const cmv4d zero = V1(0), one = V1(1);
   cmv4d fz = cmv_load(P->fz), kappa = cmv_load(P->kappa), alpha = cmv_load(P->alpha);
@@ -294,12 +340,16 @@ CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
 }
 
 /* |x| <= lim, the sign kept (relaxation states, tire_slip.c) */
-CMV_INLINE cmv4d vClampAbs(cmv4d x, cmv4d lim) {
+CMV_INLINE cmv4d vClampAbs_(const cmv4d* x_p, const cmv4d* lim_p) {
+  cmv4d x = *x_p;
+  cmv4d lim = *lim_p;
   return cmv_sel(cmv_gt(x, lim), lim, cmv_sel(cmv_lt(x, -lim), -lim, x));
 }
+#define vClampAbs(x, lim) vClampAbs_((const cmv4d[1]){(x)}, (const cmv4d[1]){(lim)})
 
 /* the effective rolling radius of four lanes (cm_tireMF52Re), EQ 97-100 */
-CMV_INLINE cmv4d vRe(const cmTireMF52Lanes* L, cmv4d fz) {
+CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
+  cmv4d fz = *fz_p;
   cmv4d cz = LC(VERTICAL_STIFFNESS), r0 = LC(UNLOADED_RADIUS);
   cmv4d rho = cmv_max(fz, V1(0)) / cz;                                    /* EQ 97 */
   cmv4d rhofz0 = LC(FNOMIN) / cz;                                         /* EQ 99 */
@@ -308,6 +358,7 @@ CMV_INLINE cmv4d vRe(const cmTireMF52Lanes* L, cmv4d fz) {
                  r0 - rhofz0 * (LC(FREFF) * rhod + LC(DREFF) * cmv_atan(LC(BREFF) * rhod)),
                  r0);                                                     /* EQ 98 */
 }
+#define vRe(L, fz) vRe_((L), (const cmv4d[1]){(fz)})
 
 /* one evaluation of four lanes from the interface inputs: the lane form of the scalar
  * helpers of tire_slip.c (cm_tireSlip, cm_tireLagLong/Lat, cm_tireKappaLag,

@@ -165,7 +165,8 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
   X(QTZ1) X(LGYR) X(MBELT)
 
 /* the values derived from the coefficients and the tire's options, a lane per tire */
-#define CM_MF52_LANE_DERIVED(X) X(fz0) X(brc) X(vref) X(vlow) X(vlowT) X(mirror) X(transient) X(vmk) X(vma)
+#define CM_MF52_LANE_DERIVED(X) \
+  X(fz0) X(brc) X(vref) X(vlow) X(vlowT) X(mirror) X(transient) X(vmk) X(vma)
 
 /* structure of arrays: name[k] is the coefficient of lane k; plain doubles (any allocator's
  * alignment will do) */

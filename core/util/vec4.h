@@ -50,6 +50,13 @@ typedef unsigned long long cmv4u __attribute__((vector_size(32)));   /* masks, b
 
 #define CMV_INLINE static inline __attribute__((always_inline))
 
+/* The functions take their vector arguments by pointer (name_), and a macro of the plain
+ * name passes each argument as a one-element compound literal: GCC prints a note ("the ABI
+ * for passing parameters with 32-byte alignment has changed in GCC 4.6") for every file
+ * that defines a function with a 32-byte vector parameter when AVX is off, and no pragma
+ * silences it. All of it is inlined, so the code is the same as with value parameters.
+ * (A literal with commas as an argument needs its own parentheses: cmv_atan(((cmv4d){...})).) */
+
 #define CMV_ULP_ATAN 2.0    /* asserted error bounds (tests/test_fastmath_vec.c) */
 #define CMV_ULP_TRIG 2.0
 #define CMV_ULP_TAN 4.0
@@ -62,84 +69,174 @@ CMV_INLINE cmv4d cmv_load(const double* p) {
   memcpy(&v, p, sizeof v);
   return v;
 }
-CMV_INLINE void cmv_store(double* p, cmv4d v) { memcpy(p, &v, sizeof v); }
+CMV_INLINE void cmv_store_(double* p, const cmv4d* v_p) {
+  cmv4d v = *v_p;
+  memcpy(p, &v, sizeof v);
+}
+#define cmv_store(p, v) cmv_store_((p), (const cmv4d[1]){(v)})
 
-CMV_INLINE cmv4u cmv_gt(cmv4d a, cmv4d b) { return (cmv4u)(a > b); }
-CMV_INLINE cmv4u cmv_ge(cmv4d a, cmv4d b) { return (cmv4u)(a >= b); }
-CMV_INLINE cmv4u cmv_lt(cmv4d a, cmv4d b) { return (cmv4u)(a < b); }
-CMV_INLINE cmv4u cmv_le(cmv4d a, cmv4d b) { return (cmv4u)(a <= b); }
-CMV_INLINE cmv4u cmv_eq(cmv4d a, cmv4d b) { return (cmv4u)(a == b); }
-CMV_INLINE cmv4u cmv_ne(cmv4d a, cmv4d b) { return (cmv4u)(a != b); }
+CMV_INLINE cmv4u cmv_gt_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  return (cmv4u)(a > b);
+}
+#define cmv_gt(a, b) cmv_gt_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
+CMV_INLINE cmv4u cmv_ge_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  return (cmv4u)(a >= b);
+}
+#define cmv_ge(a, b) cmv_ge_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
+CMV_INLINE cmv4u cmv_lt_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  return (cmv4u)(a < b);
+}
+#define cmv_lt(a, b) cmv_lt_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
+CMV_INLINE cmv4u cmv_le_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  return (cmv4u)(a <= b);
+}
+#define cmv_le(a, b) cmv_le_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
+CMV_INLINE cmv4u cmv_eq_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  return (cmv4u)(a == b);
+}
+#define cmv_eq(a, b) cmv_eq_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
+CMV_INLINE cmv4u cmv_ne_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  return (cmv4u)(a != b);
+}
+#define cmv_ne(a, b) cmv_ne_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
 
 /* m ? a : b per lane */
-CMV_INLINE cmv4d cmv_sel(cmv4u m, cmv4d a, cmv4d b) {
+CMV_INLINE cmv4d cmv_sel_(const cmv4u* m_p, const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4u m = *m_p;
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
   return (cmv4d)(((cmv4u)a & m) | ((cmv4u)b & ~m));
 }
+#define cmv_sel(m, a, b) \
+  cmv_sel_((const cmv4u[1]){(m)}, (const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
 /* m ? a : +0 per lane, and m ? +0 : a */
-CMV_INLINE cmv4d cmv_and(cmv4u m, cmv4d a) { return (cmv4d)((cmv4u)a & m); }
-CMV_INLINE cmv4d cmv_andnot(cmv4u m, cmv4d a) { return (cmv4d)((cmv4u)a & ~m); }
+CMV_INLINE cmv4d cmv_and_(const cmv4u* m_p, const cmv4d* a_p) {
+  cmv4u m = *m_p;
+  cmv4d a = *a_p;
+  return (cmv4d)((cmv4u)a & m);
+}
+#define cmv_and(m, a) cmv_and_((const cmv4u[1]){(m)}, (const cmv4d[1]){(a)})
+CMV_INLINE cmv4d cmv_andnot_(const cmv4u* m_p, const cmv4d* a_p) {
+  cmv4u m = *m_p;
+  cmv4d a = *a_p;
+  return (cmv4d)((cmv4u)a & ~m);
+}
+#define cmv_andnot(m, a) cmv_andnot_((const cmv4u[1]){(m)}, (const cmv4d[1]){(a)})
 /* any lane of m set */
-CMV_INLINE int cmv_any(cmv4u m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+CMV_INLINE int cmv_any_(const cmv4u* m_p) {
+  cmv4u m = *m_p;
+  return (m[0] | m[1] | m[2] | m[3]) != 0;
+}
+#define cmv_any(m) cmv_any_((const cmv4u[1]){(m)})
 
 #define CMV_SIGN 0x8000000000000000ull
-CMV_INLINE cmv4d cmv_abs(cmv4d x) { return (cmv4d)((cmv4u)x & ~CMV_SIGN); }
+CMV_INLINE cmv4d cmv_abs_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
+  return (cmv4d)((cmv4u)x & ~CMV_SIGN);
+}
+#define cmv_abs(x) cmv_abs_((const cmv4d[1]){(x)})
 /* |a| with the sign bit of b */
-CMV_INLINE cmv4d cmv_copysign(cmv4d a, cmv4d b) {
+CMV_INLINE cmv4d cmv_copysign_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
   return (cmv4d)(((cmv4u)a & ~CMV_SIGN) | ((cmv4u)b & CMV_SIGN));
 }
+#define cmv_copysign(a, b) cmv_copysign_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
 /* x with its sign flipped where the sign bit of s is set */
-CMV_INLINE cmv4d cmv_xorsign(cmv4d x, cmv4u s) { return (cmv4d)((cmv4u)x ^ (s & CMV_SIGN)); }
+CMV_INLINE cmv4d cmv_xorsign_(const cmv4d* x_p, const cmv4u* s_p) {
+  cmv4d x = *x_p;
+  cmv4u s = *s_p;
+  return (cmv4d)((cmv4u)x ^ (s & CMV_SIGN));
+}
+#define cmv_xorsign(x, s) cmv_xorsign_((const cmv4d[1]){(x)}, (const cmv4u[1]){(s)})
 /* a > b ? a : b and a < b ? a : b, the operand order of the scalar "x > y ? x : y" */
-CMV_INLINE cmv4d cmv_max(cmv4d a, cmv4d b) { return cmv_sel(cmv_gt(a, b), a, b); }
-CMV_INLINE cmv4d cmv_min(cmv4d a, cmv4d b) { return cmv_sel(cmv_lt(a, b), a, b); }
+CMV_INLINE cmv4d cmv_max_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  return cmv_sel(cmv_gt(a, b), a, b);
+}
+#define cmv_max(a, b) cmv_max_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
+CMV_INLINE cmv4d cmv_min_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  return cmv_sel(cmv_lt(a, b), a, b);
+}
+#define cmv_min(a, b) cmv_min_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
 
 /* correctly rounded per lane; with -fno-math-errno the loop becomes (v)sqrtpd */
-CMV_INLINE cmv4d cmv_sqrt(cmv4d x) {
+CMV_INLINE cmv4d cmv_sqrt_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   cmv4d r;
   for (int k = 0; k < 4; k++) r[k] = sqrt(x[k]);
   return r;
 }
+#define cmv_sqrt(x) cmv_sqrt_((const cmv4d[1]){(x)})
 
 /* polynomials by Estrin's scheme: c0 + c1 z + ... in pairs and powers z^2, z^4, z^8, so the
  * dependent chain is ~7 operations long instead of Horner's 2 a coefficient (the lane
  * kernels are bound by latency, not by the number of operations) */
-CMV_INLINE cmv4d cmv_poly6(cmv4d z, double c0, double c1, double c2, double c3, double c4,
-                           double c5) {
+CMV_INLINE cmv4d cmv_poly6_(const cmv4d* z_p, double c0, double c1, double c2, double c3,
+                            double c4, double c5) {
+  cmv4d z = *z_p;
   cmv4d z2 = z * z;
   cmv4d p01 = c0 + c1 * z, p23 = c2 + c3 * z, p45 = c4 + c5 * z;
   return (p01 + p23 * z2) + p45 * (z2 * z2);
 }
-CMV_INLINE cmv4d cmv_poly11(cmv4d z, const double c[11]) {
+#define cmv_poly6(z, c0, c1, c2, c3, c4, c5) \
+  cmv_poly6_((const cmv4d[1]){(z)}, (c0), (c1), (c2), (c3), (c4), (c5))
+CMV_INLINE cmv4d cmv_poly11_(const cmv4d* z_p, const double c[11]) {
+  cmv4d z = *z_p;
   cmv4d z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
   cmv4d q0 = (c[0] + c[1] * z) + (c[2] + c[3] * z) * z2;
   cmv4d q1 = (c[4] + c[5] * z) + (c[6] + c[7] * z) * z2;
   cmv4d q2 = (c[8] + c[9] * z) + c[10] * z2;
   return (q0 + q1 * z4) + q2 * z8;
 }
+#define cmv_poly11(z, c) cmv_poly11_((const cmv4d[1]){(z)}, (c))
 
 #ifdef CMU_FASTMATH_LIBM
 /* libm lane by lane (the reference build of tests/test_tire_libm.c) */
-CMV_INLINE cmv4d cmv_atan(cmv4d x) {
+CMV_INLINE cmv4d cmv_atan_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   cmv4d r;
   for (int k = 0; k < 4; k++) r[k] = atan(x[k]);
   return r;
 }
-CMV_INLINE void cmv_sincos(cmv4d x, cmv4d* s, cmv4d* c) {
+#define cmv_atan(x) cmv_atan_((const cmv4d[1]){(x)})
+CMV_INLINE void cmv_sincos_(const cmv4d* x_p, cmv4d* s, cmv4d* c) {
+  cmv4d x = *x_p;
   for (int k = 0; k < 4; k++) {
     (*s)[k] = sin(x[k]);
     (*c)[k] = cos(x[k]);
   }
 }
-CMV_INLINE cmv4d cmv_tan(cmv4d x) {
+#define cmv_sincos(x, s, c) cmv_sincos_((const cmv4d[1]){(x)}, (s), (c))
+CMV_INLINE cmv4d cmv_tan_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   cmv4d r;
   for (int k = 0; k < 4; k++) r[k] = tan(x[k]);
   return r;
 }
-CMV_INLINE cmv4d cmv_exp(cmv4d x) {
+#define cmv_tan(x) cmv_tan_((const cmv4d[1]){(x)})
+CMV_INLINE cmv4d cmv_exp_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   cmv4d r;
   for (int k = 0; k < 4; k++) r[k] = exp(x[k]);
   return r;
 }
+#define cmv_exp(x) cmv_exp_((const cmv4d[1]){(x)})
 #else
 
 /* atan t = t + t^3 g(t^2) on |t| <= 7/16, g = A0 + z A1 + ... + z^10 A10 */
@@ -165,7 +262,8 @@ CMV_INLINE cmv4d cmv_exp(cmv4d x) {
  * rounded below: with the rounding of a + 1 and of the quotient the error stays within
  * CMV_ULP_ATAN (the five-interval reduction with exact numerators, 1 ulp, cost 40 more
  * operations a call). inf gives t = -0 and pi/2; NaN compares false: t = NaN/1 stays NaN. */
-CMV_INLINE cmv4d cmv_atan(cmv4d x) {
+CMV_INLINE cmv4d cmv_atan_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   cmv4d a = cmv_abs(x);
   cmv4u m1 = cmv_ge(a, cmv_set1(0.4375)), m2 = cmv_ge(a, cmv_set1(2.4375));
   cmv4u mid = m1 & ~m2;
@@ -184,35 +282,45 @@ CMV_INLINE cmv4d cmv_atan(cmv4d x) {
   cmv4d r = hi + ((t * z * g + lo) + t);
   return (cmv4d)((cmv4u)r | ((cmv4u)x & CMV_SIGN));
 }
+#define cmv_atan(x) cmv_atan_((const cmv4d[1]){(x)})
 
 /* x = n pi/2 + r, |r| <= pi/4 (slightly more at the rounding ties): n is x 2/pi rounded by
  * adding 1.5 2^52 (round to nearest, valid for |x| < 2^51), whose low bits are n mod 4;
  * Cody-Waite as the scalar cmu_fmReduce (exact products for |n| < 2^20). Returns r, *q the
  * bit patterns holding n in their low bits. */
-CMV_INLINE cmv4d cmv_fmReduce(cmv4d x, cmv4u* q) {
+CMV_INLINE cmv4d cmv_fmReduce_(const cmv4d* x_p, cmv4u* q) {
+  cmv4d x = *x_p;
   cmv4d y = x * CMU_FM_2OPI + 0x1.8p52;
   cmv4d fn = y - 0x1.8p52;
   *q = (cmv4u)y;
   return ((x - fn * CMU_FM_PIO2_1) - fn * CMU_FM_PIO2_2) - fn * CMU_FM_PIO2_3;
 }
+#define cmv_fmReduce(x, q) cmv_fmReduce_((const cmv4d[1]){(x)}, (q))
 
-CMV_INLINE cmv4d cmv_fmSinG(cmv4d z) {
+CMV_INLINE cmv4d cmv_fmSinG_(const cmv4d* z_p) {
+  cmv4d z = *z_p;
   return cmv_poly6(z, CMU_FM_S0, CMU_FM_S1, CMU_FM_S2, CMU_FM_S3, CMU_FM_S4, CMU_FM_S5);
 }
+#define cmv_fmSinG(z) cmv_fmSinG_((const cmv4d[1]){(z)})
 
-CMV_INLINE cmv4d cmv_fmCosPoly(cmv4d z) {
+CMV_INLINE cmv4d cmv_fmCosPoly_(const cmv4d* z_p) {
+  cmv4d z = *z_p;
   cmv4d h = cmv_poly6(z, CMU_FM_C0, CMU_FM_C1, CMU_FM_C2, CMU_FM_C3, CMU_FM_C4, CMU_FM_C5);
   return 1.0 - 0.5 * z + z * z * h;
 }
+#define cmv_fmCosPoly(z) cmv_fmCosPoly_((const cmv4d[1]){(z)})
 
 /* lanes out of the range (|x| > TRIGMAX, inf, NaN): libm, lane by lane (never in the model) */
-CMV_INLINE cmv4u cmv_fmOut(cmv4d x) {
+CMV_INLINE cmv4u cmv_fmOut_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   return ~cmv_le(cmv_abs(x), cmv_set1(CMU_FM_TRIGMAX));
 }
+#define cmv_fmOut(x) cmv_fmOut_((const cmv4d[1]){(x)})
 
 /* sin and cos: quadrant n mod 4 picks (sin r, cos r), (cos r, -sin r), (-sin r, -cos r),
  * (-cos r, sin r); sin r as r (1 + z g), so -0 stays -0 */
-CMV_INLINE void cmv_sincos(cmv4d x, cmv4d* s, cmv4d* c) {
+CMV_INLINE void cmv_sincos_(const cmv4d* x_p, cmv4d* s, cmv4d* c) {
+  cmv4d x = *x_p;
   cmv4u q;
   cmv4d r = cmv_fmReduce(x, &q), z = r * r;
   cmv4d sr = r * (1.0 + z * cmv_fmSinG(z)), cr = cmv_fmCosPoly(z);
@@ -227,10 +335,12 @@ CMV_INLINE void cmv_sincos(cmv4d x, cmv4d* s, cmv4d* c) {
         (*c)[k] = cos(x[k]);
       }
 }
+#define cmv_sincos(x, s, c) cmv_sincos_((const cmv4d[1]){(x)}, (s), (c))
 
 /* tan: sin r / cos r, or -cos r / sin r in the odd quadrants; sin r as r + r z g (half an
  * ulp better for the quotient, as cmu_tan); 0 and -0 returned as they are */
-CMV_INLINE cmv4d cmv_tan(cmv4d x) {
+CMV_INLINE cmv4d cmv_tan_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   cmv4u q;
   cmv4d r = cmv_fmReduce(x, &q), z = r * r;
   cmv4d sr = r + r * z * cmv_fmSinG(z), cr = cmv_fmCosPoly(z);
@@ -243,6 +353,7 @@ CMV_INLINE cmv4d cmv_tan(cmv4d x) {
       if (out[k]) t[k] = tan(x[k]);
   return t;
 }
+#define cmv_tan(x) cmv_tan_((const cmv4d[1]){(x)})
 
 /* exp r = 1 + r + r^2/2 + r^3 g(r) on |r| <= ln2/2, g = E0 + r E1 + ... + r^10 E10 */
 #define CMV_E0 0x1.5555555555555p-3
@@ -264,7 +375,8 @@ CMV_INLINE cmv4d cmv_tan(cmv4d x) {
 /* exp x = 2^n exp r, n = x log2(e) rounded (by adding 1.5 2^52), r = x - n ln2 with ln2 in
  * two parts (Cody-Waite); 2^n built in the exponent bits, |n| <= 1010 so never subnormal.
  * |x| > CMV_EXPMAX, inf and NaN: libm */
-CMV_INLINE cmv4d cmv_exp(cmv4d x) {
+CMV_INLINE cmv4d cmv_exp_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   cmv4d y = x * CMV_LOG2E + 0x1.8p52;
   cmv4d fn = y - 0x1.8p52;
   cmv4d r = (x - fn * CMV_LN2HI) - fn * CMV_LN2LO;
@@ -280,19 +392,24 @@ CMV_INLINE cmv4d cmv_exp(cmv4d x) {
       if (out[k]) e[k] = exp(x[k]);
   return e;
 }
+#define cmv_exp(x) cmv_exp_((const cmv4d[1]){(x)})
 
 #endif /* CMU_FASTMATH_LIBM */
 
-CMV_INLINE cmv4d cmv_sin(cmv4d x) {
+CMV_INLINE cmv4d cmv_sin_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   cmv4d s, c;
   cmv_sincos(x, &s, &c);
   return s;
 }
+#define cmv_sin(x) cmv_sin_((const cmv4d[1]){(x)})
 
-CMV_INLINE cmv4d cmv_cos(cmv4d x) {
+CMV_INLINE cmv4d cmv_cos_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
   cmv4d s, c;
   cmv_sincos(x, &s, &c);
   return c;
 }
+#define cmv_cos(x) cmv_cos_((const cmv4d[1]){(x)})
 
 #endif
