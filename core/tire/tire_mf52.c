@@ -210,6 +210,11 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d lmux = cmv_and(cmv_ne(LC(LMUX), zero), mu / LC(LMUX));            /* EQ 202 */
   cmv4d lmuy = cmv_and(cmv_ne(LC(LMUY), zero), mu / LC(LMUY));            /* EQ 202 */
 
+  /* The Magic Formula curves are written out in waves: first every curve's coefficients,
+   * then the inner atan of all curves, the outer atan of all, their sin/cos; independent
+   * chains next to each other let the processor overlap their latencies (each wave the
+   * same operations as D sin[C atan{Bx - E(Bx - atan Bx)}], EQ 93). */
+
   /* pure longitudinal slip, 10.4.6 */
   cmv4d gx = gamma * LC(LGAX);                                            /* EQ 118 */
   cmv4d shx = (LC(PHX1) + LC(PHX2) * dfz) * LC(LHX);                      /* EQ 115 */
@@ -222,7 +227,6 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d kxk = fz * (LC(PKX1) + LC(PKX2) * dfz) * cmv_load(P->ekx) * LC(LKX); /* EQ 113 */
   cmv4d bx = kxk / vPlusEps(cx * dx);                                     /* EQ 114 */
   cmv4d svx = fz * (LC(PVX1) + LC(PVX2) * dfz) * LC(LVX) * lmux;          /* EQ 116 */
-  cmv4d fx0 = vMfSin(bx, cx, dx, ex, kx) + svx;                           /* EQ 107 */
 
   /* pure side slip, 10.4.7 */
   cmv4d gy = gamma * LC(LGAY);                                            /* EQ 131 */
@@ -238,7 +242,6 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d by = kya / vPlusEps(cy * dy);                                     /* EQ 127 */
   cmv4d svy = fz * ((LC(PVY1) + LC(PVY2) * dfz) * LC(LVY) +
                     (LC(PVY3) + LC(PVY4) * dfz) * gy) * lmuy;             /* EQ 129 */
-  cmv4d fy0 = vMfSin(by, cy, dy, ey, ay) + svy;                           /* EQ 119 */
 
   /* aligning torque, pure side slip, 10.4.8 */
   cmv4d gz = gamma * LC(LGAZ);                                            /* EQ 151 */
@@ -254,16 +257,9 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d ct = LC(QCZ1);                                                    /* EQ 143 */
   cmv4d dt0 = fz * (r0 / fz0) * (LC(QDZ1) + LC(QDZ2) * dfz) * LC(LTR);    /* EQ 144, no sgn Vcx */
   cmv4d dtt = dt0 * (1.0 + LC(QDZ3) * gz + LC(QDZ4) * gz * gz);           /* EQ 152, zeta5 = 1 */
-  cmv4d et = vCapE((LC(QEZ1) + LC(QEZ2) * dfz + LC(QEZ3) * dfz * dfz) *
-                   (1.0 + (LC(QEZ4) + LC(QEZ5) * gz) * (2 / MF_PI) *
-                              cmv_atan(bt * ct * at)));                   /* EQ 146 */
   cmv4d br = LC(brc) + LC(QBZ10) * by * cy;                               /* EQ 147, zeta6 = 1 */
   cmv4d dr = fz * r0 * ((LC(QDZ6) + LC(QDZ7) * dfz) * LC(LRES) +
                         (LC(QDZ8) + LC(QDZ9) * dfz) * gz) * lmuy;         /* EQ 153 */
-  cmv4d t0 = dtt * vMfCos(bt, ct, et, at) * calpha;                       /* EQ 135 */
-  cmv4d mz0p = -t0 * fy0;                                                 /* EQ 134 */
-  cmv4d mzr0 = dr * vCosAtan(br * ar) * calpha;                           /* EQ 149 */
-  cmv4d mz0 = mz0p + mzr0;                                                /* EQ 133 */
 
   /* longitudinal force, combined slip, 10.4.9 */
   cmv4d shxa = LC(RHX1);                                                  /* EQ 161 */
@@ -271,10 +267,6 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d bxa = LC(RBX1) * vCosAtan(LC(RBX2) * kappa) * LC(LXAL);           /* EQ 158 */
   cmv4d cxa = LC(RCX1);                                                   /* EQ 159 */
   cmv4d exa = vCapE(LC(REX1) + LC(REX2) * dfz);                           /* EQ 160 */
-  cmv4d gxa0 = vMfCos(bxa, cxa, exa, shxa);                               /* EQ 156 */
-  cmv4d gxa = vPos(cmv_sel(cmv_gt(cmv_abs(gxa0), V1(MF_EPS)),
-                           vMfCos(bxa, cxa, exa, as) / gxa0, one));       /* EQ 155, (> 0) */
-  cmv4d fx = gxa * fx0;                                                   /* EQ 154 */
 
   /* lateral force, combined slip, 10.4.10 */
   cmv4d shyk = LC(RHY1) + LC(RHY2) * dfz;                                 /* EQ 169 */
@@ -282,23 +274,54 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d byk = LC(RBY1) * vCosAtan(LC(RBY2) * (alpha - LC(RBY3))) * LC(LYKA); /* EQ 166 */
   cmv4d cyk = LC(RCY1);                                                   /* EQ 167 */
   cmv4d eyk = vCapE(LC(REY1) + LC(REY2) * dfz);                           /* EQ 168 */
-  cmv4d gyk0 = vMfCos(byk, cyk, eyk, shyk);                               /* EQ 164 */
-  cmv4d gyk = vPos(cmv_sel(cmv_gt(cmv_abs(gyk0), V1(MF_EPS)),
-                           vMfCos(byk, cyk, eyk, ks) / gyk0, one));       /* EQ 163 */
   cmv4d dvyk = muy * fz * (LC(RVY1) + LC(RVY2) * dfz + LC(RVY3) * gz) *
                vCosAtan(LC(RVY4) * alpha);                                /* EQ 171, zeta2 = 1 */
-  cmv4d svyk = dvyk * cmv_sin(LC(RVY5) * cmv_atan(LC(RVY6) * kappa)) * LC(LVYKA); /* EQ 172 */
-  cmv4d fy = gyk * fy0 + svyk;                                            /* EQ 162 */
-
-  /* aligning torque, combined slip, 10.4.11 */
   cmv4d kr = kxk / kyap;
+
+  /* wave 1: Bx of each curve and its atan; the atan of EQ 146, of EQ 172; the tangents */
+  cmv4d pX = bx * kx, pY = by * ay, pT0 = bt * at;                        /* EQ 107, 119, 135 */
+  cmv4d pG0 = bxa * shxa, pG1 = bxa * as, pK0 = byk * shyk, pK1 = byk * ks; /* EQ 156, 155, 164, 163 */
+  cmv4d iX = cmv_atan(pX), iY = cmv_atan(pY), iT0 = cmv_atan(pT0);
+  cmv4d iG0 = cmv_atan(pG0), iG1 = cmv_atan(pG1), iK0 = cmv_atan(pK0), iK1 = cmv_atan(pK1);
+  cmv4d iEt = cmv_atan(bt * ct * at), iV = cmv_atan(LC(RVY6) * kappa);
   cmv4d ta = cmv_tan(at), tr = cmv_tan(ar);
+  cmv4d et = vCapE((LC(QEZ1) + LC(QEZ2) * dfz + LC(QEZ3) * dfz * dfz) *
+                   (1.0 + (LC(QEZ4) + LC(QEZ5) * gz) * (2 / MF_PI) * iEt)); /* EQ 146 */
+
+  /* wave 2: C atan{Bx - E(Bx - atan Bx)} of each curve, alpha_t,eq and alpha_r,eq */
+  cmv4d aX = cx * cmv_atan(pX - ex * (pX - iX));
+  cmv4d aY = cy * cmv_atan(pY - ey * (pY - iY));
+  cmv4d aT0 = ct * cmv_atan(pT0 - et * (pT0 - iT0));
+  cmv4d aG0 = cxa * cmv_atan(pG0 - exa * (pG0 - iG0));
+  cmv4d aG1 = cxa * cmv_atan(pG1 - exa * (pG1 - iG1));
+  cmv4d aK0 = cyk * cmv_atan(pK0 - eyk * (pK0 - iK0));
+  cmv4d aK1 = cyk * cmv_atan(pK1 - eyk * (pK1 - iK1));
   cmv4d ateq = cmv_atan(cmv_sqrt(ta * ta + kr * kr * kappa * kappa)) * vSgn(at); /* EQ 182 */
   cmv4d areq = cmv_atan(cmv_sqrt(tr * tr + kr * kr * kappa * kappa)) * vSgn(ar); /* EQ 183 */
+
+  /* wave 3: the sines and cosines, and the inner atan of EQ 175 */
+  cmv4d fx0 = dx * cmv_sin(aX) + svx;                                     /* EQ 107 */
+  cmv4d fy0 = dy * cmv_sin(aY) + svy;                                     /* EQ 119 */
+  cmv4d cT0 = cmv_cos(aT0), gxa0 = cmv_cos(aG0), cG1 = cmv_cos(aG1);     /* EQ 135, 156, 155 */
+  cmv4d gyk0 = cmv_cos(aK0), cK1 = cmv_cos(aK1);                          /* EQ 164, 163 */
+  cmv4d sV = cmv_sin(LC(RVY5) * iV);                                      /* EQ 172 */
+  cmv4d pT = bt * ateq, iT = cmv_atan(pT);                                /* EQ 175 */
+
+  cmv4d t0 = dtt * cT0 * calpha;                                          /* EQ 135 */
+  cmv4d mz0p = -t0 * fy0;                                                 /* EQ 134 */
+  cmv4d mzr0 = dr * vCosAtan(br * ar) * calpha;                           /* EQ 149 */
+  cmv4d mz0 = mz0p + mzr0;                                                /* EQ 133 */
+  cmv4d gxa = vPos(cmv_sel(cmv_gt(cmv_abs(gxa0), V1(MF_EPS)), cG1 / gxa0, one)); /* EQ 155, (> 0) */
+  cmv4d fx = gxa * fx0;                                                   /* EQ 154 */
+  cmv4d gyk = vPos(cmv_sel(cmv_gt(cmv_abs(gyk0), V1(MF_EPS)), cK1 / gyk0, one)); /* EQ 163 */
+  cmv4d svyk = dvyk * sV * LC(LVYKA);                                     /* EQ 172 */
+  cmv4d fy = gyk * fy0 + svyk;                                            /* EQ 162 */
+
+  /* aligning torque, combined slip, 10.4.11 (wave 4: the curve of EQ 175) */
   cmv4d s = r0 * (LC(SSZ1) + LC(SSZ2) * (fy / fz0) + (LC(SSZ3) + LC(SSZ4) * dfz) * gz) *
             LC(LS);                                                       /* EQ 178 */
   cmv4d fyp = fy - svyk;                                                  /* EQ 176 */
-  cmv4d t = dtt * vMfCos(bt, ct, et, ateq) * calpha;                      /* EQ 175 */
+  cmv4d t = dtt * cmv_cos(ct * cmv_atan(pT - et * (pT - iT))) * calpha;   /* EQ 175 */
   cmv4d mzp = -t * fyp;                                                   /* EQ 174 */
   cmv4d cosBr = vCosAtan(br * areq);
   cmv4d mzr = dr * cosBr * calpha;                                        /* EQ 181 */
