@@ -156,44 +156,6 @@ CMV_INLINE cmv4d vSin2Atan_(const cmv4d* u_p) {
 }
 #define vSin2Atan(u) vSin2Atan_((const cmv4d[1]){(u)})
 
-/* the argument C atan{Bx - E(Bx - atan Bx)} of EQ 93 */
-CMV_INLINE cmv4d vMfArg_(const cmv4d* b_p, const cmv4d* cc_p, const cmv4d* e_p,
-                         const cmv4d* x_p) {
-  cmv4d b = *b_p;
-  cmv4d cc = *cc_p;
-  cmv4d e = *e_p;
-  cmv4d x = *x_p;
-  cmv4d bx = b * x;
-  return cc * cmv_atan(bx - e * (bx - cmv_atan(bx)));
-}
-#define vMfArg(b, cc, e, x) \
-  vMfArg_((const cmv4d[1]){(b)}, (const cmv4d[1]){(cc)}, (const cmv4d[1]){(e)}, \
-      (const cmv4d[1]){(x)})
-/* D sin[...], EQ 93, and its cosine version */
-CMV_INLINE cmv4d vMfSin_(const cmv4d* b_p, const cmv4d* cc_p, const cmv4d* d_p,
-                         const cmv4d* e_p, const cmv4d* x_p) {
-  cmv4d b = *b_p;
-  cmv4d cc = *cc_p;
-  cmv4d d = *d_p;
-  cmv4d e = *e_p;
-  cmv4d x = *x_p;
-  return d * cmv_sin(vMfArg(b, cc, e, x));
-}
-#define vMfSin(b, cc, d, e, x) \
-  vMfSin_((const cmv4d[1]){(b)}, (const cmv4d[1]){(cc)}, (const cmv4d[1]){(d)}, \
-      (const cmv4d[1]){(e)}, (const cmv4d[1]){(x)})
-CMV_INLINE cmv4d vMfCos_(const cmv4d* b_p, const cmv4d* cc_p, const cmv4d* e_p,
-                         const cmv4d* x_p) {
-  cmv4d b = *b_p;
-  cmv4d cc = *cc_p;
-  cmv4d e = *e_p;
-  cmv4d x = *x_p;
-  return cmv_cos(vMfArg(b, cc, e, x));
-}
-#define vMfCos(b, cc, e, x) \
-  vMfCos_((const cmv4d[1]){(b)}, (const cmv4d[1]){(cc)}, (const cmv4d[1]){(e)}, \
-      (const cmv4d[1]){(x)})
-
 /* the steady state (EQ 94-189, 202) of four lanes; the scalar model's branches are blends
  * (a lane with Fz <= 0 computes like the others and is zeroed at the end). docs/MODELS.md
  * says how the flattened equations were read. */
