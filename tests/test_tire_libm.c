@@ -1,10 +1,11 @@
-/* test_tire_libm.c - the MF 5.2 model with the fast elementary functions of util/fastmath.h
- * (the library build) against the same source compiled a second time here with libm's
- * atan/sin/cos/tan (CMU_FASTMATH_LIBM): same equations, so the two may differ by rounding
- * only. Steady state over a grid of slip, slip angle, camber, load and friction, and a
- * transient run of 4000 steps through the relaxation states. The bound, 1e-13 of the value
- * (or of 1e-4 Fz where a force or torque crosses zero), is what "the fast functions do not
- * move results" means; a wrong coefficient or table entry in fastmath.h misses it by orders. */
+/* test_tire_libm.c - the MF 5.2 model with the fast elementary functions (the lane versions
+ * of util/vec4.h and the scalar ones of util/fastmath.h; the library build) against the same
+ * source compiled a second time here with libm's atan/sin/cos/tan/exp lane by lane
+ * (CMU_FASTMATH_LIBM): same equations, so the two may differ by rounding only. Steady
+ * state over a grid of slip, slip angle, camber, load and friction, and a transient run of
+ * 4000 steps through the relaxation states. The bound, 1e-13 of the value (or of 1e-4 Fz
+ * where a force or torque crosses zero), is what "the fast functions do not move results"
+ * means; a wrong coefficient or table entry in vec4.h or fastmath.h misses it by orders. */
 #include <stdlib.h>
 
 #include "lib_corpus.h"
