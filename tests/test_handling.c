@@ -247,8 +247,10 @@ static void turns(int clean) {
     ENSURE(rig(&rg, VSET, tset) == 0);
     cmCar* c = rg.car;
     ENSURE(!c->hasAero && c->hasSteer);
-    if (clean)
+    if (clean) {
       for (int k = 0; k < 4; k++) cleanTire(&c->tires.coef[k]);   /* the tires point at these */
+      cm_tireSetPrepare(&c->tires, 4);                           /* the batch holds a copy */
+    }
     double v = speeds[s] / 3.6;
     Prm P;
     params(&rg, v, &P);

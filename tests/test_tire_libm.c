@@ -1,10 +1,11 @@
-/* test_tire_libm.c - the MF 5.2 model with the fast elementary functions of util/fastmath.h
- * (the library build) against the same source compiled a second time here with libm's
- * atan/sin/cos/tan (CMU_FASTMATH_LIBM): same equations, so the two may differ by rounding
- * only. Steady state over a grid of slip, slip angle, camber, load and friction, and a
- * transient run of 4000 steps through the relaxation states. The bound, 1e-13 of the value
- * (or of 1e-4 Fz where a force or torque crosses zero), is what "the fast functions do not
- * move results" means; a wrong coefficient or table entry in fastmath.h misses it by orders. */
+/* test_tire_libm.c - the MF 5.2 model with the fast elementary functions (the lane versions
+ * of util/vec4.h and the scalar ones of util/fastmath.h; the library build) against the same
+ * source compiled a second time here with libm's atan/sin/cos/tan/exp lane by lane
+ * (CMU_FASTMATH_LIBM): same equations, so the two may differ by rounding only. Steady
+ * state over a grid of slip, slip angle, camber, load and friction, and a transient run of
+ * 4000 steps through the relaxation states. The bound, 1e-13 of the value (or of 1e-4 Fz
+ * where a force or torque crosses zero), is what "the fast functions do not move results"
+ * means; a wrong coefficient or table entry in vec4.h or fastmath.h misses it by orders. */
 #include <stdlib.h>
 
 #include "lib_corpus.h"
@@ -22,6 +23,10 @@
 #define cm_tireMF52Steady libm_tireMF52Steady
 #define cm_tireMF52Init libm_tireMF52Init
 #define cm_tireMF52Eval libm_tireMF52Eval
+#define cm_tireMF52BatchInit libm_tireMF52BatchInit
+#define cm_tireMF52BatchEval libm_tireMF52BatchEval
+#define cm_tireMF52BatchEvalIsa libm_tireMF52BatchEvalIsa
+#define cm_tireMF52HaveAvx2 libm_tireMF52HaveAvx2
 #define cm_tireSlip libm_tireSlip
 #define cm_tireLagLong libm_tireLagLong
 #define cm_tireLagLat libm_tireLagLat
@@ -38,6 +43,12 @@ double cm_tireMF52Re(const cmTireMF52Coef* c, double fz);
 void cm_tireMF52Steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut* out);
 void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg* cfg);
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
+void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n);
+void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
+                          cmTireOut out[]);
+void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
+                             cmTireOut out[], int isa);
+int cm_tireMF52HaveAvx2(void);
 void cm_tireSlip(const cmTireIn* in, double m, double re, double vMinSlip, double vMinAlpha,
                  cmTireSlip* s);
 double cm_tireLagLong(double u, double vsx, double ax, double sigma, double h);
@@ -56,6 +67,10 @@ void cm_tireSlipOut(const cmTireSlip* s, double m, double re, double u, double v
 #undef cm_tireMF52Steady
 #undef cm_tireMF52Init
 #undef cm_tireMF52Eval
+#undef cm_tireMF52BatchInit
+#undef cm_tireMF52BatchEval
+#undef cm_tireMF52BatchEvalIsa
+#undef cm_tireMF52HaveAvx2
 #undef cm_tireSlip
 #undef cm_tireLagLong
 #undef cm_tireLagLat

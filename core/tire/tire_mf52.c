@@ -5,6 +5,7 @@
 
 #include "tire/tire_slip.h"
 #include "util/fastmath.h"
+#include "util/vec4.h"
 
 #include <math.h>
 #include <string.h>
@@ -46,194 +47,541 @@ void cm_tireMF52CfgDefaults(cmTireMF52Cfg* cfg) {
   cfg->vMinAlpha = 0.25;
 }
 
-static double sgn(double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }
-
-/* epsilon added away from zero, so the sum never vanishes */
-static double plusEps(double x) { return x >= 0 ? x + MF_EPS : x - MF_EPS; }
-
-/* the spec marks curvature factors (<= 1) */
-static double capE(double e) { return e > 1 ? 1 : e; }
-
-/* D sin[C atan{Bx - E(Bx - atan Bx)}], EQ 93 */
-static inline double mfSin(double b, double cc, double d, double e, double x) {
-  double bx = b * x;
-  return d * cmu_sin(cc * cmu_atan(bx - e * (bx - cmu_atan(bx))));
-}
-
-/* cos[C atan{Bx - E(Bx - atan Bx)}], the cosine version of EQ 93 */
-static inline double mfCos(double b, double cc, double e, double x) {
-  double bx = b * x;
-  return cmu_cos(cc * cmu_atan(bx - e * (bx - cmu_atan(bx))));
-}
-
 /* cos(atan x) = 1/sqrt(1 + x^2) and sin(2 atan u) = 2u/(1 + u^2) = 2/(u + 1/u): the same
  * functions without two libm calls each (sqrt and division are correctly rounded; the
- * results differ from the composed calls by rounding only, ~1e-16 relative) */
-static double cosAtan(double x) { return 1 / sqrt(1 + x * x); }
-static double sin2Atan(double u) { return 2 / (u + 1 / u); }
+ * results differ from the composed calls by rounding only, ~1e-16 relative). The lane
+ * versions vCosAtan, vSin2Atan below. */
 
-double cm_tireMF52Re(const cmTireMF52Coef* c, double fz) {
-  double r0 = c->UNLOADED_RADIUS, cz = c->VERTICAL_STIFFNESS;
-  if (!(cz > 0) || !(c->FNOMIN > 0)) return r0;
-  double rho = (fz > 0 ? fz : 0) / cz;                                    /* EQ 97 */
-  double rhofz0 = c->FNOMIN / cz;                                         /* EQ 99 */
-  double rhod = rho / rhofz0;                                             /* EQ 100 */
-  return r0 - rhofz0 * (c->FREFF * rhod + c->DREFF * cmu_atan(c->BREFF * rhod)); /* EQ 98 */
+/* ------------------------------------------------------------ the lane block */
+
+/* the derived values of lane k (CM_MF52_LANE_DERIVED) from a coefficient set and options */
+static void lanesDerived(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c,
+                         const cmTireMF52Cfg* g) {
+  L->fz0[k] = c->LFZO * c->FNOMIN;                                        /* EQ 94 */
+  L->brc[k] = c->QBZ9 * c->LKY / (c->LMUY != 0 ? c->LMUY : 1);            /* EQ 147 */
+  L->vref[k] = c->LONGVL > 0 ? c->LONGVL : 10;
+  L->vlow[k] = c->VXLOW > CM_TIRE_VFLOOR ? c->VXLOW : CM_TIRE_VFLOOR;
+  L->vlowT[k] = c->VXLOW > 0 ? c->VXLOW : 1.0;
+  L->mirror[k] = g->side != c->TYRESIDE ? -1.0 : 1.0;
+  L->transient[k] = g->transient ? 1.0 : 0.0;
+  L->vmk[k] = g->vMinSlip > CM_TIRE_VFLOOR ? g->vMinSlip : CM_TIRE_VFLOOR;
+  L->vma[k] = g->vMinAlpha > CM_TIRE_VFLOOR ? g->vMinAlpha : CM_TIRE_VFLOOR;
 }
 
-/* the steady state; calpha = cos(alpha) (the caller often knows tan alpha: cos(atan q) =
- * 1/sqrt(1 + q^2)); *cosBr receives cos[atan(Br alpha_r,eq)] for EQ 198. Sets F, T, fx0,
- * fy0, mz0, slip and alpha of *o, nothing else. */
-static void steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, double calpha,
-                   cmTireOut* o, double* cosBr) {
-  double fz = p->fz, kappa = p->kappa, alpha = p->alpha, gamma = p->gamma;
-  double r0 = c->UNLOADED_RADIUS;
-  double fz0 = c->LFZO * c->FNOMIN;                                       /* EQ 94 */
-  o->slip = kappa;
-  o->alpha = alpha;
-  if (!(fz > 0) || !(fz0 > 0)) {
-    o->F[0] = o->F[1] = o->T[0] = o->T[1] = o->T[2] = 0;
-    o->F[2] = fz > 0 ? fz : 0;
-    o->fx0 = o->fy0 = o->mz0 = 0;
-    *cosBr = 1;
-    return;
-  }
-  double dfz = (fz - fz0) / fz0;                                          /* EQ 95 */
+/* lane k of the lane block from one coefficient set and the tire's options */
+static void lanesSet(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c, const cmTireMF52Cfg* g) {
+#define CM_MF52_LANE_SET(name) L->name[k] = c->name;
+  CM_MF52_LANE_COEFS(CM_MF52_LANE_SET)
+#undef CM_MF52_LANE_SET
+  lanesDerived(L, k, c, g);
+}
+
+/* all four lanes from one set (the one-tire paths): a broadcast store a value (lanesFill
+ * below picks the AVX2 clone where it can: one broadcast and one store a value) */
+CMV_INLINE void lanesFillBody(cmTireMF52Lanes* L, const cmTireMF52Coef* c,
+                              const cmTireMF52Cfg* g) {
+#define CM_MF52_LANE_FILL(name) cmv_store(L->name, cmv_set1(c->name));
+  CM_MF52_LANE_COEFS(CM_MF52_LANE_FILL)
+#undef CM_MF52_LANE_FILL
+  lanesDerived(L, 0, c, g);
+#define CM_MF52_LANE_DUP(name) cmv_store(L->name, cmv_set1(L->name[0]));
+  CM_MF52_LANE_DERIVED(CM_MF52_LANE_DUP)
+#undef CM_MF52_LANE_DUP
+}
+
+static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireMF52Cfg* g);
+
+/* the steady-state operating points of the lanes (already in the coefficients' side
+ * convention); calpha = cos(alpha), ekx = exp(PKX3 dfz) of EQ 113 */
+typedef struct MFPts {
+  double kappa[4], alpha[4], gamma[4], fz[4], mu[4], vcx[4], vr[4], calpha[4], ekx[4];
+} MFPts;
+
+/* what the steady state gives: F, T, fx0, fy0, mz0 and cos[atan(Br alpha_r,eq)] for EQ 198 */
+typedef struct MFRes {
+  double fx[4], fy[4], fz[4], mx[4], my[4], mz[4], fx0[4], fy0[4], mz0[4], cosBr[4];
+} MFRes;
+
+/* the interface inputs of the lanes and the relaxation states before the step */
+typedef struct MFIn {
+  double vx[4], vy[4], omega[4], fz[4], camber[4], mu[4], dt[4], u[4], v[4];
+} MFIn;
+
+/* X(field of cmTireOut): every output, one lane array each in MFOut */
+#define MF_OUTS(X)                                                                        \
+  X(F0) X(F1) X(F2) X(T0) X(T1) X(T2) X(slip) X(alpha) X(slipSS) X(alphaSS) X(vsx) X(vsy) \
+  X(vBelt) X(re) X(u) X(v) X(fx0) X(fy0) X(mz0) X(mzGyr) X(dFxdOm)
+typedef struct MFOut {
+#define MF_OUT_FIELD(name) double name[4];
+  MF_OUTS(MF_OUT_FIELD)
+#undef MF_OUT_FIELD
+} MFOut;
+
+#define V1(x) cmv_set1(x)
+#define LC(name) cmv_load(L->name)
+
+/* x > 0: 1, x < 0: -1, else 0 (NaN: 0) */
+CMV_INLINE cmv4d vSgn_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
+  return (cmv4d)((cmv4u)cmv_and(cmv_gt(x, V1(0)), V1(1)) |
+                 (cmv4u)cmv_and(cmv_lt(x, V1(0)), V1(-1)));
+}
+#define vSgn(x) vSgn_((const cmv4d[1]){(x)})
+/* epsilon added away from zero, so the sum never vanishes (x >= 0: x + eps, else x - eps) */
+CMV_INLINE cmv4d vPlusEps_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
+  return x + cmv_sel(cmv_ge(x, V1(0)), V1(MF_EPS), V1(-MF_EPS));
+}
+#define vPlusEps(x) vPlusEps_((const cmv4d[1]){(x)})
+/* the spec marks curvature factors (<= 1) */
+CMV_INLINE cmv4d vCapE_(const cmv4d* e_p) {
+  cmv4d e = *e_p;
+  return cmv_sel(cmv_gt(e, V1(1)), V1(1), e);
+}
+#define vCapE(e) vCapE_((const cmv4d[1]){(e)})
+/* x < 0: 0 (the spec's "(> 0)"; NaN stays) */
+CMV_INLINE cmv4d vPos_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
+  return cmv_andnot(cmv_lt(x, V1(0)), x);
+}
+#define vPos(x) vPos_((const cmv4d[1]){(x)})
+CMV_INLINE cmv4d vCosAtan_(const cmv4d* x_p) {
+  cmv4d x = *x_p;
+  return 1.0 / cmv_sqrt(1.0 + x * x);
+}
+#define vCosAtan(x) vCosAtan_((const cmv4d[1]){(x)})
+CMV_INLINE cmv4d vSin2Atan_(const cmv4d* u_p) {
+  cmv4d u = *u_p;
+  return 2.0 / (u + 1.0 / u);
+}
+#define vSin2Atan(u) vSin2Atan_((const cmv4d[1]){(u)})
+
+/* the steady state (EQ 94-189, 202) of four lanes; the scalar model's branches are blends
+ * (a lane with Fz <= 0 computes like the others and is zeroed at the end). docs/MODELS.md
+ * says how the flattened equations were read. */
+CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) {
+  const cmv4d zero = V1(0), one = V1(1);
+  cmv4d fz = cmv_load(P->fz), kappa = cmv_load(P->kappa), alpha = cmv_load(P->alpha);
+  cmv4d gamma = cmv_load(P->gamma), calpha = cmv_load(P->calpha);
+  cmv4d r0 = LC(UNLOADED_RADIUS);
+  cmv4d fz0 = LC(fz0);                                                    /* EQ 94 */
+  cmv4u valid = cmv_gt(fz, zero) & cmv_gt(fz0, zero);
+  cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
   /* EQ 202: mu_road / lambda_mu replaces lambda_mu where the spec lists it */
-  double mu = p->mu > 0 ? p->mu : 0;
-  double lmux = c->LMUX != 0 ? mu / c->LMUX : 0;                          /* EQ 202 */
-  double lmuy = c->LMUY != 0 ? mu / c->LMUY : 0;                          /* EQ 202 */
+  cmv4d mu = cmv_max(cmv_load(P->mu), zero);
+  cmv4d lmux = cmv_and(cmv_ne(LC(LMUX), zero), mu / LC(LMUX));            /* EQ 202 */
+  cmv4d lmuy = cmv_and(cmv_ne(LC(LMUY), zero), mu / LC(LMUY));            /* EQ 202 */
+
+  /* The Magic Formula curves are written out in waves: first every curve's coefficients,
+   * then the inner atan of all curves, the outer atan of all, their sin/cos; independent
+   * chains next to each other let the processor overlap their latencies (each wave the
+   * same operations as D sin[C atan{Bx - E(Bx - atan Bx)}], EQ 93). */
 
   /* pure longitudinal slip, 10.4.6 */
-  double gx = gamma * c->LGAX;                                            /* EQ 118 */
-  double shx = (c->PHX1 + c->PHX2 * dfz) * c->LHX;                        /* EQ 115 */
-  double kx = kappa + shx;                                                /* EQ 108 */
-  double cx = c->PCX1 * c->LCX;                                           /* EQ 109 */
-  double mux = (c->PDX1 + c->PDX2 * dfz) * (1 - c->PDX3 * gx * gx) * lmux; /* EQ 117 */
-  if (mux < 0) mux = 0;                                                   /* (> 0) */
-  double dx = mux * fz;                                                   /* EQ 110, zeta1 = 1 */
-  double ex = capE((c->PEX1 + c->PEX2 * dfz + c->PEX3 * dfz * dfz) *
-                   (1 - c->PEX4 * sgn(kx)) * c->LEX);                     /* EQ 112 */
-  double kxk = fz * (c->PKX1 + c->PKX2 * dfz) * exp(c->PKX3 * dfz) * c->LKX; /* EQ 113 */
-  double bx = kxk / plusEps(cx * dx);                                     /* EQ 114 */
-  double svx = fz * (c->PVX1 + c->PVX2 * dfz) * c->LVX * lmux;            /* EQ 116 */
-  double fx0 = mfSin(bx, cx, dx, ex, kx) + svx;                           /* EQ 107 */
+  cmv4d gx = gamma * LC(LGAX);                                            /* EQ 118 */
+  cmv4d shx = (LC(PHX1) + LC(PHX2) * dfz) * LC(LHX);                      /* EQ 115 */
+  cmv4d kx = kappa + shx;                                                 /* EQ 108 */
+  cmv4d cx = LC(PCX1) * LC(LCX);                                          /* EQ 109 */
+  cmv4d mux = vPos((LC(PDX1) + LC(PDX2) * dfz) * (1.0 - LC(PDX3) * gx * gx) * lmux); /* EQ 117 */
+  cmv4d dx = mux * fz;                                                    /* EQ 110, zeta1 = 1 */
+  cmv4d ex = vCapE((LC(PEX1) + LC(PEX2) * dfz + LC(PEX3) * dfz * dfz) *
+                   (1.0 - LC(PEX4) * vSgn(kx)) * LC(LEX));                /* EQ 112 */
+  cmv4d kxk = fz * (LC(PKX1) + LC(PKX2) * dfz) * cmv_load(P->ekx) * LC(LKX); /* EQ 113 */
+  cmv4d bx = kxk / vPlusEps(cx * dx);                                     /* EQ 114 */
+  cmv4d svx = fz * (LC(PVX1) + LC(PVX2) * dfz) * LC(LVX) * lmux;          /* EQ 116 */
 
   /* pure side slip, 10.4.7 */
-  double gy = gamma * c->LGAY;                                            /* EQ 131 */
-  double shy = (c->PHY1 + c->PHY2 * dfz) * c->LHY + c->PHY3 * gy;         /* EQ 132 */
-  double ay = alpha + shy;                                                /* EQ 120 */
-  double cy = c->PCY1 * c->LCY;                                           /* EQ 121 */
-  double muy = (c->PDY1 + c->PDY2 * dfz) * (1 - c->PDY3 * gy * gy) * lmuy; /* EQ 123 */
-  if (muy < 0) muy = 0;
-  double dy = muy * fz;                                                   /* EQ 122, zeta2 = 1 */
-  double ey = capE((c->PEY1 + c->PEY2 * dfz) *
-                   (1 - (c->PEY3 + c->PEY4 * gy) * sgn(ay)) * c->LEY);    /* EQ 124 */
-  double kya = c->PKY1 * fz0 * sin2Atan(fz / (c->PKY2 * fz0)) *
-               (1 - c->PKY3 * fabs(gy)) * c->LKY;                         /* EQ 130 */
-  double by = kya / plusEps(cy * dy);                                     /* EQ 127 */
-  double svy = fz * ((c->PVY1 + c->PVY2 * dfz) * c->LVY +
-                     (c->PVY3 + c->PVY4 * dfz) * gy) * lmuy;              /* EQ 129 */
-  double fy0 = mfSin(by, cy, dy, ey, ay) + svy;                           /* EQ 119 */
+  cmv4d gy = gamma * LC(LGAY);                                            /* EQ 131 */
+  cmv4d shy = (LC(PHY1) + LC(PHY2) * dfz) * LC(LHY) + LC(PHY3) * gy;      /* EQ 132 */
+  cmv4d ay = alpha + shy;                                                 /* EQ 120 */
+  cmv4d cy = LC(PCY1) * LC(LCY);                                          /* EQ 121 */
+  cmv4d muy = vPos((LC(PDY1) + LC(PDY2) * dfz) * (1.0 - LC(PDY3) * gy * gy) * lmuy); /* EQ 123 */
+  cmv4d dy = muy * fz;                                                    /* EQ 122, zeta2 = 1 */
+  cmv4d ey = vCapE((LC(PEY1) + LC(PEY2) * dfz) *
+                   (1.0 - (LC(PEY3) + LC(PEY4) * gy) * vSgn(ay)) * LC(LEY)); /* EQ 124 */
+  cmv4d kya = LC(PKY1) * fz0 * vSin2Atan(fz / (LC(PKY2) * fz0)) *
+              (1.0 - LC(PKY3) * cmv_abs(gy)) * LC(LKY);                   /* EQ 130 */
+  cmv4d by = kya / vPlusEps(cy * dy);                                     /* EQ 127 */
+  cmv4d svy = fz * ((LC(PVY1) + LC(PVY2) * dfz) * LC(LVY) +
+                    (LC(PVY3) + LC(PVY4) * dfz) * gy) * lmuy;             /* EQ 129 */
 
   /* aligning torque, pure side slip, 10.4.8 */
-  double gz = gamma * c->LGAZ;                                            /* EQ 151 */
-  double sht = c->QHZ1 + c->QHZ2 * dfz + (c->QHZ3 + c->QHZ4 * dfz) * gz;  /* EQ 137 */
-  double at = alpha + sht;                                                /* EQ 136 */
-  double kyap = plusEps(kya);                                             /* EQ 141 */
-  double shf = shy + svy / kyap;                                          /* EQ 140 */
-  double ar = alpha + shf;                                                /* EQ 139 */
+  cmv4d gz = gamma * LC(LGAZ);                                            /* EQ 151 */
+  cmv4d sht = LC(QHZ1) + LC(QHZ2) * dfz + (LC(QHZ3) + LC(QHZ4) * dfz) * gz; /* EQ 137 */
+  cmv4d at = alpha + sht;                                                 /* EQ 136 */
+  cmv4d kyap = vPlusEps(kya);                                             /* EQ 141 */
+  cmv4d shf = shy + svy / kyap;                                           /* EQ 140 */
+  cmv4d ar = alpha + shf;                                                 /* EQ 139 */
   /* lambda_mu,y -> mu_eff (EQ 202) may be 0 on ice: keep Bt finite */
-  double bt = (c->QBZ1 + c->QBZ2 * dfz + c->QBZ3 * dfz * dfz) *
-              (1 + c->QBZ4 * gz + c->QBZ5 * fabs(gz)) * c->LKY /
-              (lmuy > MF_EPS ? lmuy : MF_EPS);                            /* EQ 150 */
-  double ct = c->QCZ1;                                                    /* EQ 143 */
-  double dt0 = fz * (r0 / fz0) * (c->QDZ1 + c->QDZ2 * dfz) * c->LTR;      /* EQ 144, no sgn Vcx */
-  double dtt = dt0 * (1 + c->QDZ3 * gz + c->QDZ4 * gz * gz);              /* EQ 152, zeta5 = 1 */
-  double et = capE((c->QEZ1 + c->QEZ2 * dfz + c->QEZ3 * dfz * dfz) *
-                   (1 + (c->QEZ4 + c->QEZ5 * gz) * (2 / MF_PI) *
-                            cmu_atan(bt * ct * at)));                     /* EQ 146 */
-  double br = c->QBZ9 * c->LKY / (c->LMUY != 0 ? c->LMUY : 1) +
-              c->QBZ10 * by * cy;                                         /* EQ 147, zeta6 = 1 */
-  double dr = fz * r0 * ((c->QDZ6 + c->QDZ7 * dfz) * c->LRES +
-                         (c->QDZ8 + c->QDZ9 * dfz) * gz) * lmuy;          /* EQ 153 */
-  double t0 = dtt * mfCos(bt, ct, et, at) * calpha;                       /* EQ 135 */
-  double mz0p = -t0 * fy0;                                                /* EQ 134 */
-  double mzr0 = dr * cosAtan(br * ar) * calpha;                           /* EQ 149 */
-  double mz0 = mz0p + mzr0;                                               /* EQ 133 */
+  cmv4d bt = (LC(QBZ1) + LC(QBZ2) * dfz + LC(QBZ3) * dfz * dfz) *
+             (1.0 + LC(QBZ4) * gz + LC(QBZ5) * cmv_abs(gz)) * LC(LKY) /
+             cmv_max(lmuy, V1(MF_EPS));                                   /* EQ 150 */
+  cmv4d ct = LC(QCZ1);                                                    /* EQ 143 */
+  cmv4d dt0 = fz * (r0 / fz0) * (LC(QDZ1) + LC(QDZ2) * dfz) * LC(LTR);    /* EQ 144, no sgn Vcx */
+  cmv4d dtt = dt0 * (1.0 + LC(QDZ3) * gz + LC(QDZ4) * gz * gz);           /* EQ 152, zeta5 = 1 */
+  cmv4d br = LC(brc) + LC(QBZ10) * by * cy;                               /* EQ 147, zeta6 = 1 */
+  cmv4d dr = fz * r0 * ((LC(QDZ6) + LC(QDZ7) * dfz) * LC(LRES) +
+                        (LC(QDZ8) + LC(QDZ9) * dfz) * gz) * lmuy;         /* EQ 153 */
 
   /* longitudinal force, combined slip, 10.4.9 */
-  double shxa = c->RHX1;                                                  /* EQ 161 */
-  double as = alpha + shxa;                                               /* EQ 157 */
-  double bxa = c->RBX1 * cosAtan(c->RBX2 * kappa) * c->LXAL;              /* EQ 158 */
-  double cxa = c->RCX1;                                                   /* EQ 159 */
-  double exa = capE(c->REX1 + c->REX2 * dfz);                             /* EQ 160 */
-  double gxa0 = mfCos(bxa, cxa, exa, shxa);                               /* EQ 156 */
-  double gxa = fabs(gxa0) > MF_EPS ? mfCos(bxa, cxa, exa, as) / gxa0 : 1; /* EQ 155 */
-  if (gxa < 0) gxa = 0;                                                   /* (> 0) */
-  double fx = gxa * fx0;                                                  /* EQ 154 */
+  cmv4d shxa = LC(RHX1);                                                  /* EQ 161 */
+  cmv4d as = alpha + shxa;                                                /* EQ 157 */
+  cmv4d bxa = LC(RBX1) * vCosAtan(LC(RBX2) * kappa) * LC(LXAL);           /* EQ 158 */
+  cmv4d cxa = LC(RCX1);                                                   /* EQ 159 */
+  cmv4d exa = vCapE(LC(REX1) + LC(REX2) * dfz);                           /* EQ 160 */
 
   /* lateral force, combined slip, 10.4.10 */
-  double shyk = c->RHY1 + c->RHY2 * dfz;                                  /* EQ 169 */
-  double ks = kappa + shyk;                                               /* EQ 165 */
-  double byk = c->RBY1 * cosAtan(c->RBY2 * (alpha - c->RBY3)) * c->LYKA;  /* EQ 166 */
-  double cyk = c->RCY1;                                                   /* EQ 167 */
-  double eyk = capE(c->REY1 + c->REY2 * dfz);                             /* EQ 168 */
-  double gyk0 = mfCos(byk, cyk, eyk, shyk);                               /* EQ 164 */
-  double gyk = fabs(gyk0) > MF_EPS ? mfCos(byk, cyk, eyk, ks) / gyk0 : 1; /* EQ 163 */
-  if (gyk < 0) gyk = 0;
-  double dvyk = muy * fz * (c->RVY1 + c->RVY2 * dfz + c->RVY3 * gz) *
-                cosAtan(c->RVY4 * alpha);                                 /* EQ 171, zeta2 = 1 */
-  double svyk = dvyk * cmu_sin(c->RVY5 * cmu_atan(c->RVY6 * kappa)) * c->LVYKA;   /* EQ 172 */
-  double fy = gyk * fy0 + svyk;                                           /* EQ 162 */
+  cmv4d shyk = LC(RHY1) + LC(RHY2) * dfz;                                 /* EQ 169 */
+  cmv4d ks = kappa + shyk;                                                /* EQ 165 */
+  cmv4d byk = LC(RBY1) * vCosAtan(LC(RBY2) * (alpha - LC(RBY3))) * LC(LYKA); /* EQ 166 */
+  cmv4d cyk = LC(RCY1);                                                   /* EQ 167 */
+  cmv4d eyk = vCapE(LC(REY1) + LC(REY2) * dfz);                           /* EQ 168 */
+  cmv4d dvyk = muy * fz * (LC(RVY1) + LC(RVY2) * dfz + LC(RVY3) * gz) *
+               vCosAtan(LC(RVY4) * alpha);                                /* EQ 171, zeta2 = 1 */
+  cmv4d kr = kxk / kyap;
 
-  /* aligning torque, combined slip, 10.4.11 */
-  double kr = kxk / kyap;
-  double ta = cmu_tan(at), tr = cmu_tan(ar);
-  double ateq = cmu_atan(sqrt(ta * ta + kr * kr * kappa * kappa)) * sgn(at);  /* EQ 182 */
-  double areq = cmu_atan(sqrt(tr * tr + kr * kr * kappa * kappa)) * sgn(ar);  /* EQ 183 */
-  double s = r0 * (c->SSZ1 + c->SSZ2 * (fy / fz0) + (c->SSZ3 + c->SSZ4 * dfz) * gz) *
-             c->LS;                                                       /* EQ 178 */
-  double fyp = fy - svyk;                                                 /* EQ 176 */
-  double t = dtt * mfCos(bt, ct, et, ateq) * calpha;                      /* EQ 175 */
-  double mzp = -t * fyp;                                                  /* EQ 174 */
-  *cosBr = cosAtan(br * areq);
-  double mzr = dr * *cosBr * calpha;                                      /* EQ 181 */
-  double mz = mzp + mzr + s * fx;                                         /* EQ 173 */
+  /* wave 1: Bx of each curve and its atan; the atan of EQ 146, of EQ 172; the tangents */
+  cmv4d pX = bx * kx, pY = by * ay, pT0 = bt * at;                        /* EQ 107, 119, 135 */
+  cmv4d pG0 = bxa * shxa, pG1 = bxa * as, pK0 = byk * shyk, pK1 = byk * ks; /* EQ 156, 155, 164, 163 */
+  cmv4d iX = cmv_atan(pX), iY = cmv_atan(pY), iT0 = cmv_atan(pT0);
+  cmv4d iG0 = cmv_atan(pG0), iG1 = cmv_atan(pG1), iK0 = cmv_atan(pK0), iK1 = cmv_atan(pK1);
+  cmv4d iEt = cmv_atan(bt * ct * at), iV = cmv_atan(LC(RVY6) * kappa);
+  cmv4d ta = cmv_tan(at), tr = cmv_tan(ar);
+  cmv4d et = vCapE((LC(QEZ1) + LC(QEZ2) * dfz + LC(QEZ3) * dfz * dfz) *
+                   (1.0 + (LC(QEZ4) + LC(QEZ5) * gz) * (2 / MF_PI) * iEt)); /* EQ 146 */
+
+  /* wave 2: C atan{Bx - E(Bx - atan Bx)} of each curve, alpha_t,eq and alpha_r,eq */
+  cmv4d aX = cx * cmv_atan(pX - ex * (pX - iX));
+  cmv4d aY = cy * cmv_atan(pY - ey * (pY - iY));
+  cmv4d aT0 = ct * cmv_atan(pT0 - et * (pT0 - iT0));
+  cmv4d aG0 = cxa * cmv_atan(pG0 - exa * (pG0 - iG0));
+  cmv4d aG1 = cxa * cmv_atan(pG1 - exa * (pG1 - iG1));
+  cmv4d aK0 = cyk * cmv_atan(pK0 - eyk * (pK0 - iK0));
+  cmv4d aK1 = cyk * cmv_atan(pK1 - eyk * (pK1 - iK1));
+  cmv4d ateq = cmv_atan(cmv_sqrt(ta * ta + kr * kr * kappa * kappa)) * vSgn(at); /* EQ 182 */
+  cmv4d areq = cmv_atan(cmv_sqrt(tr * tr + kr * kr * kappa * kappa)) * vSgn(ar); /* EQ 183 */
+
+  /* wave 3: the sines and cosines, and the inner atan of EQ 175 */
+  cmv4d fx0 = dx * cmv_sin(aX) + svx;                                     /* EQ 107 */
+  cmv4d fy0 = dy * cmv_sin(aY) + svy;                                     /* EQ 119 */
+  cmv4d cT0 = cmv_cos(aT0), gxa0 = cmv_cos(aG0), cG1 = cmv_cos(aG1);     /* EQ 135, 156, 155 */
+  cmv4d gyk0 = cmv_cos(aK0), cK1 = cmv_cos(aK1);                          /* EQ 164, 163 */
+  cmv4d sV = cmv_sin(LC(RVY5) * iV);                                      /* EQ 172 */
+  cmv4d pT = bt * ateq, iT = cmv_atan(pT);                                /* EQ 175 */
+
+  cmv4d t0 = dtt * cT0 * calpha;                                          /* EQ 135 */
+  cmv4d mz0p = -t0 * fy0;                                                 /* EQ 134 */
+  cmv4d mzr0 = dr * vCosAtan(br * ar) * calpha;                           /* EQ 149 */
+  cmv4d mz0 = mz0p + mzr0;                                                /* EQ 133 */
+  cmv4d gxa = vPos(cmv_sel(cmv_gt(cmv_abs(gxa0), V1(MF_EPS)), cG1 / gxa0, one)); /* EQ 155, (> 0) */
+  cmv4d fx = gxa * fx0;                                                   /* EQ 154 */
+  cmv4d gyk = vPos(cmv_sel(cmv_gt(cmv_abs(gyk0), V1(MF_EPS)), cK1 / gyk0, one)); /* EQ 163 */
+  cmv4d svyk = dvyk * sV * LC(LVYKA);                                     /* EQ 172 */
+  cmv4d fy = gyk * fy0 + svyk;                                            /* EQ 162 */
+
+  /* aligning torque, combined slip, 10.4.11 (wave 4: the curve of EQ 175) */
+  cmv4d s = r0 * (LC(SSZ1) + LC(SSZ2) * (fy / fz0) + (LC(SSZ3) + LC(SSZ4) * dfz) * gz) *
+            LC(LS);                                                       /* EQ 178 */
+  cmv4d fyp = fy - svyk;                                                  /* EQ 176 */
+  cmv4d t = dtt * cmv_cos(ct * cmv_atan(pT - et * (pT - iT))) * calpha;   /* EQ 175 */
+  cmv4d mzp = -t * fyp;                                                   /* EQ 174 */
+  cmv4d cosBr = vCosAtan(br * areq);
+  cmv4d mzr = dr * cosBr * calpha;                                        /* EQ 181 */
+  cmv4d mz = mzp + mzr + s * fx;                                          /* EQ 173 */
 
   /* overturning couple, 10.4.12 */
-  double mx = fz * r0 * (c->QSX1 * c->LVMX - c->QSX2 * gamma + c->QSX3 * fy / fz0) *
-              c->LMX;                                                     /* EQ 185 */
+  cmv4d mx = fz * r0 * (LC(QSX1) * LC(LVMX) - LC(QSX2) * gamma + LC(QSX3) * fy / fz0) *
+             LC(LMX);                                                     /* EQ 185 */
 
   /* rolling resistance, 10.4.13; it opposes the rolling direction and fades
    * out below VXLOW so that a wheel at rest is not driven backwards */
-  double vref = c->LONGVL > 0 ? c->LONGVL : 10;
-  double vq = p->vcx / vref;
-  double my;
-  if (c->QSY1 == 0 && c->QSY2 == 0)
-    my = r0 * (svx + kxk * shx);                                          /* EQ 189 */
-  else
-    my = -fz * r0 * (c->QSY1 + c->QSY2 * fx / fz0 + c->QSY3 * fabs(vq) +
-                     c->QSY4 * vq * vq * vq * vq) * c->LMY;               /* EQ 188 */
-  double vlow = c->VXLOW > CM_TIRE_VFLOOR ? c->VXLOW : CM_TIRE_VFLOOR;
-  double ramp = p->vr / vlow;
-  my *= ramp > 1 ? 1 : ramp < -1 ? -1 : ramp;
+  cmv4d vq = cmv_load(P->vcx) / LC(vref);
+  cmv4u qsy0 = cmv_eq(LC(QSY1), zero) & cmv_eq(LC(QSY2), zero);
+  cmv4d my = cmv_sel(qsy0, r0 * (svx + kxk * shx),                        /* EQ 189 */
+                     -fz * r0 * (LC(QSY1) + LC(QSY2) * fx / fz0 + LC(QSY3) * cmv_abs(vq) +
+                                 LC(QSY4) * vq * vq * vq * vq) * LC(LMY)); /* EQ 188 */
+  cmv4d ramp = cmv_load(P->vr) / LC(vlow);
+  my *= cmv_sel(cmv_gt(ramp, one), one, cmv_sel(cmv_lt(ramp, -one), -one, ramp));
 
-  o->F[0] = fx;
-  o->F[1] = fy;
-  o->F[2] = fz;
-  o->T[0] = mx;
-  o->T[1] = my;
-  o->T[2] = mz;
-  o->fx0 = fx0;
-  o->fy0 = fy0;
-  o->mz0 = mz0;
+  /* Fz <= 0 (or no nominal load): no force, the load as it is (never negative) */
+  cmv_store(R->fx, cmv_and(valid, fx));
+  cmv_store(R->fy, cmv_and(valid, fy));
+  cmv_store(R->fz, cmv_max(fz, zero));
+  cmv_store(R->mx, cmv_and(valid, mx));
+  cmv_store(R->my, cmv_and(valid, my));
+  cmv_store(R->mz, cmv_and(valid, mz));
+  cmv_store(R->fx0, cmv_and(valid, fx0));
+  cmv_store(R->fy0, cmv_and(valid, fy0));
+  cmv_store(R->mz0, cmv_and(valid, mz0));
+  cmv_store(R->cosBr, cmv_sel(valid, cosBr, one));
+}
+
+
+/* the steady state alone (cm_tireMF52Steady): the point's exponential first */
+CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
+  cmv4d fz0 = LC(fz0);
+  cmv_store(P->ekx, cmv_exp(LC(PKX3) * ((cmv_load(P->fz) - fz0) / fz0)));  /* EQ 95, EQ 113 */
+  steadyLanes(L, P, R);
+}
+
+/* |x| <= lim, the sign kept (relaxation states, tire_slip.c) */
+CMV_INLINE cmv4d vClampAbs_(const cmv4d* x_p, const cmv4d* lim_p) {
+  cmv4d x = *x_p;
+  cmv4d lim = *lim_p;
+  return cmv_sel(cmv_gt(x, lim), lim, cmv_sel(cmv_lt(x, -lim), -lim, x));
+}
+#define vClampAbs(x, lim) vClampAbs_((const cmv4d[1]){(x)}, (const cmv4d[1]){(lim)})
+
+/* the effective rolling radius of four lanes (cm_tireMF52Re), EQ 97-100 */
+CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
+  cmv4d fz = *fz_p;
+  cmv4d cz = LC(VERTICAL_STIFFNESS), r0 = LC(UNLOADED_RADIUS);
+  cmv4d rho = cmv_max(fz, V1(0)) / cz;                                    /* EQ 97 */
+  cmv4d rhofz0 = LC(FNOMIN) / cz;                                         /* EQ 99 */
+  cmv4d rhod = rho / rhofz0;                                              /* EQ 100 */
+  return cmv_sel(cmv_gt(cz, V1(0)) & cmv_gt(LC(FNOMIN), V1(0)),
+                 r0 - rhofz0 * (LC(FREFF) * rhod + LC(DREFF) * cmv_atan(LC(BREFF) * rhod)),
+                 r0);                                                     /* EQ 98 */
+}
+#define vRe(L, fz) vRe_((L), (const cmv4d[1]){(fz)})
+
+/* one evaluation of four lanes from the interface inputs: the lane form of the scalar
+ * helpers of tire_slip.c (cm_tireSlip, cm_tireLagLong/Lat, cm_tireKappaLag,
+ * cm_tireKappaLagDOm, cm_tireSlopeLow, cm_tireSlipOut, same operations in the same order,
+ * branches as blends), the effective rolling radius (EQ 97-100), the relaxation (EQ
+ * 190-197), the steady state and the gyroscopic couple (EQ 198-201). Lanes with Fz <= 0 or
+ * without the transient option compute the same and keep what the scalar code keeps. */
+CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
+  const cmv4d zero = V1(0);
+  /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
+  cmv4d m = LC(mirror);
+  cmv4d gamma = m * cmv_load(I->camber);
+  cmv4d fz = cmv_max(cmv_load(I->fz), zero);
+  cmv4d r0 = LC(UNLOADED_RADIUS), fz0 = LC(fz0);
+
+  cmv4d re = vRe(L, fz);                                                  /* EQ 97-100 */
+
+  /* slip, EQ 101-106 (cm_tireSlip) */
+  cmv4d vx = cmv_load(I->vx), vy = m * cmv_load(I->vy);
+  cmv4d vr = re * cmv_load(I->omega);                                     /* EQ 106 */
+  cmv4d vsx = vx - vr;                                                    /* EQ 101 */
+  cmv4d vsy = vy;                                                         /* EQ 103 */
+  cmv4d ax = cmv_abs(vx);
+  cmv4d kappa = -vsx / cmv_max(ax, LC(vmk));                              /* EQ 102 */
+  cmv4d tanAlpha = vsy / cmv_max(ax, LC(vma));
+  cmv4d alpha = cmv_atan(tanAlpha);                                       /* EQ 104, EQ 105 */
+
+  /* relaxation, EQ 190-197 */
+  cmv4d h = cmv_load(I->dt);
+  cmv4u trOpt = cmv_ne(LC(transient), zero);
+  cmv4u tr = trOpt & cmv_gt(h, zero) & cmv_gt(fz, zero) & cmv_gt(fz0, zero);
+  cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
+  cmv4d ekx = cmv_exp(LC(PKX3) * dfz);                                    /* of EQ 113 */
+  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * cmv_exp(-LC(PTX3) * dfz) * (r0 / fz0) *
+             LC(LSGKP);                                                   /* EQ 192 */
+  cmv4d sa = LC(PTY1) * vSin2Atan(fz / (LC(PTY2) * fz0)) *
+             (1.0 - LC(PKY3) * cmv_abs(gamma)) * r0 * LC(LFZO) * LC(LSGAL); /* EQ 193 */
+  cmv4d u0 = cmv_load(I->u), v0 = cmv_load(I->v);
+  /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
+  cmv4u trk = tr & cmv_gt(sk, V1(MF_EPS));
+  cmv4d uN = vClampAbs((u0 - h * vsx) / (1.0 + h * ax / sk), CM_TIRE_MAXSLIP * sk);
+  /* EQ 194, with the low-speed damping below VXLOW (tire_slip.h) */
+  cmv4d vlowT = LC(vlowT);
+  cmv4u low = cmv_lt(ax, vlowT);
+  cmv4d kL = uN / sk;
+  kL = cmv_sel(low, kL + CM_TIRE_TAULOW * (1.0 - ax / vlowT) * (uN - u0) / h / sk, kL);
+  cmv4d kappaT = cmv_sel(trk, kL, kappa);
+  cmv4d u = cmv_sel(trk, uN, u0);
+  /* for the implicit spin step: dkappa'/domega and the force slope below */
+  cmv4u lowk = trk & low;
+  cmv4d kxkLow = cmv_and(lowk, fz * (LC(PKX1) + LC(PKX2) * dfz) * ekx * LC(LKX)); /* EQ 113 */
+  cmv4d dudom = h * re / (1.0 + h * ax / sk);
+  cmv4d dFxdOm = cmv_and(lowk, dudom / sk * (1.0 + CM_TIRE_TAULOW * (1.0 - ax / vlowT) / h));
+  /* EQ 191 sigma dv/dt + |Vcx| v = sigma Vsy */
+  cmv4u tra = tr & cmv_gt(sa, V1(MF_EPS));
+  cmv4d vN = vClampAbs((v0 + h * vsy) / (1.0 + h * ax / sa), CM_TIRE_MAXSLIP * sa);
+  cmv4d v = cmv_sel(tra, vN, v0);
+  cmv4d tanAlphaT = cmv_sel(tra, vN / sa, tanAlpha);
+  cmv4d alphaT = cmv_sel(tra, cmv_atan(tanAlphaT), alpha);               /* EQ 195 */
+  cmv4d dvdt = cmv_and(tra, (vN - v0) / h);
+
+  /* the steady state at the relaxed slips; cos(alpha') = 1/sqrt(1 + tan^2 alpha') */
+  MFPts P;
+  MFRes R;
+  cmv_store(P.kappa, kappaT);
+  cmv_store(P.alpha, alphaT);
+  cmv_store(P.gamma, gamma);
+  cmv_store(P.fz, fz);
+  cmv_store(P.mu, cmv_load(I->mu));
+  cmv_store(P.vcx, vx);
+  cmv_store(P.vr, vr);
+  cmv_store(P.calpha, vCosAtan(tanAlphaT));                               /* EQ 135/149/175/181 */
+  cmv_store(P.ekx, ekx);
+  steadyLanes(L, &P, &R);
+
+  cmv4d fx = cmv_load(R.fx);
+  /* cm_tireSlopeLow: Kxk in the linear range, max(|Fx|, mu Fz) / |kappa'| once sliding */
+  cmv4d ka = cmv_abs(kappaT), afx = cmv_abs(fx);
+  cmv4d fpeak = cmv_max(cmv_load(I->mu), zero) * fz;
+  cmv4d f = cmv_sel(cmv_gt(afx, fpeak), afx, fpeak);
+  cmv4d slope = cmv_sel(cmv_gt(ka * kxkLow, f), f / ka, kxkLow);
+  dFxdOm = cmv_sel(cmv_gt(dFxdOm, zero), dFxdOm * slope, dFxdOm);
+  /* gyroscopic couple, EQ 198-201 */
+  cmv4u gyr = trOpt & cmv_gt(fz, zero);
+  cmv4d mzg = cmv_and(gyr, LC(QTZ1) * LC(LGYR) * LC(MBELT) * vr * dvdt *
+                               cmv_load(R.cosBr));                        /* EQ 198, EQ 199 */
+  cmv4d mz = cmv_load(R.mz);
+  mz = cmv_sel(gyr, mz + mzg, mz);                                        /* EQ 201 */
+
+  /* the outputs, lateral ones mirrored back (cm_tireSlipOut) */
+  cmv_store(O->F0, fx);
+  cmv_store(O->F1, cmv_load(R.fy) * m);
+  cmv_store(O->F2, cmv_load(R.fz));
+  cmv_store(O->T0, cmv_load(R.mx) * m);
+  cmv_store(O->T1, cmv_load(R.my));
+  cmv_store(O->T2, mz * m);
+  cmv_store(O->slip, kappaT);
+  cmv_store(O->alpha, m * alphaT);
+  cmv_store(O->slipSS, kappa);
+  cmv_store(O->alphaSS, m * alpha);
+  cmv_store(O->vsx, vsx);
+  cmv_store(O->vsy, m * vsy);
+  cmv_store(O->vBelt, vr);
+  cmv_store(O->re, re);
+  cmv_store(O->u, u);
+  cmv_store(O->v, v);   /* the state; the output is m v */
+  cmv_store(O->fx0, cmv_load(R.fx0));
+  cmv_store(O->fy0, cmv_load(R.fy0) * m);
+  cmv_store(O->mz0, cmv_load(R.mz0) * m);
+  cmv_store(O->mzGyr, mzg * m);
+  cmv_store(O->dFxdOm, dFxdOm);
+}
+
+#undef LC
+#undef V1
+
+/* the kernels twice: the baseline instruction set, and on x86-64 an AVX2 clone (one
+ * instruction per four-lane operation instead of two). Both are lane-wise IEEE arithmetic
+ * without FMA (-ffp-contract=off of ISO C, STDC FP_CONTRACT OFF for clang in util/vec4.h;
+ * target "avx2" does not enable FMA), so they give the same bits (tests/test_tire_batch.c
+ * checks). Chosen per call by the processor's feature bits (one load and test). */
+#if defined(__x86_64__) && !defined(__AVX2__) && !defined(CM_MF52_NO_AVX2)
+#define CM_MF52_AVX2 1
+#else
+#define CM_MF52_AVX2 0
+#endif
+
+static void evalBase(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) { evalBody(L, I, O); }
+static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) { steadyOnly(L, P, R); }
+
+#if CM_MF52_AVX2
+__attribute__((target("avx2"))) static void evalAvx2(const cmTireMF52Lanes* L, const MFIn* I,
+                                                     MFOut* O) {
+  evalBody(L, I, O);
+}
+__attribute__((target("avx2"))) static void steadyAvx2(const cmTireMF52Lanes* L, MFPts* P,
+                                                       MFRes* R) {
+  steadyOnly(L, P, R);
+}
+#endif
+
+static void lanesFillBase(cmTireMF52Lanes* L, const cmTireMF52Coef* c,
+                          const cmTireMF52Cfg* g) {
+  lanesFillBody(L, c, g);
+}
+#if CM_MF52_AVX2
+__attribute__((target("avx2"))) static void lanesFillAvx2(cmTireMF52Lanes* L,
+                                                          const cmTireMF52Coef* c,
+                                                          const cmTireMF52Cfg* g) {
+  lanesFillBody(L, c, g);
+}
+#endif
+
+int cm_tireMF52HaveAvx2(void) {
+#if CM_MF52_AVX2
+  return __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+  return 0;
+#endif
+}
+
+/* isa 1: the baseline; else AVX2 where there is a clone and the processor has it */
+static int useAvx2(int isa) {
+#if CM_MF52_AVX2
+  return isa != 1 && __builtin_cpu_supports("avx2");
+#else
+  (void)isa;
+  return 0;
+#endif
+}
+
+static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireMF52Cfg* g) {
+#if CM_MF52_AVX2
+  if (useAvx2(0)) {
+    lanesFillAvx2(L, c, g);
+    return;
+  }
+#endif
+  lanesFillBase(L, c, g);
+}
+
+static void kernelEval(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, int isa) {
+#if CM_MF52_AVX2
+  if (useAvx2(isa)) {
+    evalAvx2(L, I, O);
+    return;
+  }
+#endif
+  (void)isa;
+  evalBase(L, I, O);
+}
+
+static void kernelSteady(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
+#if CM_MF52_AVX2
+  if (useAvx2(0)) {
+    steadyAvx2(L, P, R);
+    return;
+  }
+#endif
+  steadyBase(L, P, R);
+}
+
+double cm_tireMF52Re(const cmTireMF52Coef* c, double fz) {
+  cmTireMF52Lanes L;
+  cmTireMF52Cfg g;
+  cm_tireMF52CfgDefaults(&g);
+  lanesFill(&L, c, &g);
+  return vRe(&L, cmv_set1(fz))[0];
 }
 
 void cm_tireMF52Steady(const cmTireMF52Coef* c, const cmTireMF52Point* p, cmTireOut* out) {
-  double cosBr;
+  cmTireMF52Lanes L;
+  MFPts P;
+  MFRes R;
+  cmTireMF52Cfg g;
+  cm_tireMF52CfgDefaults(&g);
+  lanesFill(&L, c, &g);
+  cmv_store(P.kappa, cmv_set1(p->kappa));
+  cmv_store(P.alpha, cmv_set1(p->alpha));
+  cmv_store(P.gamma, cmv_set1(p->gamma));
+  cmv_store(P.fz, cmv_set1(p->fz));
+  cmv_store(P.mu, cmv_set1(p->mu));
+  cmv_store(P.vcx, cmv_set1(p->vcx));
+  cmv_store(P.vr, cmv_set1(p->vr));
+  cmv_store(P.calpha, cmv_set1(cmu_cos(p->alpha)));                       /* EQ 135/149/175/181 */
+  kernelSteady(&L, &P, &R);
   memset(out, 0, sizeof *out);
-  steady(c, p, cmu_cos(p->alpha), out, &cosBr);                          /* EQ 135/149/175/181 */
+  out->F[0] = R.fx[0];
+  out->F[1] = R.fy[0];
+  out->F[2] = R.fz[0];
+  out->T[0] = R.mx[0];
+  out->T[1] = R.my[0];
+  out->T[2] = R.mz[0];
+  out->fx0 = R.fx0[0];
+  out->fy0 = R.fy0[0];
+  out->mz0 = R.mz0[0];
+  out->slip = p->kappa;
+  out->alpha = p->alpha;
 }
 
 void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg* cfg) {
@@ -243,67 +591,82 @@ void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg
   t->u = t->v = 0;
 }
 
+/* the lanes of active (bit k: tire t[k], in[k], out[k]) through the kernel with block L;
+ * the other lanes evaluate an unloaded tire at rest and are dropped */
+static void evalLanes(cmTireMF52* const t[], const cmTireMF52Lanes* L, unsigned active,
+                      const cmTireIn in[], cmTireOut out[], int isa) {
+  MFIn I;
+  MFOut O;
+  active &= 0xfu;
+  if (!active) return;
+  memset(&I, 0, sizeof I);
+  for (int k = 0; k < 4; k++) {
+    if (!(active >> k & 1u)) continue;
+    const cmTireIn* x = &in[k];
+    I.vx[k] = x->vP[0];
+    I.vy[k] = x->vP[1];
+    I.omega[k] = x->omega;
+    I.fz[k] = x->fz;
+    I.camber[k] = x->camber;
+    I.mu[k] = x->mu;
+    I.dt[k] = x->dt;
+    I.u[k] = t[k]->u;
+    I.v[k] = t[k]->v;
+  }
+  kernelEval(L, &I, &O, isa);
+  for (int k = 0; k < 4; k++) {
+    if (!(active >> k & 1u)) continue;
+    cmTireOut* o = &out[k];
+    o->F[0] = O.F0[k];
+    o->F[1] = O.F1[k];
+    o->F[2] = O.F2[k];
+    o->T[0] = O.T0[k];
+    o->T[1] = O.T1[k];
+    o->T[2] = O.T2[k];
+    o->slip = O.slip[k];
+    o->alpha = O.alpha[k];
+    o->slipSS = O.slipSS[k];
+    o->alphaSS = O.alphaSS[k];
+    o->vsx = O.vsx[k];
+    o->vsy = O.vsy[k];
+    o->vBelt = O.vBelt[k];
+    o->re = O.re[k];
+    o->u = O.u[k];
+    o->v = L->mirror[k] * O.v[k];
+    o->fx0 = O.fx0[k];
+    o->fy0 = O.fy0[k];
+    o->mz0 = O.mz0[k];
+    o->mzGyr = O.mzGyr[k];
+    o->dFxdOm = O.dFxdOm[k];
+    t[k]->u = O.u[k];
+    t[k]->v = O.v[k];
+  }
+}
+
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
-  const cmTireMF52Coef* c = t->c;
-  /* every output field is set below: steady (F, T, fx0, fy0, mz0, slip, alpha),
-   * cm_tireSlipOut (the rest) and mzGyr here */
-  /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
-  double m = t->cfg.side != c->TYRESIDE ? -1.0 : 1.0;
-  double gamma = m * in->camber;
-  double fz = in->fz > 0 ? in->fz : 0;
-  double r0 = c->UNLOADED_RADIUS;
-  double fz0 = c->LFZO * c->FNOMIN;
+  cmTireMF52Lanes L;
+  lanesFill(&L, t->c, &t->cfg);
+  cmTireMF52* const one[4] = {t, t, t, t};
+  evalLanes(one, &L, 1u, in, out, 0);
+}
 
-  double re = cm_tireMF52Re(c, fz);
-  cmTireSlip sl;
-  cm_tireSlip(in, m, re, t->cfg.vMinSlip, t->cfg.vMinAlpha, &sl);
-  double vx = sl.vx, vr = sl.vr, vsx = sl.vsx, vsy = sl.vsy, ax = sl.ax;
-  double kappa = sl.kappa, alpha = sl.alpha;
-  double kappaT = kappa, alphaT = alpha, dvdt = 0, tanAlphaT = sl.tanAlpha, dFxdOm = 0, kxkLow = 0;
+void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n) {
+  memset(b, 0, sizeof *b);
+  if (n < 0) n = 0;
+  if (n > 4) n = 4;
+  b->n = n;
+  for (int k = 0; k < 4; k++) {
+    b->t[k] = n > 0 ? t[k < n ? k : 0] : NULL;
+    if (n > 0) lanesSet(&b->L, k, b->t[k]->c, &b->t[k]->cfg);   /* beyond n: copies of lane 0 */
+  }
+}
 
-  if (t->cfg.transient && in->dt > 0 && fz > 0 && fz0 > 0) {
-    double dfz = (fz - fz0) / fz0;                                        /* EQ 95 */
-    double sk = fz * (c->PTX1 + c->PTX2 * dfz) * exp(-c->PTX3 * dfz) * (r0 / fz0) *
-                c->LSGKP;                                                 /* EQ 192 */
-    double sa = c->PTY1 * sin2Atan(fz / (c->PTY2 * fz0)) *
-                (1 - c->PKY3 * fabs(gamma)) * r0 * c->LFZO * c->LSGAL;    /* EQ 193 */
-    double h = in->dt;
-    if (sk > MF_EPS) {
-      double u0 = t->u;
-      /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
-      t->u = cm_tireLagLong(t->u, vsx, ax, sk, h);
-      /* EQ 194, with the low-speed damping below VXLOW (tire_slip.h) */
-      double vlow = c->VXLOW > 0 ? c->VXLOW : 1.0;
-      kappaT = cm_tireKappaLag(t->u, u0, sk, ax, vlow, h);
-      if (ax < vlow) {   /* for the implicit spin step: dkappa'/domega, the force slope below */
-        kxkLow = fz * (c->PKX1 + c->PKX2 * dfz) * exp(c->PKX3 * dfz) * c->LKX; /* EQ 113 */
-        dFxdOm = cm_tireKappaLagDOm(re, sk, ax, vlow, h);
-      }
-    }
-    if (sa > MF_EPS) {
-      double v0 = t->v;
-      /* EQ 191 sigma dv/dt + |Vcx| v = sigma Vsy */
-      t->v = cm_tireLagLat(t->v, vsy, ax, sa, h);
-      tanAlphaT = t->v / sa;
-      alphaT = cmu_atan(tanAlphaT);                                       /* EQ 195 */
-      dvdt = (t->v - v0) / h;
-    }
-  }
+void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
+                             cmTireOut out[], int isa) {
+  evalLanes(b->t, &b->L, active & ((1u << b->n) - 1u), in, out, isa);
+}
 
-  cmTireMF52Point p = {kappaT, alphaT, gamma, fz, in->mu, vx, vr};
-  double cosBr;
-  /* cos(alpha') = cos(atan tan alpha') = 1/sqrt(1 + tan^2 alpha'), EQ 135/149/175/181 */
-  steady(c, &p, cosAtan(tanAlphaT), out, &cosBr);
-  if (dFxdOm > 0) {
-    dFxdOm *= cm_tireSlopeLow(out->F[0], kappaT, kxkLow, (in->mu > 0 ? in->mu : 0) * fz);
-  }
-  out->mzGyr = 0;
-  if (t->cfg.transient && fz > 0) {
-    double mzg = c->QTZ1 * c->LGYR * c->MBELT * vr * dvdt * cosBr;       /* EQ 198, EQ 199 */
-    out->mzGyr = mzg;
-    out->T[2] += mzg;                                                     /* EQ 201 */
-  }
-  cm_tireSlipOut(&sl, m, re, t->u, t->v, out);
-  out->mzGyr *= m;
-  out->dFxdOm = dFxdOm;
+void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
+                          cmTireOut out[]) {
+  evalLanes(b->t, &b->L, active & ((1u << b->n) - 1u), in, out, 0);
 }

@@ -1,7 +1,20 @@
 /* tire_set.c - one vehicle's tires (tire_set.h) */
 #include "tire/tire_set.h"
 
+void cm_tireSetPrepare(cmTireSet* s, int n) {
+  s->batched = n > 0 && n <= 4;
+  for (int k = 0; k < n && s->batched; k++) s->batched = s->kind[k] == CM_TIRESET_MF52;
+  if (!s->batched) return;
+  cmTireMF52* t[4];
+  for (int k = 0; k < n; k++) t[k] = &s->mf[k];
+  cm_tireMF52BatchInit(&s->batch, t, n);
+}
+
 void cm_tireSetEval(cmTireSet* s, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
+  if (s->batched) {
+    cm_tireMF52BatchEval(&s->batch, active, in, out);
+    return;
+  }
   for (int k = 0; k < 4; k++) {
     if (!(active & 1u << k)) continue;
     if (s->kind[k] != CM_TIRESET_MF52) cm_tireRTEval(&s->rt[k], &in[k], &out[k]);

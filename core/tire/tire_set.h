@@ -21,9 +21,18 @@ typedef struct cmTireSet {
   cmTireMF52 mf[4];
   cmTireRTPar rtp[4];
   cmTireRT rt[4];
+  int batched;                /* 1: every wheel MF 5.2, evaluated as one batch (batch) */
+  cmTireMF52Batch batch;
 } cmTireSet;
 
-/* wheels k with bit k of active set: inputs in FrH -> forces/torques in FrH */
+/* after the tires are set up, and again after any change of their coefficients or options:
+ * n wheels (0..n-1) of MF 5.2 become one batch (four lanes in one pass, bit for bit what
+ * the wheels give one by one); a set with an RT-Tire, or never prepared, is evaluated
+ * wheel by wheel */
+void cm_tireSetPrepare(cmTireSet* s, int n);
+
+/* wheels k with bit k of active set (k < n of cm_tireSetPrepare): inputs in FrH ->
+ * forces/torques in FrH; out[k] of the other wheels untouched */
 void cm_tireSetEval(cmTireSet* s, unsigned active, const cmTireIn in[4], cmTireOut out[4]);
 /* the tread deformation states of wheel k (longitudinal, lateral) */
 void cm_tireSetTread(cmTireSet* s, int k, double* st[2]);

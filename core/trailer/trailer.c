@@ -466,6 +466,7 @@ static int holdPass(void* ud) {
 int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
   cmCar* car = t->car;
   cmVhcl* cv = &car->v;
+  cm_tireSetPrepare(&t->tires, 2 * t->nAxle);   /* the parameters are final now */
   double ukeep[CM_VHCL_NU], omkeep[4];
   memcpy(ukeep, cv->s.u, sizeof ukeep);
   memcpy(omkeep, cv->s.om, sizeof omkeep);

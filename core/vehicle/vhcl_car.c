@@ -399,6 +399,7 @@ static void tirePrestress(cmCar* c, int k, const double target[2]) {
 
 static int carStart(void* self, char* err, size_t nerr) {
   cmCar* c = self;
+  cm_tireSetPrepare(&c->tires, 4);     /* the parameters are final now */
   /* the initial steering angle as a position, at rest: no rack speed or acceleration from
    * a jump out of zero (with them a car starting with the wheels turned never settled) */
   steering(c, c->v.dt);
