@@ -122,6 +122,12 @@ static int cmpAddr(const void* a, const void* b) {
 
 int cm_simStart(cmSim* s, char* err, size_t nerr) {
   orderModels(s);
+  /* where the DVA writes go in between (cm_simStep) */
+  static const cmtSlot last[3] = {CM_SLOT_IO_IN, CM_SLOT_DRIVMAN, CM_SLOT_TRAILER};
+  for (int j = 0, k = 0; j < 3; j++) {
+    while (k < s->nmodel && s->model[k].family->slot <= last[j]) k++;
+    s->slotEnd[j] = k;
+  }
   char msg[400];
   for (int i = 0; i < s->nmodel; i++) {
     const cmModelInst* m = &s->model[i];
@@ -180,10 +186,10 @@ int cm_simStart(cmSim* s, char* err, size_t nerr) {
   return 0;
 }
 
-/* calculate the models of one slot; a fatal problem ends the run */
-static int calcSlot(cmSim* s, int* k, cmtSlot slot, const cmStepCtx* ctx) {
-  for (; *k < s->nmodel && s->model[*k].family->slot == slot; (*k)++) {
-    const cmModelInst* m = &s->model[*k];
+/* calculate models k0..k1-1 (in slot order); a fatal problem ends the run */
+static int calcModels(cmSim* s, int k0, int k1, const cmStepCtx* ctx) {
+  for (int k = k0; k < k1; k++) {
+    const cmModelInst* m = &s->model[k];
     ctx->err[0] = '\0';
     int rc = m->kind->calc(m->self, ctx);
     if (rc < 0) {
@@ -277,17 +283,15 @@ int cm_simStep(cmSim* s) {
   char msg[400];
   cmStepCtx ctx = {s->time, s->cfg.dt, s->cycle, msg, sizeof msg, &s->endreq, s->endmsg,
                    sizeof s->endmsg};
-  int k = 0;
   /* DESIGN.md: IO_In -> DVA(IO_In) -> DrivMan -> DVA(DM) -> steering, brake,
    * powertrain, aerodynamics, tires, vehicle body, trailer -> DVA(IO_Out) -> IO_Out */
-  if (calcSlot(s, &k, CM_SLOT_IO_IN, &ctx) < 0) return CM_SIM_ERROR;
+  if (calcModels(s, 0, s->slotEnd[0], &ctx) < 0) return CM_SIM_ERROR;
   cm_dvaApply(s->dva, s->dict, CM_DVA_IO_IN);
-  if (calcSlot(s, &k, CM_SLOT_DRIVMAN, &ctx) < 0) return CM_SIM_ERROR;
+  if (calcModels(s, s->slotEnd[0], s->slotEnd[1], &ctx) < 0) return CM_SIM_ERROR;
   cm_dvaApply(s->dva, s->dict, CM_DVA_DM);
-  for (int slot = CM_SLOT_STEER; slot <= CM_SLOT_TRAILER; slot++)
-    if (calcSlot(s, &k, (cmtSlot)slot, &ctx) < 0) return CM_SIM_ERROR;
+  if (calcModels(s, s->slotEnd[1], s->slotEnd[2], &ctx) < 0) return CM_SIM_ERROR;
   cm_dvaApply(s->dva, s->dict, CM_DVA_IO_OUT);
-  if (calcSlot(s, &k, CM_SLOT_IO_OUT, &ctx) < 0) return CM_SIM_ERROR;
+  if (calcModels(s, s->slotEnd[2], s->nmodel, &ctx) < 0) return CM_SIM_ERROR;
   /* the cycle is done: time advances (as a product, so it never drifts) */
   s->cycle++;
   s->cycleno = (int)(s->cycle & 0x7FFFFFFF);

@@ -55,6 +55,8 @@ typedef struct cmSim {
   cmDva* dva;
   cmModelInst model[CM_MAXMODEL];    /* in cycle order after cm_simStart (nmodel) */
   int nmodel;
+  int slotEnd[3];             /* models 0..slotEnd[0]-1 are IO_In, ..[1] to DrivMan, ..[2] to
+                               * the trailer (set by cm_simStart; the rest are IO_Out) */
   int started;
   long cycle;                 /* cycles done */
   long nend;                  /* cycle count at tend (0 = none) */
