@@ -305,8 +305,8 @@ static inline void inertiaVec4(double r[3][4], const double I[6][4], const doubl
  * a carrier symmetric about its axis (Ixx = Izz, as a wheel is) that is Ixx 1 + (Iyy - Ixx)
  * ey ey', which needs only the axis ey, i.e. not the third angle (the axis of the Y turn is
  * the wheel's own). ey is column 1 of cardanZXY either way. */
-static void carrierInertia4(const cmVhcl* c, carriers4* g, const double sx[4], const double cx[4],
-                            const double sz[4], const double cz[4]) {
+CMU_CLONES static void carrierInertia4(const cmVhcl* c, carriers4* g, const double sx[4], const double cx[4],
+                                       const double sz[4], const double cz[4]) {
   const cmVhclWheelPrm* wp = c->p.wheel;
   EACH {
     g->ey[0][l] = -sz[l] * cx[l];
@@ -321,10 +321,14 @@ static void carrierInertia4(const cmVhcl* c, carriers4* g, const double sx[4], c
       ia[l] = wp[l].I[0];
       ie[l] = wp[l].I[1] - wp[l].I[0];
     }
-    static const int ii[6] = {0, 1, 1, 2, 2, 2}, jj[6] = {0, 0, 1, 0, 1, 2};
-    for (int m = 0; m < 6; m++) {
-      int i = ii[m], j = jj[m];
-      EACH g->I[m][l] = ie[l] * g->ey[i][l] * g->ey[j][l] + (i == j ? ia[l] : 0.0);
+    const double (*ey)[4] = g->ey;
+    EACH {
+      g->I[0][l] = ie[l] * ey[0][l] * ey[0][l] + ia[l];
+      g->I[1][l] = ie[l] * ey[1][l] * ey[0][l] + 0.0;
+      g->I[2][l] = ie[l] * ey[1][l] * ey[1][l] + ia[l];
+      g->I[3][l] = ie[l] * ey[2][l] * ey[0][l] + 0.0;
+      g->I[4][l] = ie[l] * ey[2][l] * ey[1][l] + 0.0;
+      g->I[5][l] = ie[l] * ey[2][l] * ey[2][l] + ia[l];
     }
     return;
   }
