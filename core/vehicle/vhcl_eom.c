@@ -7,6 +7,7 @@
 
 #include "util/clones.h"
 #include "util/fastmath.h"
+#include "util/vec4.h"
 
 /* ---------------------------------------------------------------- 3-vectors */
 
@@ -364,9 +365,19 @@ CMU_CLONES static unsigned carriersToTires(cmVhcl* c, int nw, carriers4* g) {
   const cmVhclWheelPrm* wp = p->wheel;
   const cmKcOut* kc = o->kc;
   double sx[4], cx[4], sz[4], cz[4];
-  for (int l = 0; l < 4; l++) {
-    cmu_sincos(kc[l].r[0], &sx[l], &cx[l]);
-    cmu_sincos(kc[l].r[2], &sz[l], &cz[l]);
+  {                                         /* the cardan angles' sines and cosines in lanes */
+    double rx[4], rz[4];
+    EACH {
+      rx[l] = kc[l].r[0];
+      rz[l] = kc[l].r[2];
+    }
+    cmv4d vs, vc;
+    cmv_sincos(cmv_load(rx), &vs, &vc);
+    cmv_store(sx, vs);
+    cmv_store(cx, vc);
+    cmv_sincos(cmv_load(rz), &vs, &vc);
+    cmv_store(sz, vs);
+    cmv_store(cz, vc);
   }
   for (int i = 0; i < 3; i++) EACH g->cpos[i][l] = wp[l].pos0[i] + kc[l].t[i];
   carrierInertia4(c, g, sx, cx, sz, cz);
@@ -454,6 +465,15 @@ CMU_CLONES static unsigned carriersToTires(cmVhcl* c, int nw, carriers4* g) {
     fz = fz < 0 ? 0 : fz;
     g->fz[l] = defl[l] > 0 ? fz : 0;
   }
+  /* inclination (ISO 8855, as the MF tire wants it): positive for a positive rotation
+   * about FrH x, the top of the wheel to the right; the axis ey then points up: ny > 0.
+   * asin(ny) = atan(ny / sqrt(1 - ny^2)), |ny| < 1 (ey is a unit vector off the normal) */
+  double camber[4];
+  {
+    double q[4];
+    EACH q[l] = ny[l] / sqrt(1 - ny[l] * ny[l]);
+    cmv_store(camber, cmv_atan(cmv_load(q)));
+  }
   unsigned active = 0;
   for (int k = 0; k < nw; k++) {
     double fz = g->fz[k];
@@ -465,9 +485,7 @@ CMU_CLONES static unsigned carriersToTires(cmVhcl* c, int nw, carriers4* g) {
     ti->vP[2] = 0;
     ti->omega = s->om[k];
     ti->fz = fz;
-    /* inclination (ISO 8855, as the MF tire wants it): positive for a positive rotation
-     * about FrH x, the top of the wheel to the right; the axis ey then points up: ny > 0 */
-    ti->camber = asin(ny[k]);
+    ti->camber = camber[k];
     ti->mu = mu[k];
     ti->dt = c->dt;
     if (fz > 0) active |= 1u << k;
