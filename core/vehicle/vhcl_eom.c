@@ -149,11 +149,12 @@ static void bodyBlock(double A[6][6], const massSum* ms) {
  * (positive definite when M is), solved by Cholesky; then udot_q = (f_q - B_q' udot_b) / D_q.
  * -1 if S is not positive definite. */
 CMU_CLONES static int blockSolve(const cmVhclOut* o, const massSum* ms, const double f[CM_VHCL_NU],
-                                 double x[CM_VHCL_NU]) {
+                                 int nw, double x[CM_VHCL_NU]) {
   double S[6][6], r[6];
   bodyBlock(S, ms);
   for (int i = 0; i < 6; i++) r[i] = f[i];
-  for (int k = 0; k < 4; k++) {
+  /* absent wheels (k >= nw: no column, unit diagonal, no force) change nothing */
+  for (int k = 0; k < nw; k++) {
     const double* Bk = o->Mcol[k];
     double id = 1.0 / o->Mqq[k];
     /* whole rows, though only the lower triangle is used: a fixed-length loop vectorises */
@@ -190,7 +191,8 @@ CMU_CLONES static int blockSolve(const cmVhclOut* o, const massSum* ms, const do
   for (int i = 0; i < 6; i++) x[i] = r[i];
   for (int k = 0; k < 4; k++) {
     double t = f[6 + k];
-    for (int i = 0; i < 6; i++) t -= o->Mcol[k][i] * r[i];
+    if (k < nw)
+      for (int i = 0; i < 6; i++) t -= o->Mcol[k][i] * r[i];
     x[6 + k] = t / o->Mqq[k];
   }
   return 0;
@@ -670,7 +672,7 @@ CMU_CLONES int cm_vhclEval(cmVhcl* c) {
   o->ekin += 0.5 * (p->mass * dot(vb, vb) + dot(w, Iw));
 
   o->msum = ms;
-  if (blockSolve(o, &ms, f, o->udot) < 0) return -1;
+  if (blockSolve(o, &ms, f, nw, o->udot) < 0) return -1;
   double wv[3];
   cross(wv, w, v);
   for (int i = 0; i < 3; i++) o->a1[i] = o->udot[i] + wv[i];
