@@ -6,14 +6,10 @@
 #include <stdlib.h>
 
 #include "util/fastatan2.h"
+#include "lib_num.h"
 #include "test.h"
 
 /* error in ulp of the libm result */
-static double ulpErr(double got, double ref) {
-  if (got == ref) return 0;
-  double u = nextafter(fabs(ref), INFINITY) - fabs(ref);
-  return fabs(got - ref) / u;
-}
 
 static void grid_and_random(void) {
   double worst = 0;
@@ -22,7 +18,7 @@ static void grid_and_random(void) {
     for (int i = -20000; i <= 20000; i++) {
       double a = i * (3.14159 / 20000), rr = mags[m];
       double y = rr * sin(a), x = rr * cos(a);
-      double e = ulpErr(cmu_atan2(y, x), atan2(y, x));
+      double e = ln_ulpErr(cmu_atan2(y, x), atan2(y, x));
       if (e > worst) worst = e;
     }
   uint64_t st = 88172645463325252ull;
@@ -35,14 +31,14 @@ static void grid_and_random(void) {
     st ^= st >> 7;
     st ^= st << 17;
     double x = ((double)(st >> 11) / 9007199254740992.0 - 0.5) * pow(10.0, (double)((int)(st & 31) - 16));
-    double e = ulpErr(cmu_atan2(y, x), atan2(y, x));
+    double e = ln_ulpErr(cmu_atan2(y, x), atan2(y, x));
     if (e > worst) worst = e;
   }
   ENSURE(worst <= CMU_FM_ULP_ATAN2);
   /* the quadrant corners exactly: the hi + lo constants */
   ENSURE(cmu_atan2(1.0, 1.0) == atan2(1.0, 1.0));
-  ENSURE(ulpErr(cmu_atan2(1.0, -1.0), atan2(1.0, -1.0)) <= 1);
-  ENSURE(ulpErr(cmu_atan2(-1e-20, -1.0), -M_PI) <= 1);   /* -pi to rounding */
+  ENSURE(ln_ulpErr(cmu_atan2(1.0, -1.0), atan2(1.0, -1.0)) <= 1);
+  ENSURE(ln_ulpErr(cmu_atan2(-1e-20, -1.0), -M_PI) <= 1);   /* -pi to rounding */
 }
 
 static void special_arguments(void) {
@@ -50,7 +46,7 @@ static void special_arguments(void) {
   for (int i = 0; i < 8; i++)
     for (int j = 0; j < 8; j++) {
       double a = cmu_atan2(v[i], v[j]), b = atan2(v[i], v[j]);
-      ENSURE(ulpErr(a, b) <= CMU_FM_ULP_ATAN2 && signbit(a) == signbit(b));
+      ENSURE(ln_ulpErr(a, b) <= CMU_FM_ULP_ATAN2 && signbit(a) == signbit(b));
     }
   ENSURE(isnan(cmu_atan2(NAN, 1.0)) && isnan(cmu_atan2(1.0, NAN)));
 }

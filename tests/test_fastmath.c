@@ -7,38 +7,16 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "lib_num.h"
 #include "test.h"
 #include "util/fastmath.h"
 
 static uint64_t rng = 0x9e3779b97f4a7c15u;
 
-/* xorshift64*: uniform in [0, 1) */
-static double urand(void) {
-  rng ^= rng >> 12;
-  rng ^= rng << 25;
-  rng ^= rng >> 27;
-  return (double)((rng * 0x2545f4914f6cdd1du) >> 11) * 0x1p-53;
-}
+static double urand(void) { return ln_urand(&rng); }
 
-/* |f - ref| in ulp of ref (the spacing of doubles at |ref|, the smallest subnormal at 0);
- * inf/NaN results must match exactly (same class, same sign) */
-static double ulpErr(double f, double ref) {
-  if (isnan(ref)) return isnan(f) ? 0 : INFINITY;
-  if (isinf(ref)) return f == ref ? 0 : INFINITY;
-  if (!isfinite(f)) return INFINITY;
-  double a = fabs(ref);
-  double u = nextafter(a, INFINITY) - a;
-  return fabs(f - ref) / u;
-}
-
-typedef struct Worst {
-  double err, x;
-} Worst;
-
-static void note(Worst* w, double x, double f, double ref) {
-  double e = ulpErr(f, ref);
-  if (e > w->err || e != e) { w->err = e; w->x = x; }
-}
+typedef lnWorst Worst;
+static void note(Worst* w, double x, double f, double ref) { ln_note(w, x, f, ref, 0); }
 
 static int within(const char* what, const Worst* w, double bound) {
   if (getenv("CMT_FM_VERBOSE")) printf("%s: max %.3f ulp at %.17g\n", what, w->err, w->x);
@@ -132,9 +110,9 @@ static void trig_range(void) {
     for (int sg = -1; sg <= 1; sg += 2) {
       double x = sg * out[i], s, c;
       cmu_sincos(x, &s, &c);
-      ENSURE(ulpErr(cmu_sin(x), sin(x)) == 0 && ulpErr(cmu_cos(x), cos(x)) == 0);
-      ENSURE(ulpErr(s, sin(x)) == 0 && ulpErr(c, cos(x)) == 0);
-      ENSURE(ulpErr(cmu_tan(x), tan(x)) == 0);
+      ENSURE(ln_ulpErr(cmu_sin(x), sin(x)) == 0 && ln_ulpErr(cmu_cos(x), cos(x)) == 0);
+      ENSURE(ln_ulpErr(s, sin(x)) == 0 && ln_ulpErr(c, cos(x)) == 0);
+      ENSURE(ln_ulpErr(cmu_tan(x), tan(x)) == 0);
     }
   }
   ENSURE(isnan(cmu_sin(NAN)) && isnan(cmu_cos(NAN)) && isnan(cmu_tan(NAN)));
@@ -144,12 +122,12 @@ static void trig_range(void) {
 
 /* the error measure itself: a value one ulp off counts 1, a wrong sign counts many */
 static void ulp_measure(void) {
-  ENSURE(ulpErr(1, 1) == 0);
-  ENSURE(ulpErr(nextafter(1, 2), 1) == 1);
-  ENSURE(ulpErr(nextafter(nextafter(1, 0), 0), 1) == 1);   /* below 1 the spacing halves */
-  ENSURE(ulpErr(-1, 1) > 1e15);
-  ENSURE(ulpErr(NAN, 1) == INFINITY && ulpErr(1, NAN) == INFINITY && ulpErr(NAN, NAN) == 0);
-  ENSURE(ulpErr(INFINITY, INFINITY) == 0 && ulpErr(-INFINITY, INFINITY) == INFINITY);
+  ENSURE(ln_ulpErr(1, 1) == 0);
+  ENSURE(ln_ulpErr(nextafter(1, 2), 1) == 1);
+  ENSURE(ln_ulpErr(nextafter(nextafter(1, 0), 0), 1) == 1);   /* below 1 the spacing halves */
+  ENSURE(ln_ulpErr(-1, 1) > 1e15);
+  ENSURE(ln_ulpErr(NAN, 1) == INFINITY && ln_ulpErr(1, NAN) == INFINITY && ln_ulpErr(NAN, NAN) == 0);
+  ENSURE(ln_ulpErr(INFINITY, INFINITY) == 0 && ln_ulpErr(-INFINITY, INFINITY) == INFINITY);
 }
 
 const cmtTest test_fastmath[] = {

@@ -9,38 +9,17 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "lib_num.h"
 #include "test.h"
 #include "util/vec4.h"
 
 static uint64_t rng = 0x2545f4914f6cdd1du;
 
-static double urand(void) {   /* xorshift64*: uniform in [0, 1) */
-  rng ^= rng >> 12;
-  rng ^= rng << 25;
-  rng ^= rng >> 27;
-  return (double)((rng * 0x2545f4914f6cdd1du) >> 11) * 0x1p-53;
-}
+static double urand(void) { return ln_urand(&rng); }
 
-/* |f - ref| in ulp of ref; inf/NaN must match exactly (same class, same sign) */
-static double ulpErr(double f, double ref) {
-  if (isnan(ref)) return isnan(f) ? 0 : INFINITY;
-  if (isinf(ref)) return f == ref ? 0 : INFINITY;
-  if (!isfinite(f)) return INFINITY;
-  double a = fabs(ref);
-  double u = nextafter(a, INFINITY) - a;
-  return fabs(f - ref) / u;
-}
-
-typedef struct Worst {
-  double err, x;
-} Worst;
-
-static void note(Worst* w, double x, double f, double ref) {
-  double e = ulpErr(f, ref);
-  if (e > w->err || e != e) { w->err = e; w->x = x; }
-  /* zero signs must match too */
-  if (f == 0 && ref == 0 && signbit(f) != signbit(ref)) { w->err = INFINITY; w->x = x; }
-}
+typedef lnWorst Worst;
+/* zero signs must match too */
+static void note(Worst* w, double x, double f, double ref) { ln_note(w, x, f, ref, 1); }
 
 static int within(const char* what, const Worst* w, double bound) {
   if (getenv("CMT_FM_VERBOSE")) printf("%s: max %.3f ulp at %.17g\n", what, w->err, w->x);
@@ -171,8 +150,8 @@ static void trig_range(void) {
   cmv_sincos(x, &s, &c);
   cmv4d t = cmv_tan(x);
   for (int k = 0; k < 3; k++)   /* outside: exactly libm's */
-    ENSURE(ulpErr(s[k], sin(x[k])) == 0 && ulpErr(c[k], cos(x[k])) == 0 &&
-           ulpErr(t[k], tan(x[k])) == 0);
+    ENSURE(ln_ulpErr(s[k], sin(x[k])) == 0 && ln_ulpErr(c[k], cos(x[k])) == 0 &&
+           ln_ulpErr(t[k], tan(x[k])) == 0);
   x = (cmv4d){NAN, -0.0, 0.0, -0.0};
   cmv_sincos(x, &s, &c);
   t = cmv_tan(x);
@@ -209,8 +188,8 @@ static void exp_range(void) {
   const double out[] = {700.5, -700.5, 709.7, 710, -745, -746, 1e300, INFINITY, -INFINITY, NAN};
   for (size_t i = 0; i < sizeof out / sizeof out[0]; i++) {
     r = cmv_exp(((cmv4d){0.5, out[i], -0.25, out[i]}));
-    ENSURE(ulpErr(r[1], exp(out[i])) == 0 && ulpErr(r[3], exp(out[i])) == 0);
-    ENSURE(ulpErr(r[0], exp(0.5)) <= CMV_ULP_EXP && ulpErr(r[2], exp(-0.25)) <= CMV_ULP_EXP);
+    ENSURE(ln_ulpErr(r[1], exp(out[i])) == 0 && ln_ulpErr(r[3], exp(out[i])) == 0);
+    ENSURE(ln_ulpErr(r[0], exp(0.5)) <= CMV_ULP_EXP && ln_ulpErr(r[2], exp(-0.25)) <= CMV_ULP_EXP);
   }
 }
 

@@ -11,17 +11,13 @@
 #include <stdlib.h>
 
 #include "lib_corpus.h"
+#include "lib_num.h"
 #include "test.h"
 #include "tire/tire_mf52.h"
 
 static uint64_t rng = 0x9e3779b97f4a7c15u;
 
-static double urand(void) {   /* xorshift64*: uniform in [0, 1) */
-  rng ^= rng >> 12;
-  rng ^= rng << 25;
-  rng ^= rng >> 27;
-  return (double)((rng * 0x2545f4914f6cdd1du) >> 11) * 0x1p-53;
-}
+static double urand(void) { return ln_urand(&rng); }
 
 static double uni(double a, double b) { return a + (b - a) * urand(); }
 
