@@ -9,8 +9,6 @@
 #include "lib_num.h"
 #include "test.h"
 
-/* error in ulp of the libm result */
-
 static void grid_and_random(void) {
   double worst = 0;
   const double mags[] = {1e-300, 1e-20, 1e-3, 0.7, 1.0, 3.0, 1e5, 1e150, 1e300};
