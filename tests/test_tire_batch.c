@@ -81,19 +81,25 @@ static cmTireIn randIn(double re) {
   return in;
 }
 
+/* the four coefficient sets and options, each tire twice (a and s, identical): 0 on success */
+static int twins(cmTireMF52Coef c[4], cmTireMF52Cfg g[4], cmTireMF52 a[4], cmTireMF52 s[4]) {
+  if (coefSets(c) != 0) return -1;
+  cfgs(g);
+  for (int k = 0; k < 4; k++) {
+    cm_tireMF52Init(&a[k], &c[k], &g[k]);
+    cm_tireMF52Init(&s[k], &c[k], &g[k]);
+  }
+  return 0;
+}
+
 static int sameBits(const void* a, const void* b, size_t n) { return memcmp(a, b, n) == 0; }
 
 /* lane k of the batch == the one-tire evaluation of an identical twin, outputs and states */
 static void batch_equals_single(void) {
   cmTireMF52Coef c[4];
   cmTireMF52Cfg g[4];
-  if (coefSets(c) != 0) return;
-  cfgs(g);
   cmTireMF52 a[4], s[4];
-  for (int k = 0; k < 4; k++) {
-    cm_tireMF52Init(&a[k], &c[k], &g[k]);
-    cm_tireMF52Init(&s[k], &c[k], &g[k]);
-  }
+  if (twins(c, g, a, s) != 0) return;
   cmTireMF52* const ta[4] = {&a[0], &a[1], &a[2], &a[3]};
   cmTireMF52Batch b;
   cm_tireMF52BatchInit(&b, ta, 4);
@@ -207,13 +213,8 @@ static void reinit_after_change(void) {
 static void isa_identical(void) {
   cmTireMF52Coef c[4];
   cmTireMF52Cfg g[4];
-  if (coefSets(c) != 0) return;
-  cfgs(g);
   cmTireMF52 a[4], s[4];
-  for (int k = 0; k < 4; k++) {
-    cm_tireMF52Init(&a[k], &c[k], &g[k]);
-    cm_tireMF52Init(&s[k], &c[k], &g[k]);
-  }
+  if (twins(c, g, a, s) != 0) return;
   cmTireMF52* const ta[4] = {&a[0], &a[1], &a[2], &a[3]};
   cmTireMF52* const ts[4] = {&s[0], &s[1], &s[2], &s[3]};
   cmTireMF52Batch ba, bs;

@@ -771,6 +771,14 @@ void cm_roadPointAll(const cmRoad* r, double s, double t, cmRoadPt* p) {
   gradOn(r, i, s, t, &p->dzds, &p->dzdt, &p->dkds);
 }
 
+/* lane, margin or the ground beside the road at (s, t) of segment d */
+static inline int zoneOf(const cmRoad* r, const cmRoadSeg* d, double s, double t) {
+  double w = t >= 0 ? d->wl : d->wr, m = t >= 0 ? d->ml : d->mr, at = fabs(t);
+  if (s < 0.0 || s > r->len || at > w + m) return CMR_GROUND;
+  if (at > w) return CMR_MARGIN;
+  return CMR_LANE;
+}
+
 /* cm_roadSurface on a flat straight without obstacles, the hint's segment, the point
  * inside it and its band (toST's fast path). There the general code below gives, to the
  * bit: z = z0 + 0.0 (u * (+0) = +0 for the finite u of such a point; + 0.0 turns a -0 into
@@ -788,11 +796,7 @@ static inline int surfaceFlat(const cmRoad* r, double x, double y, double* z, do
   if (!(a >= 0.0 && a <= g->len && fabs(t) <= (t >= 0 ? g->bandl : g->bandr))) return -1;
   double s = g->s0 + a;
   const cmRoadSeg* d = &g->d;
-  int zone;
-  double w = t >= 0 ? d->wl : d->wr, m = t >= 0 ? d->ml : d->mr, at = fabs(t);
-  if (s < 0.0 || s > r->len || at > w + m) zone = CMR_GROUND;
-  else if (at > w) zone = CMR_MARGIN;
-  else zone = CMR_LANE;
+  int zone = zoneOf(r, d, s, t);
   if (z) *z = g->zflat;
   if (mu) *mu = zone == CMR_GROUND ? r->groundMu : t >= 0 ? d->mul : d->mur;
   if (normal) {
@@ -811,11 +815,7 @@ static __attribute__((noinline)) int surfaceGeneral(const cmRoad* r, double x, d
   int i = toST(r, x, y, &s, &t, hint);
   const Seg* g = &r->seg[i];
   const cmRoadSeg* d = &g->d;
-  int zone;
-  double w = t >= 0 ? d->wl : d->wr, m = t >= 0 ? d->ml : d->mr, at = fabs(t);
-  if (s < 0.0 || s > r->len || at > w + m) zone = CMR_GROUND;
-  else if (at > w) zone = CMR_MARGIN;
-  else zone = CMR_LANE;
+  int zone = zoneOf(r, d, s, t);
   double dzds, dzdt;
   double zz = height(r, g, s, t, &dzds, &dzdt);
   double mm = zone == CMR_GROUND ? r->groundMu : t >= 0 ? d->mul : d->mur;
