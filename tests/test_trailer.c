@@ -508,6 +508,42 @@ static void tKinematics(void) {
   ENSURE(cm_trKinInit(&k, CM_TRSUSP_STA, wc, q1, q2, 0, 0, err, sizeof err) < 0);
 }
 
+/* the y-axis crank's short path (cmTrKin.yCrank) gives the values of the general Rodrigues
+ * branch, which the same kinematics takes with the flag cleared: equal to the last bit
+ * (== : a zero may differ in sign) for both directions of the axis and travels up to
+ * +-0.25 m; design camber or an axis off y (STA) never take it */
+static void tKinYCrank(void) {
+  double wc[3] = {-3.6, 0.95, 0.3};
+  /* pivot ahead (e = +y as given); behind and below (given +y, turned to -y: e0 = e2 = -0);
+   * ahead, given -y (turned to +y) */
+  double axes[3][2][3] = {{{-3.3, 0.95, 0.3}, {-3.3, 1.95, 0.3}},
+                          {{-3.9, 0.95, 0.25}, {-3.9, 1.95, 0.25}},
+                          {{-3.3, 1.95, 0.3}, {-3.3, 0.95, 0.3}}};
+  char err[200];
+  for (int a = 0; a < 3; a++) {
+    cmTrKin k, g;
+    ENSURE(cm_trKinInit(&k, CM_TRSUSP_CRANK, wc, axes[a][0], axes[a][1], 0, 0, err, sizeof err) == 0);
+    ENSURE(k.yCrank == 1);
+    g = k;
+    g.yCrank = 0;
+    for (double q = -0.25; q <= 0.2501; q += 0.0137) {
+      cmKcOut o, r;
+      memset(&o, 0x7f, sizeof o);          /* every field must be written */
+      cm_trKinEval(&k, q, &o);
+      cm_trKinEval(&g, q, &r);
+      const double* x = &o.t[0];
+      const double* y = &r.t[0];
+      for (size_t i = 0; i < sizeof o / sizeof(double); i++) ENSURE(x[i] == y[i]);
+    }
+  }
+  cmTrKin k;
+  ENSURE(cm_trKinInit(&k, CM_TRSUSP_CRANK, wc, axes[0][0], axes[0][1], 0.01, 0, err, sizeof err) == 0);
+  ENSURE(k.yCrank == 0);
+  double s1[3] = {-3.3, 0.45, 0.3}, s2[3] = {-3.4, 0.95, 0.3};
+  ENSURE(cm_trKinInit(&k, CM_TRSUSP_STA, wc, s1, s2, 0, 0, err, sizeof err) == 0);
+  ENSURE(k.yCrank == 0);
+}
+
 /* compliance (11.5.9): at rest the carrier is displaced by the compliance vectors times
  * the wheel load in Fr2 - here only Fz (the tire's vertical load, Fr2 z at zero camber) */
 static void tCompliance(void) {
@@ -697,6 +733,7 @@ static void tStaticStart(void) {
 
 const cmtTest test_trailer[] = {
     {"kinematics", tKinematics},
+    {"kin_ycrank_exact", tKinYCrank},
     {"hitch_torques", tHitchTorque},
     {"static_hitch_load", tStatic},
     {"steady_circle_buckling", tCircle},

@@ -38,6 +38,11 @@ typedef struct cmTrKin {
   double rho;                 /* d tz / d theta at theta = 0 [m/rad], > 0 */
   double rd[3];               /* design rotation: rx = camber, rz = toe (Z-X-Y) */
   double Ad[3][3];            /* its matrix */
+  /* a crank about the y axis without design camber and toe (e = (0, +-1, 0), Ad = I, the
+   * usual trailer axle): cm_trKinEval takes the Rodrigues formulas with the zero terms
+   * left out, the same values (up to the sign of a zero); om1 = e[1] / rho */
+  int yCrank;
+  double om1;
 } cmTrKin;
 
 /* the wheel centre wc (FrD), the axis points p1, p2 (Crank, STA), the design angles

@@ -42,10 +42,48 @@ int cm_trKinInit(cmTrKin* k, int kind, const double wc[3], const double p1[3], c
   }
   memcpy(k->e, e, sizeof e);
   k->rho = rho;
+  int ident = 1;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) ident &= k->Ad[i][j] == (i == j ? 1.0 : 0.0);
+  k->yCrank = ident && e[0] == 0 && e[2] == 0 && fabs(e[1]) == 1;
+  k->om1 = e[1] / rho;
   return 0;
 }
 
+/* the y-axis crank (cmTrKin.yCrank): Re = [c 0 es; 0 1 0; -es 0 c] with es = e1 s; every
+ * product and sum below is the one the general branch computes once its terms of a zero
+ * factor (e0, e2, the zeros of Ad) are dropped, which leaves a non-zero value unchanged */
+static void yCrankEval(const cmTrKin* k, double q0, cmKcOut* o) {
+  const double* d = k->d;
+  double e1 = k->e[1], th = q0 / k->rho, c, s;
+  cmu_sincos(th, &s, &c);
+  double C = 1 - c, es = e1 * s;
+  double Rd0 = c * d[0] + es * d[2], Rd1 = (c + C) * d[1], Rd2 = -es * d[0] + c * d[2];
+  o->t[0] = Rd0 - d[0];
+  o->t[1] = Rd1 - d[1];
+  o->t[2] = Rd2 - d[2];
+  o->dt[0][0] = e1 * Rd2 / k->rho;
+  o->dt[0][1] = 0.0;
+  o->dt[0][2] = -(e1 * Rd0) / k->rho;
+  o->r[0] = 0.0;
+  o->r[1] = cmu_atan2(es, c);         /* atan2(-A[2][0], A[2][2]) */
+  o->r[2] = 0.0;
+  o->dr[0][0] = 0.0;
+  o->dr[0][1] = k->om1;
+  o->dr[0][2] = 0.0;
+  for (int i = 0; i < 3; i++) o->dt[1][i] = o->dr[1][i] = 0.0;
+  for (int i = 0; i < CM_KC_NLEN; i++) {
+    o->l[i] = -o->t[2];
+    o->dl[0][i] = -o->dt[0][2];
+    o->dl[1][i] = 0.0;
+  }
+}
+
 void cm_trKinEval(const cmTrKin* k, double q0, cmKcOut* o) {
+  if (k->yCrank) {
+    yCrankEval(k, q0, o);
+    return;
+  }
   memset(o, 0, sizeof *o);
   if (k->kind == CM_TRSUSP_SLEEVE) {
     /* a straight vertical guide: no change of camber or toe (11.5.2) */
