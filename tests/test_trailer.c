@@ -93,7 +93,7 @@ static void tStatic(void) {
   M += v->p.mass * g * (com0[0] - P[0]);
   for (int k = 0; k < 2; k++) M += v->p.wheel[k].mass * g * (v->o.wc0[k][0] - P[0]);
   double xh = t->hitchT[0] - P[0], zh = t->hitchT[2] - P[2];
-  double Fx = t->hitchF0[0], Fz = t->hitchF0[2];
+  double Fx = t->v.in.extF[0], Fz = t->v.in.extF[2];
   double expect = (M + zh * Fx) / xh;
   /* the same from the file's design positions (no pitch, no horizontal force) */
   double xa = v->p.wheel[0].pos0[0];
@@ -113,10 +113,10 @@ static void tStatic(void) {
   const char* const soft[] = {"Hitch.c", cs, "Hitch.k", "1000", NULL};
   ENSURE(trig(&s, 0, 0, soft) == 0);
   ENSURE(s.t->hitch.c == t->hitch.c / 20 && s.t->hitch.k == 1000);
-  double Fs = hypot(hypot(s.t->hitchF0[0], s.t->hitchF0[1]), s.t->hitchF0[2]);
+  double Fs = hypot(hypot(s.t->v.in.extF[0], s.t->v.in.extF[1]), s.t->v.in.extF[2]);
   if (verbose()) printf("    soft hitch: travel %.3f mm for %.1f N (c = %.4g N/m)\n", s.t->dist * 1e3, Fs, s.t->hitch.c);
   ENSURE_NEAR(s.t->dist * s.t->hitch.c, Fs, 0.01 * Fs);
-  ENSURE_NEAR(s.t->hitchF0[2], Fz, 0.01 * Fz);
+  ENSURE_NEAR(s.t->v.in.extF[2], Fz, 0.01 * Fz);
   trigFree(&s);
   /* the car's wheel loads: + Fz in total, split by the lever of the hitch point */
   double dF = 0, dR = 0;
@@ -255,7 +255,7 @@ static void tCircleTrapez(void) {
   double O0[2] = {-V[1] / w, V[0] / w};              /* instant centre relative to the car, Fr0 axes */
   double O[2] = {cos(psi) * O0[0] + sin(psi) * O0[1], -sin(psi) * O0[0] + cos(psi) * O0[1]};
   double Hc[2] = {t->carHitch[0], t->carHitch[1]}, Ht[2] = {t->hitchPos[0], t->hitchPos[1]};
-  double xa = t->v.p.wheel[0].pos0[0] + 0.5 * (t->cT[0][0] + t->cT[1][0]);
+  double xa = t->v.p.wheel[0].pos0[0] + 0.5 * (t->v.o.kc[0].t[0] + t->v.o.kc[1].t[0]);
   double phi[2] = {t->dyaw, t->dyaw * 1.05}, g[2];
   for (int it = 0; it < 30; it++) {
     for (int j = 0; j < 2; j++) {
@@ -313,7 +313,7 @@ static void tOverrun(void) {
   c->dmSteerAng = NULL;
   c->dmBrake = NULL;
   ENSURE(ok);
-  double sumFx = t->Fx[0] + t->Fx[1];
+  double sumFx = t->v.o.tout[0].F[0] + t->v.o.tout[1].F[0];
   if (verbose())
     printf("\n    push %.1f N (max %.1f), brake %.1f N, ratio(F-Fmin) %.1f N, filter diff %.3g N, "
            "tire Fx %.1f N, car ax %.2f, buckling max %.4f rad\n",
@@ -553,15 +553,15 @@ static void tCompliance(void) {
                               NULL};
   ENSURE(trig(&r, 0, 0, lset) == 0);
   cmTrailer* t = r.t;
-  double fl = t->Fz[0], fr = t->Fz[1];
+  double fl = t->v.o.fz[0], fr = t->v.o.fz[1];
   if (verbose())
-    printf("\n    FL ty %.4g m (1e-6 Fz = %.4g), rx %.4g rad (%.4g); FR rz %.4g rad (%.4g)\n", t->cT[0][1],
-           1e-6 * fl, t->cR[0][0], 2e-6 * fl, t->cR[1][2], -3e-6 * fr);
+    printf("\n    FL ty %.4g m (1e-6 Fz = %.4g), rx %.4g rad (%.4g); FR rz %.4g rad (%.4g)\n", t->v.o.kc[0].t[1],
+           1e-6 * fl, t->v.o.kc[0].r[0], 2e-6 * fl, t->v.o.kc[1].r[2], -3e-6 * fr);
   ENSURE(fl > 3000 && fr > 3000);
-  ENSURE_NEAR(t->cT[0][1], 1e-6 * fl, 0.01 * 1e-6 * fl);
-  ENSURE_NEAR(t->cR[0][0], 2e-6 * fl, 0.01 * 2e-6 * fl);
-  ENSURE_NEAR(t->cR[1][2], -3e-6 * fr, 0.01 * 3e-6 * fr);
-  ENSURE_NEAR(t->cT[1][1], 0, 1e-12);               /* FR has no ty compliance */
+  ENSURE_NEAR(t->v.o.kc[0].t[1], 1e-6 * fl, 0.01 * 1e-6 * fl);
+  ENSURE_NEAR(t->v.o.kc[0].r[0], 2e-6 * fl, 0.01 * 2e-6 * fl);
+  ENSURE_NEAR(t->v.o.kc[1].r[2], -3e-6 * fr, 0.01 * 3e-6 * fr);
+  ENSURE_NEAR(t->v.o.kc[1].t[1], 0, 1e-12);               /* FR has no ty compliance */
   trigFree(&r);
 }
 
@@ -582,7 +582,7 @@ static void tTwinAxle(void) {
   cmTrailer* t = r.t;
   cmVhcl* v = &t->v;
   ENSURE(v->p.nwheel == 4);
-  double g = v->p.g, W = v->p.mass * g, Fz = t->hitchF0[2], sum = Fz, R[3][3];
+  double g = v->p.g, W = v->p.mass * g, Fz = t->v.in.extF[2], sum = Fz, R[3][3];
   cm_quatToMat(v->s.quat, R);
   double com0 = v->s.r[0] + R[0][0] * v->p.com[0] + R[0][1] * v->p.com[1] + R[0][2] * v->p.com[2];
   double xh = t->hitchT[0], zh = t->hitchT[2];
@@ -591,7 +591,7 @@ static void tTwinAxle(void) {
     W += v->p.wheel[k].mass * g;
     sum += v->o.fz[k];
     Mg += v->p.wheel[k].mass * g * (v->o.wc0[k][0] - xh);
-    Mt += v->o.fz[k] * (v->o.P0[k][0] - xh) - t->Fx[k] * (v->o.P0[k][2] - zh);
+    Mt += v->o.fz[k] * (v->o.P0[k][0] - xh) - t->v.o.tout[k].F[0] * (v->o.P0[k][2] - zh);
   }
   if (verbose())
     printf("\n    twin axle: hitch %.1f N, wheels %.1f %.1f %.1f %.1f N, sum %.1f N vs weight %.1f N; "
@@ -617,8 +617,8 @@ static void tRefPoint(void) {
                                  "Hitch.pos", "0.5 0 0.55", "Aero.pos", "-2.70 0 1.40", NULL};
   ENSURE(trig(&a, 0, 0, NULL) == 0);
   ENSURE(trig(&b, 0, 0, shifted) == 0);
-  if (verbose()) printf("\n    hitch load %.6f N, shifted input %.6f N\n", a.t->hitchF0[2], b.t->hitchF0[2]);
-  ENSURE_NEAR(b.t->hitchF0[2], a.t->hitchF0[2], 1e-6 * a.t->hitchF0[2]);
+  if (verbose()) printf("\n    hitch load %.6f N, shifted input %.6f N\n", a.t->v.in.extF[2], b.t->v.in.extF[2]);
+  ENSURE_NEAR(b.t->v.in.extF[2], a.t->v.in.extF[2], 1e-6 * a.t->v.in.extF[2]);
   trigFree(&a);
   trigFree(&b);
 }
@@ -650,9 +650,9 @@ static void tSemiTrailing(void) {
     if (rho < 0) { rho = -rho; e[0] = -e[0]; }
     double q0 = t->v.s.q0[k], rx = q0 / rho * e[0];
     if (verbose()) printf("%s    wheel %d: q0 %.4g m, rx %.4g rad, small-angle %.4g rad\n", k ? "" : "\n", k, q0,
-                          t->cR[k][0], rx);
+                          t->v.o.kc[k].r[0], rx);
     ENSURE(fabs(q0) > 1e-3);
-    ENSURE_NEAR(t->cR[k][0], rx, 0.05 * fabs(rx));
+    ENSURE_NEAR(t->v.o.kc[k].r[0], rx, 0.05 * fabs(rx));
   }
   ENSURE(fabs(t->dyaw) < 0.2);
   trigFree(&r);
@@ -687,7 +687,7 @@ static void tStaticStart(void) {
   double g = v->p.g;
   /* the trailer: moments about its contact line; its weight on hitch and wheels */
   double xP = axleX(v, 0), Wt = (v->p.mass + v->p.wheel[0].mass + v->p.wheel[1].mass) * g;
-  double Fz = t->hitchF0[2], Fzexp = gravityMoment(v, 2, xP) / (t->hitchT[0] - xP);
+  double Fz = t->v.in.extF[2], Fzexp = gravityMoment(v, 2, xP) / (t->hitchT[0] - xP);
   double wexp = 0.5 * (Wt - Fzexp);
   /* the car: moments about its rear contact line with the hitch load at its hitch point */
   double xf = axleX(cv, CM_FL), xr = axleX(cv, CM_RL);
@@ -699,13 +699,13 @@ static void tStaticStart(void) {
   if (verbose())
     printf("\n    Newton %d iterations, %d damped steps; hitch %.3f N (moments %.3f N), Fx %.2g N, Fy %.2g N;"
            "\n    trailer wheels %.2f %.2f N (%.2f N); car axles %.2f %.2f N (moments %.2f %.2f N)\n",
-           t->staticIter, t->settleSteps, Fz, Fzexp, t->hitchF0[0], t->hitchF0[1], v->o.fz[0], v->o.fz[1],
+           t->staticIter, t->settleSteps, Fz, Fzexp, t->v.in.extF[0], t->v.in.extF[1], v->o.fz[0], v->o.fz[1],
            wexp, front, rear, fexp, rexp);
   ENSURE(t->staticIter >= 0 && t->staticIter <= 40);  /* the static solution, not the fallback */
   ENSURE(t->settleSteps >= 1 && t->settleSteps <= 20);
   ENSURE(Fz > 100);
   ENSURE_NEAR(Fz, Fzexp, 0.005 * Fzexp);
-  ENSURE(fabs(t->hitchF0[0]) < 1.0 && fabs(t->hitchF0[1]) < 1.0);
+  ENSURE(fabs(t->v.in.extF[0]) < 1.0 && fabs(t->v.in.extF[1]) < 1.0);
   for (int k = 0; k < 2; k++) ENSURE_NEAR(v->o.fz[k], wexp, 0.005 * wexp);
   ENSURE_NEAR(front, fexp, 0.005 * fexp);
   ENSURE_NEAR(rear, rexp, 0.005 * rexp);

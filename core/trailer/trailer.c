@@ -15,6 +15,18 @@
 
 static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
 
+/* the trailer's rotation of its state: the one outputs() computed after the last step
+ * while the quaternion is the same (the start, the damped settling and a restored
+ * snapshot change it between, then it is computed anew) */
+static const double (*trailerRot(cmTrailer* t))[3] {
+  const double* q = t->v.s.quat;
+  if (q[0] != t->Rquat[0] || q[1] != t->Rquat[1] || q[2] != t->Rquat[2] || q[3] != t->Rquat[3]) {
+    cm_quatToMat(q, t->R);
+    memcpy(t->Rquat, q, sizeof t->Rquat);
+  }
+  return (const double (*)[3])t->R;
+}
+
 /* ------------------------------------------------------------------ hooks */
 
 static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
@@ -41,8 +53,7 @@ static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, 
  * the wheel centre, in the carrier frame Fr2 (A = Rz Rx Ry of the carrier angles) */
 static void wheelLoads(cmTrailer* t) {
   const cmVhclOut* o = &t->v.o;
-  double R[3][3];
-  cm_quatToMat(t->v.s.quat, R);
+  const double (*R)[3] = trailerRot(t);
   for (int k = 0; k < 2 * t->nAxle; k++) {
     double d0[3], d1[3], T1[3], A[3][3];
     const double* F1 = o->Ftire1[k];
@@ -203,50 +214,68 @@ static void trapez(cmTrailer* t, const double Rt[3][3], double back, const doubl
   }
 }
 
+/* position and velocity (Fr0) of the point p (Fr1) of a body (pointState without the
+ * angular velocity) */
+static void pointXV(const cmVhclState* s, const double R[3][3], const double p[3], double x[3], double v[3]) {
+  double vb[3];
+  const double* u = s->u;
+  vb[0] = u[0] + u[4] * p[2] - u[5] * p[1];
+  vb[1] = u[1] + u[5] * p[0] - u[3] * p[2];
+  vb[2] = u[2] + u[3] * p[1] - u[4] * p[0];
+  matVec(x, R, p);
+  for (int i = 0; i < 3; i++) x[i] += s->r[i];
+  matVec(v, R, vb);
+}
+
 /* the hitch force from both states; applied to the trailer now and to the car next step.
  * The car has already made this cycle's step (its slot comes first): its hitch point is
  * taken back by one step along its velocity (symplectic Euler moved it by dt v), so that
  * both points are compared at the same time - else the car runs dt v ahead (2 cm at
- * 72 km/h) and the trailer's coupling sits that far inside the car's ball. */
+ * 72 km/h) and the trailer's coupling sits that far inside the car's ball. The force and
+ * torque on the trailer go straight into its input (Tr.Hitch.Frc2Tr, Trq2Tr are that
+ * storage), the points' states into their quantities. */
 static void hitch(cmTrailer* t, double back) {
-  double xc[3], vc[3], wc[3], xt[3], vt[3], wt[3], dp[3], dv[3], dw[3], F[3], T[3], R[3][3];
+  double* xc = t->carHitchT;
+  double* vc = t->carHitchV;
+  double* xt = t->hitchT;
+  double* vt = t->hitchV;
+  double dp[3], dv[3], dw[3] = {0, 0, 0};
+  cmVhclInput* ti = &t->v.in;
+  cmVhclInput* ci = &t->car->v.in;
+  double* F = ti->extF;
+  double* T = ti->extT;
   cm_quatToMat(t->car->v.s.quat, t->Rcar);    /* the car does not move before outputs() */
-  cm_quatToMat(t->v.s.quat, R);
-  pointState(&t->car->v.s, t->Rcar, t->carHitch, xc, vc, wc);
+  const double (*R)[3] = trailerRot(t);
+  pointXV(&t->car->v.s, t->Rcar, t->carHitch, xc, vc);
   for (int i = 0; i < 3; i++) xc[i] -= back * vc[i];
-  pointState(&t->v.s, R, t->hitchPos, xt, vt, wt);
+  pointXV(&t->v.s, R, t->hitchPos, xt, vt);
   for (int i = 0; i < 3; i++) {
     dp[i] = xc[i] - xt[i];
     dv[i] = vc[i] - vt[i];
-    dw[i] = wt[i] - wc[i];
   }
-  double Tc[3];
+  double* Tc = t->carHitchT0;
   if (t->hitch.kind == CM_HITCH_TRAPEZ) trapez(t, R, back, dp, dv, F, T, Tc);
   else {
+    if (t->hitch.kind != CM_HITCH_BALL) {
+      /* the relative angular velocity (Fr0) for BallDamp and BallFric's torques */
+      double wc[3], wt[3];
+      matVec(wc, t->Rcar, t->car->v.s.u + 3);
+      matVec(wt, R, t->v.s.u + 3);
+      for (int i = 0; i < 3; i++) dw[i] = wt[i] - wc[i];
+    }
     cm_hitchForce(&t->hitch, dp, dv, dw, t->v.dt, F, T, &t->stick);
     for (int i = 0; i < 3; i++) Tc[i] = -T[i];
   }
-  cmVhclInput* ti = &t->v.in;
-  cmVhclInput* ci = &t->car->v.in;
   ti->extOn = ci->extOn = 1;
   for (int i = 0; i < 3; i++) {
-    ti->extF[i] = F[i];
-    ti->extT[i] = T[i];
+    t->carHitchF0[i] = -F[i];
     ci->extF[i] = -F[i];
     ci->extT[i] = Tc[i];
-    t->hitchF0[i] = F[i];
-    t->hitchT0[i] = T[i];
-    t->carHitchF0[i] = -F[i];
-    t->carHitchT0[i] = Tc[i];
-    t->hitchT[i] = xt[i];
-    t->hitchV[i] = vt[i];
-    t->carHitchT[i] = xc[i];
-    t->carHitchV[i] = vc[i];
   }
   memcpy(ti->extP, t->hitchPos, sizeof ti->extP);
   memcpy(ci->extP, t->carHitch, sizeof ci->extP);
   matTVec(t->hitchF1, R, F);
-  matTVec(t->hitchT1, R, T);
+  if (t->hitch.kind != CM_HITCH_BALL) matTVec(t->hitchT1, R, T);   /* Ball: T = 0 */
   t->dist = sqrt(dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2]);
   /* the overrun device is pushed when the car pulls the trailer backwards (F.x_1 < 0) */
   t->fpush = -t->hitchF1[0];
@@ -260,38 +289,25 @@ static void brakeTorques(cmTrailer* t) {
   }
 }
 
+/* the Tr.* quantities after the step. Those that are the model's own values are
+ * registered as their storage (trReg: Tr.ax = v.o.a1, Tr.Fz = v.o.fz, Tr.C* = v.o.kc, ...),
+ * nothing to copy; the state is copied (a DVA write of Tr.vx changes the quantity, not the
+ * trailer's state). */
 static void outputs(cmTrailer* t) {
   const cmVhclState* s = &t->v.s;
   const cmVhclOut* o = &t->v.o;
-  double R[3][3];
-  cm_quatToMat(s->quat, R);
-  t->tx = s->r[0];
-  t->ty = s->r[1];
-  t->tz = s->r[2];
+  const double (*R)[3] = trailerRot(t);
   memcpy(t->fr1t, s->r, sizeof t->fr1t);
   matVec(t->fr1v, R, s->u);
   t->vx = s->u[0];
   t->vy = s->u[1];
   t->vz = s->u[2];
-  t->ax = o->a1[0];
-  t->ay = o->a1[1];
-  t->az = o->a1[2];
   t->yawrate = s->u[5];
-  t->yaw = cmu_atan2(R[1][0], R[0][0]);
-  t->pitch = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
-  t->roll = cmu_atan2(R[2][1], R[2][2]);
-  for (int k = 0; k < 4; k++) {
-    t->Fx[k] = o->tout[k].F[0];
-    t->Fy[k] = o->tout[k].F[1];
-    t->Fz[k] = o->fz[k];
-    t->slip[k] = o->tout[k].slip;
-    t->wspd[k] = s->om[k];
-    t->wrot[k] = s->rot[k];
-  }
-  for (int i = 0; i < 3; i++) {
-    t->aeroF[i] = o->Faero[i];
-    t->aeroT[i] = o->Maero[i];
-  }
+  /* Tr.Fr1.r = roll, pitch, yaw (Tr.Roll, Tr.Pitch, Tr.Yaw) */
+  double yaw = cmu_atan2(R[1][0], R[0][0]);
+  t->fr1r[2] = yaw;
+  t->fr1r[1] = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
+  t->fr1r[0] = cmu_atan2(R[2][1], R[2][2]);
   if (t->hasAero) {
     t->aeroTau = t->aout.tau;
     t->aeroTau2 = t->aout.tau < 0 ? t->aout.tau + 2 * M_PI : t->aout.tau;
@@ -301,10 +317,8 @@ static void outputs(cmTrailer* t) {
   }
   int nw = 2 * t->nAxle;
   for (int k = 0; k < nw; k++) {
-    memcpy(t->cT[k], o->kc[k].t, sizeof t->cT[k]);
-    memcpy(t->cR[k], o->kc[k].r, sizeof t->cR[k]);
-    memcpy(t->cC0[k], o->wc0[k], sizeof t->cC0[k]);
-    memcpy(t->cP0[k], o->P0[k], sizeof t->cP0[k]);
+    t->wspd[k] = s->om[k];
+    t->wrot[k] = s->rot[k];
     t->vW[k] = s->om[k] * t->v.p.wheel[k].R0;
   }
   /* the body's centre of mass: a = a1 + wdot x c + w x (w x c) (Fr1) */
@@ -323,24 +337,20 @@ static void outputs(cmTrailer* t) {
   matVec(t->comV, R, v1);
   matVec(t->comA, R, a1);
   matVec(t->fr1a, R, o->a1);
-  t->fr1r[0] = t->roll;
-  t->fr1r[1] = t->pitch;
-  t->fr1r[2] = t->yaw;
   double cy, sy;
-  cmu_sincos(t->yaw, &sy, &cy);
+  cmu_sincos(yaw, &sy, &cy);
   t->atHori = t->comA[0] * cy + t->comA[1] * sy;
   t->alHori = -t->comA[0] * sy + t->comA[1] * cy;
   double prev = t->sideslip;
   t->sideslip = (t->vx == 0 && t->vy == 0) ? 0 : cmu_atan2(t->vy, fabs(t->vx));
   t->sideslip2 = t->sideslip < 0 ? t->sideslip + 2 * M_PI : t->sideslip;
   t->sideslipVel = t->v.dt > 0 ? (t->sideslip - prev) / t->v.dt : 0;
-  t->dyaw = wrapPi(t->yaw - t->car->yaw);      /* the car's outputs are this cycle's */
+  t->dyaw = wrapPi(yaw - t->car->yaw);        /* the car's outputs are this cycle's */
   t->dyawrate = t->yawrate - t->car->v.s.u[5];
-  matTVec(t->carHitchF1, t->Rcar, t->carHitchF0);
-  if (t->car->road) cm_roadToST(t->car->road, t->tx, t->ty, &t->sRoad, &t->tRoad, &t->sHint);
+  if (t->car->road) cm_roadToST(t->car->road, s->r[0], s->r[1], &t->sRoad, &t->tRoad, &t->sHint);
   else {
-    t->sRoad = t->tx;
-    t->tRoad = t->ty;
+    t->sRoad = s->r[0];
+    t->tRoad = s->r[1];
   }
 }
 
@@ -583,11 +593,12 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
   (void)prefix;
   cmTrailer* t = self;
   struct { const char* n; const char* u; double* p; } q[] = {
-      {"Tr.Active", "", &t->active},   {"Tr.tx", "m", &t->tx},       {"Tr.ty", "m", &t->ty},
-      {"Tr.tz", "m", &t->tz},          {"Tr.vx", "m/s", &t->vx},     {"Tr.vy", "m/s", &t->vy},
-      {"Tr.vz", "m/s", &t->vz},        {"Tr.ax", "m/s^2", &t->ax},   {"Tr.ay", "m/s^2", &t->ay},
-      {"Tr.az", "m/s^2", &t->az},      {"Tr.Roll", "rad", &t->roll}, {"Tr.Pitch", "rad", &t->pitch},
-      {"Tr.Yaw", "rad", &t->yaw},      {"Tr.YawVel", "rad/s", &t->yawrate},
+      /* the same storage as Tr.Fr1.t, Tr.Fr1.r and the acceleration of the EOM (v.o.a1) */
+      {"Tr.Active", "", &t->active},   {"Tr.tx", "m", &t->fr1t[0]},  {"Tr.ty", "m", &t->fr1t[1]},
+      {"Tr.tz", "m", &t->fr1t[2]},     {"Tr.vx", "m/s", &t->vx},     {"Tr.vy", "m/s", &t->vy},
+      {"Tr.vz", "m/s", &t->vz},        {"Tr.ax", "m/s^2", &t->v.o.a1[0]}, {"Tr.ay", "m/s^2", &t->v.o.a1[1]},
+      {"Tr.az", "m/s^2", &t->v.o.a1[2]}, {"Tr.Roll", "rad", &t->fr1r[0]}, {"Tr.Pitch", "rad", &t->fr1r[1]},
+      {"Tr.Yaw", "rad", &t->fr1r[2]},  {"Tr.YawVel", "rad/s", &t->yawrate},
       {"Tr.SideSlipAngle", "rad", &t->sideslip},
       {"Tr.dr_z_0", "rad", &t->dyaw},  {"Tr.drv_z_0", "rad/s", &t->dyawrate},
       {"Tr.sRoad", "m", &t->sRoad},    {"Tr.Brake.Frc", "N", &t->fbrake},
@@ -597,14 +608,15 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
     if (add(d, q[i].n, q[i].u, q[i].p, err, nerr) < 0) return -1;
   if (addVec(d, "Tr.Fr1.t", "", "m", t->fr1t, err, nerr) < 0 ||
       addVec(d, "Tr.Fr1.v", "", "m/s", t->fr1v, err, nerr) < 0 ||
-      addVec(d, "Tr.Hitch.Frc2Tr.", "", "N", t->hitchF0, err, nerr) < 0 ||
+      /* the force and torque on the trailer are its EOM input (hitch() writes them there) */
+      addVec(d, "Tr.Hitch.Frc2Tr.", "", "N", t->v.in.extF, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.Frc2Tr.", "_1", "N", t->hitchF1, err, nerr) < 0 ||
-      addVec(d, "Tr.Hitch.Trq2Tr.", "", "Nm", t->hitchT0, err, nerr) < 0 ||
+      addVec(d, "Tr.Hitch.Trq2Tr.", "", "Nm", t->v.in.extT, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.Trq2Tr.", "_1", "Nm", t->hitchT1, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.t", "", "m", t->hitchT, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.v", "", "m/s", t->hitchV, err, nerr) < 0 ||
-      addVec(d, "Tr.Aero.Frc_1.", "", "N", t->aeroF, err, nerr) < 0 ||
-      addVec(d, "Tr.Aero.Trq_1.", "", "Nm", t->aeroT, err, nerr) < 0 ||
+      addVec(d, "Tr.Aero.Frc_1.", "", "N", t->v.o.Faero, err, nerr) < 0 ||
+      addVec(d, "Tr.Aero.Trq_1.", "", "Nm", t->v.o.Maero, err, nerr) < 0 ||
       addVec(d, "Car.Hitch.Frc2Car.", "", "N", t->carHitchF0, err, nerr) < 0 ||
       addVec(d, "Car.Hitch.Trq2Car.", "", "Nm", t->carHitchT0, err, nerr) < 0 ||
       addVec(d, "Car.Hitch.t", "", "m", t->carHitchT, err, nerr) < 0 ||
@@ -645,17 +657,20 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
   }
   for (int k = 0; k < 2 * t->nAxle; k++) {
     char n[64];
+    /* the tire forces, the carrier's pose, wheel centre and contact point are the EOM's
+     * results of the step (v.o), registered as that storage */
+    cmVhclOut* o = &t->v.o;
     struct { const char* pre; const char* post; const char* u; double* p; } w[] = {
-        {"Tr.Fx", "", "N", &t->Fx[k]},          {"Tr.Fy", "", "N", &t->Fy[k]},
-        {"Tr.Fz", "", "N", &t->Fz[k]},          {"Tr.LongSlip", "", "", &t->slip[k]},
+        {"Tr.Fx", "", "N", &o->tout[k].F[0]},   {"Tr.Fy", "", "N", &o->tout[k].F[1]},
+        {"Tr.Fz", "", "N", &o->fz[k]},          {"Tr.LongSlip", "", "", &o->tout[k].slip},
         {"Tr.WheelSpd_", "", "rad/s", &t->wspd[k]}, {"Tr.W", ".rot", "rad", &t->wrot[k]},
         {"Tr.TrqBrake", "", "Nm", &t->trqB[k]},  {"Tr.v", "", "m/s", &t->vW[k]},
-        {"Tr.C", ".tx", "m", &t->cT[k][0]},       {"Tr.C", ".ty", "m", &t->cT[k][1]},
-        {"Tr.C", ".tz", "m", &t->cT[k][2]},       {"Tr.C", ".rx", "rad", &t->cR[k][0]},
-        {"Tr.C", ".ry", "rad", &t->cR[k][1]},     {"Tr.C", ".rz", "rad", &t->cR[k][2]},
-        {"Tr.C", ".C.t_0.x", "m", &t->cC0[k][0]}, {"Tr.C", ".C.t_0.y", "m", &t->cC0[k][1]},
-        {"Tr.C", ".C.t_0.z", "m", &t->cC0[k][2]}, {"Tr.C", ".P.t_0.x", "m", &t->cP0[k][0]},
-        {"Tr.C", ".P.t_0.y", "m", &t->cP0[k][1]}, {"Tr.C", ".P.t_0.z", "m", &t->cP0[k][2]},
+        {"Tr.C", ".tx", "m", &o->kc[k].t[0]},     {"Tr.C", ".ty", "m", &o->kc[k].t[1]},
+        {"Tr.C", ".tz", "m", &o->kc[k].t[2]},     {"Tr.C", ".rx", "rad", &o->kc[k].r[0]},
+        {"Tr.C", ".ry", "rad", &o->kc[k].r[1]},   {"Tr.C", ".rz", "rad", &o->kc[k].r[2]},
+        {"Tr.C", ".C.t_0.x", "m", &o->wc0[k][0]}, {"Tr.C", ".C.t_0.y", "m", &o->wc0[k][1]},
+        {"Tr.C", ".C.t_0.z", "m", &o->wc0[k][2]}, {"Tr.C", ".P.t_0.x", "m", &o->P0[k][0]},
+        {"Tr.C", ".P.t_0.y", "m", &o->P0[k][1]},  {"Tr.C", ".P.t_0.z", "m", &o->P0[k][2]},
     };
     for (size_t i = 0; i < sizeof w / sizeof w[0]; i++) {
       snprintf(n, sizeof n, "%s%s%s", w[i].pre, POS[k], w[i].post);

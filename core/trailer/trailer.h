@@ -128,23 +128,26 @@ typedef struct cmTrailer {
   double loadMass[3], loadPos[3][3];
   int stick;                         /* BallFric: the friction holds */
   double Rcar[3][3];                 /* the car's rotation this cycle (hitch, outputs) */
+  double R[3][3], Rquat[4];          /* the trailer's rotation and the quaternion it is of */
   double brkDt, brkAlpha;            /* the brake's delay factor for the step brkDt */
   int staticIter, settleSteps;       /* start: Newton iterations of the pair (-1: failed,
                                       * settled by damped steps alone) and damped steps */
   cmCar* car;                        /* the towing car (not owned) */
   int roadHint[4];
-  /* quantities */
+  /* quantities; those that are values of the EOM are registered as their storage instead
+   * (Tr.ax.. = v.o.a1, Tr.Fx, Fy, LongSlip = v.o.tout, Tr.Fz = v.o.fz, Tr.C* = v.o.kc, wc0,
+   * P0, Tr.Aero.* = v.o.Faero, Maero, Tr.Hitch.Frc2Tr / Trq2Tr = v.in.extF / extT) and
+   * Tr.tx, ty, tz = fr1t, Tr.Roll, Pitch, Yaw = fr1r */
   double active;
-  double tx, ty, tz, vx, vy, vz, ax, ay, az, roll, pitch, yaw, yawrate, sideslip;
+  double vx, vy, vz, yawrate, sideslip;
   double fr1t[3], fr1v[3];
-  double Fx[4], Fy[4], Fz[4], slip[4], wspd[4], wrot[4], trqB[4];
-  double hitchF0[3], hitchF1[3], hitchT0[3], hitchT1[3], hitchT[3], hitchV[3];
-  double carHitchF0[3], carHitchF1[3], carHitchT0[3], carHitchT[3], carHitchV[3];
+  double wspd[4], wrot[4], trqB[4];
+  double hitchF1[3], hitchT1[3], hitchT[3], hitchV[3];
+  double carHitchF0[3], carHitchT0[3], carHitchT[3], carHitchV[3];
   double dyaw, dyawrate;              /* Tr.dr_z_0 buckling angle, its rate */
   double fbrake, fpush;               /* Tr.Brake.Frc (total), hitch push force [N] */
-  double aeroF[3], aeroT[3];
   double sRoad, tRoad;
-  double cT[4][3], cR[4][3], cC0[4][3], cP0[4][3], vW[4];
+  double vW[4];
   double comT[3], comV[3], comV1[3], comA[3], comA1[3], fr1a[3], fr1r[3];
   double aeroTau, aeroTau2, aeroVres[3];
   double sideslip2, sideslipVel, alHori, atHori, simPhase;
