@@ -342,8 +342,8 @@ static void tOverrun1(void) {
   double R0 = t->v.p.wheel[0].R0;
   ENSURE(t->v.s.om[0] > 10);                        /* still rolling */
   ENSURE(t->fbrake > 100);
-  ENSURE_NEAR(t->trqB[0], 0.45 * t->fbrake / 2 * R0, 1e-9 * t->trqB[0]);
-  ENSURE_NEAR(t->trqB[1], t->trqB[0], 1e-12);
+  ENSURE_NEAR(t->v.in.Tbrake[0], 0.45 * t->fbrake / 2 * R0, 1e-9 * t->v.in.Tbrake[0]);
+  ENSURE_NEAR(t->v.in.Tbrake[1], t->v.in.Tbrake[0], 1e-12);
   trigFree(&r);
 }
 
@@ -603,7 +603,7 @@ static void tTwinAxle(void) {
   trigFree(&r);
   ENSURE(trig(&r, 0, 20.0, TWIN) == 0);
   ENSURE(drive(&r, 20.0, 0, 3.0, 0) == 0);
-  for (int k = 0; k < 4; k++) ENSURE_NEAR(r.t->wspd[k] * r.t->v.p.wheel[k].R0, 20.0, 0.5);
+  for (int k = 0; k < 4; k++) ENSURE_NEAR(r.t->w[k].spd * r.t->v.p.wheel[k].R0, 20.0, 0.5);
   ENSURE(fabs(r.t->dyaw) < 0.01);
   trigFree(&r);
 }

@@ -281,12 +281,11 @@ static void hitch(cmTrailer* t, double back) {
   t->fpush = -t->hitchF1[0];
 }
 
+/* into the EOM's input (Tr.TrqBrake* is that storage); a missing axle's stay zero */
 static void brakeTorques(cmTrailer* t) {
   int nw = 2 * t->nAxle;
-  for (int k = 0; k < 4; k++) {
-    t->trqB[k] = k < nw ? cm_trBrakeTorque(&t->brk, t->fbrake, nw, t->v.p.wheel[k].R0, t->v.s.om[k]) : 0.0;
-    t->v.in.Tbrake[k] = t->trqB[k];
-  }
+  for (int k = 0; k < nw; k++)
+    t->v.in.Tbrake[k] = cm_trBrakeTorque(&t->brk, t->fbrake, nw, t->v.p.wheel[k].R0, t->v.s.om[k]);
 }
 
 /* the Tr.* quantities after the step. Those that are the model's own values are
@@ -297,7 +296,7 @@ static void outputs(cmTrailer* t) {
   const cmVhclState* s = &t->v.s;
   const cmVhclOut* o = &t->v.o;
   const double (*R)[3] = trailerRot(t);
-  memcpy(t->fr1t, s->r, sizeof t->fr1t);
+  for (int i = 0; i < 3; i++) t->fr1t[i] = s->r[i];
   matVec(t->fr1v, R, s->u);
   t->vx = s->u[0];
   t->vy = s->u[1];
@@ -317,23 +316,23 @@ static void outputs(cmTrailer* t) {
   }
   int nw = 2 * t->nAxle;
   for (int k = 0; k < nw; k++) {
-    t->wspd[k] = s->om[k];
-    t->wrot[k] = s->rot[k];
-    t->vW[k] = s->om[k] * t->v.p.wheel[k].R0;
+    t->w[k].spd = s->om[k];
+    t->w[k].rot = s->rot[k];
+    t->w[k].v = s->om[k] * t->v.p.wheel[k].R0;
   }
   /* the body's centre of mass: a = a1 + wdot x c + w x (w x c) (Fr1) */
   const double* c = t->v.p.com;
   const double* w = s->u + 3;
   const double* wd = o->udot + 3;
   double wc[3] = {w[1] * c[2] - w[2] * c[1], w[2] * c[0] - w[0] * c[2], w[0] * c[1] - w[1] * c[0]};
-  double v1[3] = {s->u[0] + wc[0], s->u[1] + wc[1], s->u[2] + wc[2]};
-  double a1[3] = {o->a1[0] + wd[1] * c[2] - wd[2] * c[1] + w[1] * wc[2] - w[2] * wc[1],
-                  o->a1[1] + wd[2] * c[0] - wd[0] * c[2] + w[2] * wc[0] - w[0] * wc[2],
-                  o->a1[2] + wd[0] * c[1] - wd[1] * c[0] + w[0] * wc[1] - w[1] * wc[0]};
+  double* v1 = t->comV1;
+  double* a1 = t->comA1;
+  for (int i = 0; i < 3; i++) v1[i] = s->u[i] + wc[i];
+  a1[0] = o->a1[0] + wd[1] * c[2] - wd[2] * c[1] + w[1] * wc[2] - w[2] * wc[1];
+  a1[1] = o->a1[1] + wd[2] * c[0] - wd[0] * c[2] + w[2] * wc[0] - w[0] * wc[2];
+  a1[2] = o->a1[2] + wd[0] * c[1] - wd[1] * c[0] + w[0] * wc[1] - w[1] * wc[0];
   matVec(t->comT, R, c);
   for (int i = 0; i < 3; i++) t->comT[i] += s->r[i];
-  memcpy(t->comV1, v1, sizeof v1);
-  memcpy(t->comA1, a1, sizeof a1);
   matVec(t->comV, R, v1);
   matVec(t->comA, R, a1);
   matVec(t->fr1a, R, o->a1);
@@ -555,7 +554,7 @@ int cm_trailerStep(cmTrailer* t, double dt, char* err, size_t nerr) {
   }
   t->fbrake = cm_trBrakeStep(&t->brk, t->fbrake, t->fpush, t->brkAlpha);
   brakeTorques(t);
-  memcpy(t->v.in.wind, t->car->v.in.wind, sizeof t->v.in.wind);
+  for (int i = 0; i < 3; i++) t->v.in.wind[i] = t->car->v.in.wind[i];
   if (cm_vhclStep(&t->v) < 0) {
     snprintf(err, nerr, "the trailer's equations of motion failed (mass matrix not positive definite)");
     return -1;
@@ -663,8 +662,8 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
     struct { const char* pre; const char* post; const char* u; double* p; } w[] = {
         {"Tr.Fx", "", "N", &o->tout[k].F[0]},   {"Tr.Fy", "", "N", &o->tout[k].F[1]},
         {"Tr.Fz", "", "N", &o->fz[k]},          {"Tr.LongSlip", "", "", &o->tout[k].slip},
-        {"Tr.WheelSpd_", "", "rad/s", &t->wspd[k]}, {"Tr.W", ".rot", "rad", &t->wrot[k]},
-        {"Tr.TrqBrake", "", "Nm", &t->trqB[k]},  {"Tr.v", "", "m/s", &t->vW[k]},
+        {"Tr.WheelSpd_", "", "rad/s", &t->w[k].spd}, {"Tr.W", ".rot", "rad", &t->w[k].rot},
+        {"Tr.TrqBrake", "", "Nm", &t->v.in.Tbrake[k]},  {"Tr.v", "", "m/s", &t->w[k].v},
         {"Tr.C", ".tx", "m", &o->kc[k].t[0]},     {"Tr.C", ".ty", "m", &o->kc[k].t[1]},
         {"Tr.C", ".tz", "m", &o->kc[k].t[2]},     {"Tr.C", ".rx", "rad", &o->kc[k].r[0]},
         {"Tr.C", ".ry", "rad", &o->kc[k].r[1]},   {"Tr.C", ".rz", "rad", &o->kc[k].r[2]},

@@ -125,7 +125,6 @@ typedef struct cmTrailer {
   cmTrBrakePrm brk;
   double bucklingMax;                /* [rad], <= 0: no limit */
   int nLoad;                         /* TrailerLoad.N (Tr.Load.N.*, N = 0..2) */
-  double loadMass[3], loadPos[3][3];
   int stick;                         /* BallFric: the friction holds */
   double Rcar[3][3];                 /* the car's rotation this cycle (hitch, outputs) */
   double R[3][3], Rquat[4];          /* the trailer's rotation and the quaternion it is of */
@@ -134,26 +133,28 @@ typedef struct cmTrailer {
                                       * settled by damped steps alone) and damped steps */
   cmCar* car;                        /* the towing car (not owned) */
   int roadHint[4];
-  /* quantities; those that are values of the EOM are registered as their storage instead
+  double tRoad;                      /* the t road coordinate (not a quantity) */
+  int sHint;
+  /* quantities, side by side (the run's NaN check reads adjacent doubles as one array); those that are values of the EOM are registered as their storage instead
    * (Tr.ax.. = v.o.a1, Tr.Fx, Fy, LongSlip = v.o.tout, Tr.Fz = v.o.fz, Tr.C* = v.o.kc, wc0,
-   * P0, Tr.Aero.* = v.o.Faero, Maero, Tr.Hitch.Frc2Tr / Trq2Tr = v.in.extF / extT) and
+   * P0, Tr.Aero.* = v.o.Faero, Maero, Tr.Hitch.Frc2Tr / Trq2Tr = v.in.extF / extT,
+   * Tr.TrqBrake = v.in.Tbrake) and
    * Tr.tx, ty, tz = fr1t, Tr.Roll, Pitch, Yaw = fr1r */
+  double loadMass[3], loadPos[3][3];
   double active;
   double vx, vy, vz, yawrate, sideslip;
   double fr1t[3], fr1v[3];
-  double wspd[4], wrot[4], trqB[4];
   double hitchF1[3], hitchT1[3], hitchT[3], hitchV[3];
   double carHitchF0[3], carHitchT0[3], carHitchT[3], carHitchV[3];
   double dyaw, dyawrate;              /* Tr.dr_z_0 buckling angle, its rate */
   double fbrake, fpush;               /* Tr.Brake.Frc (total), hitch push force [N] */
-  double sRoad, tRoad;
-  double vW[4];
+  double sRoad;
   double comT[3], comV[3], comV1[3], comA[3], comA1[3], fr1a[3], fr1r[3];
   double aeroTau, aeroTau2, aeroVres[3];
   double sideslip2, sideslipVel, alHori, atHori, simPhase;
   double zero3[3];                   /* Tr.Virtual.*: no virtual forces act in cmsim */
   double dist;                        /* |dp|: hitch relative travel [m] */
-  int sHint;
+  struct { double spd, rot, v; } w[4]; /* Tr.WheelSpd_*, Tr.W*.rot, Tr.v* (wheels 0..2 nAxle) */
 } cmTrailer;
 
 void cm_trailerBindHooks(cmTrailer* t);

@@ -14,10 +14,10 @@ void cm_hitchDefaults(double mCar, double mTrailer, double dt, double* c, double
 
 void cm_hitchForce(const cmHitchPrm* h, const double dp[3], const double dv[3], const double dw[3],
                    double dt, double F[3], double T[3], int* stick) {
-  for (int i = 0; i < 3; i++) {
-    F[i] = h->c * dp[i] + h->k * dv[i];
-    T[i] = h->kind == CM_HITCH_BALLDAMP ? -h->dampKonst * dw[i] : 0.0;
-  }
+  for (int i = 0; i < 3; i++) F[i] = h->c * dp[i] + h->k * dv[i];
+  if (h->kind == CM_HITCH_BALLDAMP)
+    for (int i = 0; i < 3; i++) T[i] = -h->dampKonst * dw[i];
+  else T[0] = T[1] = T[2] = 0.0;
   if (h->kind == CM_HITCH_BALLFRIC) {
     /* friction pads pressed with FNorm on the ball: about the vertical, while sticking, a
      * stiff rotational damper that takes a quarter of the relative yaw rate out per step
