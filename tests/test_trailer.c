@@ -544,6 +544,38 @@ static void tKinYCrank(void) {
   ENSURE(k.yCrank == 0);
 }
 
+/* the hitch reuses the rotation matrix of the last outputs only while the quaternion is the
+ * one it was computed from: after a step, the trailer turned by 0.02 rad about its vertical
+ * (as a restored snapshot would), the next step's coupling point Tr.Hitch.t is r + R(q) p
+ * of the new quaternion, R written out here from the quaternion formula (a matrix kept
+ * from the start, the mutation tried, puts it 3 mm aside) */
+static void tHitchRotation(void) {
+  TRig r;
+  ENSURE(trig(&r, 0, 0, NULL) == 0);
+  cmTrailer* t = r.t;
+  char err[200];
+  ENSURE(cm_trailerStep(t, 0.001, err, sizeof err) == 0);
+  double* q = t->v.s.quat;
+  double h = 0.01, qz[4] = {cos(h), 0, 0, sin(h)}, n[4];   /* n = qz * q (turn in Fr0) */
+  n[0] = qz[0] * q[0] - qz[3] * q[3];
+  n[1] = qz[0] * q[1] - qz[3] * q[2];
+  n[2] = qz[0] * q[2] + qz[3] * q[1];
+  n[3] = qz[0] * q[3] + qz[3] * q[0];
+  memcpy(q, n, sizeof n);
+  double w = n[0], x = n[1], y = n[2], z = n[3];
+  double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                    {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                    {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+  double rr[3];
+  memcpy(rr, t->v.s.r, sizeof rr);
+  ENSURE(cm_trailerStep(t, 0.001, err, sizeof err) == 0);
+  for (int i = 0; i < 3; i++) {
+    double p = rr[i] + R[i][0] * t->hitchPos[0] + R[i][1] * t->hitchPos[1] + R[i][2] * t->hitchPos[2];
+    ENSURE_NEAR(t->hitchT[i], p, 1e-12);
+  }
+  trigFree(&r);
+}
+
 /* compliance (11.5.9): at rest the carrier is displaced by the compliance vectors times
  * the wheel load in Fr2 - here only Fz (the tire's vertical load, Fr2 z at zero camber) */
 static void tCompliance(void) {
@@ -735,6 +767,7 @@ const cmtTest test_trailer[] = {
     {"kinematics", tKinematics},
     {"kin_ycrank_exact", tKinYCrank},
     {"hitch_torques", tHitchTorque},
+    {"hitch_rotation_reuse", tHitchRotation},
     {"static_hitch_load", tStatic},
     {"steady_circle_buckling", tCircle},
     {"steady_circle_trapez", tCircleTrapez},
