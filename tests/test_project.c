@@ -7,8 +7,8 @@
 #include "test.h"
 
 static int mkfile(const char* path) {
-  char dir[1024];
-  snprintf(dir, sizeof dir, "%s", path);
+  char dir[4096];
+  if ((size_t)snprintf(dir, sizeof dir, "%s", path) >= sizeof dir) return -1;
   for (char* s = dir + 1; *s; s++) {
     if (*s != '/') continue;
     *s = '\0';
