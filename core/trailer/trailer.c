@@ -15,18 +15,6 @@
 
 static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
 
-/* the trailer's rotation of its state: the one outputs() computed after the last step
- * while the quaternion is the same (the start, the damped settling and a restored
- * snapshot change it between, then it is computed anew) */
-static const double (*trailerRot(cmTrailer* t))[3] {
-  const double* q = t->v.s.quat;
-  if (q[0] != t->Rquat[0] || q[1] != t->Rquat[1] || q[2] != t->Rquat[2] || q[3] != t->Rquat[3]) {
-    cm_quatToMat(q, t->R);
-    memcpy(t->Rquat, q, sizeof t->Rquat);
-  }
-  return (const double (*)[3])t->R;
-}
-
 /* ------------------------------------------------------------------ hooks */
 
 static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
@@ -53,7 +41,7 @@ static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, 
  * the wheel centre, in the carrier frame Fr2 (A = Rz Rx Ry of the carrier angles) */
 static void wheelLoads(cmTrailer* t) {
   const cmVhclOut* o = &t->v.o;
-  const double (*R)[3] = trailerRot(t);
+  const double (*R)[3] = cm_vhclRot(&t->v);
   for (int k = 0; k < 2 * t->nAxle; k++) {
     double d0[3], d1[3], T1[3], A[3][3];
     const double* F1 = o->Ftire1[k];
@@ -244,8 +232,8 @@ static void hitch(cmTrailer* t, double back) {
   cmVhclInput* ci = &t->car->v.in;
   double* F = ti->extF;
   double* T = ti->extT;
-  cm_quatToMat(t->car->v.s.quat, t->Rcar);    /* the car does not move before outputs() */
-  const double (*R)[3] = trailerRot(t);
+  memcpy(t->Rcar, cm_vhclRot(&t->car->v), sizeof t->Rcar);   /* the car's new orientation */
+  const double (*R)[3] = cm_vhclRot(&t->v);
   pointXV(&t->car->v.s, t->Rcar, t->carHitch, xc, vc);
   for (int i = 0; i < 3; i++) xc[i] -= back * vc[i];
   pointXV(&t->v.s, R, t->hitchPos, xt, vt);
@@ -295,7 +283,7 @@ static void brakeTorques(cmTrailer* t) {
 static void outputs(cmTrailer* t) {
   const cmVhclState* s = &t->v.s;
   const cmVhclOut* o = &t->v.o;
-  const double (*R)[3] = trailerRot(t);
+  const double (*R)[3] = cm_vhclRot(&t->v);
   for (int i = 0; i < 3; i++) t->fr1t[i] = s->r[i];
   matVec(t->fr1v, R, s->u);
   t->vx = s->u[0];

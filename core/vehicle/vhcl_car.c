@@ -311,8 +311,7 @@ static void carrierOutputs(cmCar* c, int k) {
 static void outputs(cmCar* c) {
   const cmVhclState* s = &c->v.s;
   const cmVhclOut* o = &c->v.o;
-  double R[3][3];
-  cm_quatToMat(s->quat, R);
+  const double (*R)[3] = cm_vhclRot(&c->v);
   c->tx = s->r[0];
   c->ty = s->r[1];
   c->tz = s->r[2];

@@ -598,7 +598,7 @@ CMU_CLONES int cm_vhclEval(cmVhcl* c) {
   cmVhclOut* o = &c->o;
   const cmVhclInput* in = &c->in;
   double (*R)[3] = o->R;
-  cm_quatToMat(s->quat, R);
+  memcpy(R, cm_vhclRot(c), sizeof o->R);
   const double* v = s->u;
   const double* w = s->u + 3;
   const double* qd0 = s->u + 6;

@@ -132,6 +132,8 @@ typedef struct cmVhcl {
   cmVhclOut o;
   double dt;
   double damp_settle;         /* extra damping of all speeds while settling [1/s] */
+  int rotOk;                  /* cm_vhclRot's cache: rotR is the matrix of quaternion rotQ */
+  double rotQ[4], rotR[3][3];
 } cmVhcl;
 
 /* parameters check: 0 or -1 with a message */
@@ -166,5 +168,18 @@ void cm_quatToMat(const double q[4], double R[3][3]);
 /* q <- q * exp(w dt / 2): the orientation turned by w dt about the body axes (w in Fr1),
  * normalized; w = 0 leaves q */
 void cm_quatTurn(double q[4], const double w[3], double dt);
+
+/* the rotation Fr1 -> Fr0 of the current orientation s.quat: computed once per orientation
+ * (the evaluation, the outputs after a step and a coupled trailer's hitch all ask for it;
+ * the cache compares the quaternion, so any change of the state is seen) */
+static inline const double (*cm_vhclRot(cmVhcl* c))[3] {
+  const double* q = c->s.quat;
+  if (!c->rotOk || q[0] != c->rotQ[0] || q[1] != c->rotQ[1] || q[2] != c->rotQ[2] || q[3] != c->rotQ[3]) {
+    cm_quatToMat(q, c->rotR);
+    for (int i = 0; i < 4; i++) c->rotQ[i] = q[i];
+    c->rotOk = 1;
+  }
+  return (const double (*)[3])c->rotR;
+}
 
 #endif
