@@ -448,5 +448,6 @@ int cmi_kcRead(cmiFile* f, const cmiProject* proj, const char* susp, int side, c
     if (readChain(&c, pre, 1, out) < 0) bad = 1;
   }
   if (bad) cm_kcFree(out);
+  else cm_kcPrepare(out);
   return bad ? -1 : 0;
 }

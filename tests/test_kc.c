@@ -706,10 +706,54 @@ static void linear_paths(void) {
     }
 }
 
+/* cm_kcPrepare: the prepared chain (constant derivatives copied, signed coefficients) gives
+ * the bits of the direct path (prep = 0), both sides, Linear and Linear2D, signed zeros
+ * included; signs other than +-1 are not prepared */
+static void prepared(void) {
+  static const char* const txt[3] = {
+      demoText, "SuspR.Kin.0.Kind = Linear2D\nSuspR.Kin.0.L.rz = 0.001 0.1 0.2\n"
+                "SuspR.Kin.0.L.ty = 0 -0.0 0\nSuspR.Kin.0.L.tz = -0.0 1.0 -0.0\n",
+      "SuspR.Kin.0.Kind = Linear\nSuspR.Kin.0.L.rx = 0.01 -0.3\nSuspR.Kin.0.L.tx = -0.0 0.07\n"};
+  static const char* const susp[3] = {"SuspF", "SuspR", "SuspR"};
+  static const double q[][2] = {{0.05, 0.01}, {-0.03, -0.02}, {0.0, 0.0},  {-0.0, -0.0},
+                                {0.1, -0.004}, {1e-300, 3.0}, {-7.0, 1e-9}, {0.0, -0.0}};
+  for (int t = 0; t < 3; t++)
+    for (int side = CM_KC_LEFT; side <= CM_KC_RIGHT; side++) {
+      cmiDiag dg;
+      cmiFile* f = memFile(txt[t], &dg);
+      cmKcChain c;
+      ENSURE(f);
+      ENSURE(cmi_kcRead(f, NULL, susp[t], side, &c, &dg) == 0);
+      ENSURE(c.prep == (t == 2 ? 1 : 2));
+      cmKcChain u = c;
+      u.prep = 0;
+      for (size_t i = 0; i < sizeof q / sizeof q[0]; i++) {
+        cmKcOut o1, o2;
+        memset(&o1, 0x55, sizeof o1);
+        memset(&o2, 0xaa, sizeof o2);
+        ENSURE(cm_kcEval(&c, q[i][0], q[i][1], NULL, &o1) == 0);
+        ENSURE(cm_kcEval(&u, q[i][0], q[i][1], NULL, &o2) == 0);
+        ENSURE(memcmp(&o1, &o2, sizeof o1) == 0);
+      }
+      /* a sign that is not +-1: not prepared, the direct path */
+      c.kin[0]->s[3] = 0.5;
+      cm_kcPrepare(&c);
+      ENSURE(c.prep == 0);
+      c.kin[0]->s[3] = 1.0;
+      c.kin[0]->q1s = 2.0;
+      cm_kcPrepare(&c);
+      ENSURE(c.prep == 0);
+      cm_kcFree(&c);
+      cmi_free(f);
+      cmi_diagFree(&dg);
+    }
+}
+
 const cmtTest test_kc[] = {
     {"kc.linear2d_eq18", linear2d_eq18},
     {"kc.mirror_right", mirror_right},
     {"kc.linear_paths", linear_paths},
+    {"kc.prepared", prepared},
     {"kc.chain_sides", chain_sides},
     {"kc.rot_zxy", rot_zxy},
     {"kc.coeffconst", coeffconst},

@@ -263,7 +263,52 @@ static __attribute__((noinline)) int evalGeneral(const cmKcChain* c, double q0, 
   return 0;
 }
 
+_Static_assert(sizeof ((cmKcChain*)0)->pk[0] == CM_KC_NQ * sizeof(double), "pk per quantity");
+
+void cm_kcPrepare(cmKcChain* c) {
+  c->prep = 0;
+  if (c->nkin != 1) return;
+  const cmKcModel* m = c->kin[0];
+  if (m->kind != CM_KC_LINEAR && m->kind != CM_KC_LINEAR2D) return;
+  /* s (a + b) = s a + s b and s (k q) = (s k) q exactly for s = +-1 only (rounding to
+   * nearest is symmetric); other signs keep the direct path */
+  if (!(m->q1s == 1.0 || m->q1s == -1.0)) return;
+  for (int q = 0; q < CM_KC_NQ; q++)
+    if (!(m->s[q] == 1.0 || m->s[q] == -1.0)) return;
+  /* the derivatives as linearOut forms them (any q0, q1: they do not depend on them) */
+  const double q1m = m->q1s * 0.0;
+  linearOut(m, CM_KC_TX, 3, 0.0, q1m, c->pre.t, c->pre.dt[0], c->pre.dt[1]);
+  linearOut(m, CM_KC_RX, 3, 0.0, q1m, c->pre.r, c->pre.dr[0], c->pre.dr[1]);
+  linearOut(m, CM_KC_QSPRING, CM_KC_NLEN, 0.0, q1m, c->pre.l, c->pre.dl[0], c->pre.dl[1]);
+  for (int q = 0; q < CM_KC_NQ; q++) {
+    c->pk[0][q] = m->s[q] * m->c[q][0];
+    c->pk[1][q] = m->s[q] * m->c[q][1];
+    c->pk[2][q] = m->s[q] * m->q1s * m->c[q][2];
+  }
+  c->prep = m->kind == CM_KC_LINEAR2D ? 2 : 1;
+}
+
+/* values of a prepared chain for quantities q0i .. q0i + n - 1: 0 + s (k0 + k1 q0 + k2 q1m)
+ * (EQ 17-18) as (s k0 + (s k1) q0) + (s q1s k2) q1, the same bits for s, q1s = +-1; the 0 +
+ * still turns -0 into +0 */
+static inline void preparedOut(const cmKcChain* c, int q0i, int n, double q0, double q1,
+                               double* v) {
+  const double *k0 = c->pk[0] + q0i, *k1 = c->pk[1] + q0i, *k2 = c->pk[2] + q0i;
+  if (c->prep == 2)
+    for (int i = 0; i < n; i++) v[i] = 0.0 + ((k0[i] + k1[i] * q0) + k2[i] * q1);  /* EQ 18 */
+  else
+    for (int i = 0; i < n; i++) v[i] = 0.0 + (k0[i] + k1[i] * q0);                 /* EQ 17 */
+}
+
 int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
+  if (c->prep && c->nkin == 1 && !(load && c->ncom > 0)) {
+    /* the common chain, prepared: derivatives copied, values formed */
+    *out = c->pre;
+    preparedOut(c, CM_KC_TX, 3, q0, q1, out->t);
+    preparedOut(c, CM_KC_RX, 3, q0, q1, out->r);
+    preparedOut(c, CM_KC_QSPRING, CM_KC_NLEN, q0, q1, out->l);
+    return 0;
+  }
   if (c->nkin == 1 && !(load && c->ncom > 0) &&
       (c->kin[0]->kind == CM_KC_LINEAR || c->kin[0]->kind == CM_KC_LINEAR2D)) {
     /* the common chain: one linear kinematics model, no compliance loads */

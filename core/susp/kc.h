@@ -44,12 +44,22 @@ typedef struct cmKcChain {
   int nkin, ncom;
   cmKcModel* kin[CM_KC_MAXMODEL];
   cmKcModel* com[CM_KC_MAXMODEL];
+  /* cm_kcPrepare (0 = not prepared): a chain of one Linear (1) / Linear2D (2) model whose
+   * signs are +-1 keeps the model's constant derivatives (in pre) and its coefficients with
+   * the signs applied (pk: s k0, s k1, s q1s k2 per quantity); cm_kcEval then forms only the
+   * values. Zeroed by the reader; a chain changed after cm_kcPrepare must call it again */
+  int prep;
+  double pk[3][10];
+  cmKcOut pre;
 } cmKcChain;
 
 /* q0, q1 -> out; load may be NULL (compliance models then add nothing).
  * 0, or -1 if a model failed (out then holds zeros) */
 int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cmKcOut* out);
 void cm_kcFree(cmKcChain* c);
+/* after the chain is complete (cmi_kcRead calls it): the constant parts of the common chain
+ * computed once (see prep above); the same bits from cm_kcEval either way */
+void cm_kcPrepare(cmKcChain* c);
 
 /* the joint rotation Z-X-Y (spec 5.2): A = Rz(rz) Rx(rx) Ry(ry) maps Fr2 components
  * to Fr1; r = {rx, ry, rz}. dA (may be NULL) receives dA/drx, dA/dry, dA/drz. */
