@@ -525,10 +525,34 @@ static void corpus_vehicles(void) {
   ENSURE(w.nenvfail == 0);
 }
 
+/* the six tables share their tau points: one segment search and weight (oneX) give the bits
+ * of six separate lookups, over and beyond the table, for any hints */
+static void aero_one_search(void) {
+  cmAero a;
+  ENSURE(corpusAero(&a) == 0);
+  ENSURE(a.oneX == 1);
+  cmAero b = a;
+  b.oneX = 0;
+  cmAeroOut o1, o2;
+  memset(&o1, 0, sizeof o1);
+  memset(&o2, 0, sizeof o2);
+  for (int i = 0; i <= 720; i++) {
+    double ang = (i - 360) * 0.5 * 3.14159265358979323846 / 180.0 * 1.01;
+    const double vres[3] = {-25.0 * cos(ang), -25.0 * sin(ang), 0.3};
+    if (i % 7 == 0) o1.hint[0] = (i * 5) % 13 - 2;  /* stale or invalid hints */
+    cm_aeroEval(&a, vres, 1.2, &o1);
+    cm_aeroEval(&b, vres, 1.2, &o2);
+    ENSURE(memcmp(o1.coef, o2.coef, sizeof o1.coef) == 0);
+    ENSURE(memcmp(o1.frc, o2.frc, sizeof o1.frc) == 0 && memcmp(o1.trq, o2.trq, sizeof o1.trq) == 0);
+  }
+  cm_aeroFree(&a);
+}
+
 const cmtTest test_aero_steer[] = {
     {"aero.drag_tau0", aero_drag_tau0},
     {"aero.crosswind_left", aero_crosswind_left},
     {"aero.interp", aero_interp},
+    {"aero.one_search", aero_one_search},
     {"aero.symmetry", aero_symmetry},
     {"aero.tail_and_hold", aero_tail_and_hold},
     {"aero.move", aero_move},

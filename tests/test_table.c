@@ -181,6 +181,42 @@ static void lut1_eval_slope(void) {
   cmu_lut1Free(&c);
 }
 
+/* a segment shared by tables with the same points: cmu_lut1SegHint / cmu_lut1Seg, the weight
+ * of one table and cmu_lut1OnSegW of another give that table's cmu_lut1Eval bits, and the
+ * hint moves as cmu_lut1Eval moves it (both modes, outside, nodes, NaN, bad hints) */
+static void lut1_shared_seg(void) {
+  enum { N = 7 };
+  double x[N], y[N], z[N];
+  for (int i = 0; i < N; i++) {
+    x[i] = 1.5 * i * i - 10.0;
+    y[i] = cos(0.9 * i) * 3.0;
+    z[i] = 0.25 * i - sin(2.1 * i);
+  }
+  for (int mode = 0; mode < 2; mode++) {
+    cmuLut1 t, u;
+    cmutExtrap ex = mode ? CMU_EXTRAP_LINEAR : CMU_EXTRAP_HOLD;
+    ENSURE(cmu_lut1Init(&t, x, y, N, ex) == CMU_LUT_OK);
+    ENSURE(cmu_lut1Init(&u, x, z, N, ex) == CMU_LUT_OK);
+    unsigned s = 5;
+    int hint = 0;
+    for (int k = 0; k < 1500; k++) {
+      double q = k % 3 ? 0.04 * k - 20.0 : -30.0 + 110.0 * rnd(&s);
+      if (k % 97 == 0) q = x[k % N];
+      if (k % 401 == 0) q = NAN;
+      int h0 = k % 11 == 0 ? -1 : (k % 13 == 0 ? 99 : hint), h1 = h0, h2 = h0;
+      int i = cmu_lut1SegHint(&t, q, &h1);
+      double w = cmu_lut1Weight(&t, i, q), vu = cmu_lut1OnSegW(&u, i, w);
+      double vt = cmu_lut1OnSegW(&t, i, w), et = cmu_lut1Eval(&t, q, &h2);
+      double eu = cmu_lut1Eval(&u, q, NULL);
+      ENSURE(memcmp(&vu, &eu, sizeof vu) == 0 && memcmp(&vt, &et, sizeof vt) == 0);
+      ENSURE(h1 == h2 && i == cmu_lut1Seg(&t, q, NULL));
+      hint = h1;
+    }
+    cmu_lut1Free(&t);
+    cmu_lut1Free(&u);
+  }
+}
+
 static void lut1_slope(void) {
   cmuLut1 h, l;
   ENSURE(cmu_lut1Init(&h, X3, Y3, 3, CMU_EXTRAP_HOLD) == CMU_LUT_OK);
@@ -522,6 +558,7 @@ const cmtTest test_table[] = {
     {"table.lut1_eval_hint", lut1_eval_hint},
     {"table.lut1_slope", lut1_slope},
     {"table.lut1_eval_slope", lut1_eval_slope},
+    {"table.lut1_shared_seg", lut1_shared_seg},
     {"table.lut1_order", lut1_order},
     {"table.lut1_bridge", lut1_bridge},
     {"table.lut1_bridge_order", lut1_bridge_order},

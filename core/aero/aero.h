@@ -34,6 +34,7 @@ typedef struct cmAero {
   double area;                /* Aero.Ax: reference area A [m^2] */
   double lref;                /* Aero.lReference: reference length l [m] */
   cmuLut1 c[CMA_NCOEFF];      /* coefficient over tau [deg] */
+  int oneX;                   /* 1: the six tables have the same tau points (cm_aeroInit) */
 } cmAero;
 
 typedef struct cmAeroOut {

@@ -55,6 +55,7 @@ int cm_aeroInit(cmAero* a, const double pos[3], double area, double lref, const 
     }
   }
   free(x);
+  a->oneX = 1;                /* every table from the same x[] */
   if (pos) memcpy(a->pos, pos, sizeof a->pos);
   a->area = area;
   a->lref = lref;
@@ -83,8 +84,14 @@ void cm_aeroEval(const cmAero* a, const double vres[3], double rho, cmAeroOut* o
   out->vinf = sqrt(v2);
   out->tau = v2 > 0.0 ? cmu_atan2(uy, ux) : 0.0;
   double taudeg = out->tau * RAD2DEG;
-  for (int k = 0; k < CMA_NCOEFF; k++) {
-    out->coef[k] = a->c[k].n > 0 ? cmu_lut1Eval(&a->c[k], taudeg, &out->hint[k]) : 0.0;
+  if (a->oneX && a->c[0].n >= 2) {
+    /* one segment search and weight for all six (the same points): the same values */
+    const int i = cmu_lut1SegHint(&a->c[0], taudeg, &out->hint[0]);
+    const double w = cmu_lut1Weight(&a->c[0], i, taudeg);
+    for (int k = 0; k < CMA_NCOEFF; k++) out->coef[k] = cmu_lut1OnSegW(&a->c[k], i, w);
+  } else {
+    for (int k = 0; k < CMA_NCOEFF; k++)
+      out->coef[k] = a->c[k].n > 0 ? cmu_lut1Eval(&a->c[k], taudeg, &out->hint[k]) : 0.0;
   }
   double qa = 0.5 * rho * v2 * a->area;     /* rho/2 A v_inf^2 */
   for (int k = 0; k < 3; k++) out->sae[k] = qa * out->coef[k];                 /* EQ 24 */

@@ -125,6 +125,8 @@ static int lut1Seg(const cmuLut1* t, double x, int* hint) {
   return i;
 }
 
+int cmu_lut1Seg(const cmuLut1* t, double x, int* hint) { return lut1Seg(t, x, hint); }
+
 double cmu_lut1Eval(const cmuLut1* t, double x, int* hint) {
   const int n = t->n;
   if (n < 2) return n == 1 ? t->y[0] : NAN;

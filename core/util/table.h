@@ -57,10 +57,26 @@ void cmu_lut1Free(cmuLut1* t);
 double cmu_lut1Eval(const cmuLut1* t, double x, int* hint);
 /* y(x) on segment i (x[i] <= x < x[i+1] or an end segment): the interpolation of
  * cmu_lut1Eval, exact at the nodes */
-static inline double cmu_lut1OnSeg(const cmuLut1* t, int i, double x) {
+static inline double cmu_lut1Weight(const cmuLut1* t, int i, double x) {
   double w = (x - t->x[i]) / (t->x[i + 1] - t->x[i]);
   if (t->extrap == CMU_EXTRAP_HOLD) w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
+  return w;
+}
+static inline double cmu_lut1OnSegW(const cmuLut1* t, int i, double w) {
   return (1.0 - w) * t->y[i] + w * t->y[i + 1];
+}
+static inline double cmu_lut1OnSeg(const cmuLut1* t, int i, double x) {
+  return cmu_lut1OnSegW(t, i, cmu_lut1Weight(t, i, x));
+}
+/* the segment cmu_lut1Eval interpolates on for x (n >= 2; hint may be NULL). Tables with the
+ * same points share it and the weight: cmu_lut1OnSegW(u, i, cmu_lut1Weight(t, i, x)) is
+ * cmu_lut1Eval(u, x, ..) when u has t's points and extrapolation */
+int cmu_lut1Seg(const cmuLut1* t, double x, int* hint);
+/* the same, the hinted segment tried without the call */
+static inline int cmu_lut1SegHint(const cmuLut1* t, double x, int* hint) {
+  int i = *hint;
+  if (i >= 0 && i <= t->n - 2 && x >= t->x[i] && (i == t->n - 2 || x < t->x[i + 1])) return i;
+  return cmu_lut1Seg(t, x, hint);
 }
 /* cmu_lut1Eval with a hint (not NULL) for a slowly moving x: the hinted segment is tried
  * without the call; the same result */
