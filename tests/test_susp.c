@@ -421,10 +421,62 @@ static void corpus_all(void) {
   ENSURE(w.nok >= w.nfile - 4);
 }
 
+/* a deliberately simple evaluation of a linearly extrapolated table: linear search for the
+ * segment, then the interpolation written out (the operations the table code documents) */
+static double simpleLut(const double* x, const double* y, int n, double q, double* slope) {
+  int i = 0;
+  while (i < n - 2 && q >= x[i + 1]) i++;
+  double w = (q - x[i]) / (x[i + 1] - x[i]);
+  *slope = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+  return (1.0 - w) * y[i] + w * y[i + 1];
+}
+
+/* the curves keep the last segment (a cache in the const element): slow sweeps, jumps,
+ * beyond both ends, back again - the bits of the simple evaluation every time */
+static void curve_hint(void) {
+  const double x[] = {-0.02, 0.0, 0.01, 0.03, 0.06, 0.1}, y[] = {-300.0, 0.0, 150.0, 600.0,
+                                                                 1500.0, 4000.0};
+  cmSuspChar f = cm_suspTable(x, y, N(x));
+  cmSpring* s;
+  cmDamper* d;
+  cmBuffer* b;
+  char err[128];
+  ENSURE(cm_springNew(&f, 1.5, 0.2, &s, err, sizeof err) == 0);
+  ENSURE(cm_damperNew(&f, 2.0, &f, 0.5, &d, err, sizeof err) == 0);
+  ENSURE(cm_bufferNew(&f, 1.0, -0.05, NULL, 1.0, 0.0, &b, err, sizeof err) == 0);
+  unsigned seed = 7;
+  double l = 0.2;
+  for (int k = 0; k < 3000; k++) {
+    seed = seed * 1103515245u + 12345u;
+    double r = (double)(seed >> 8) / 16777216.0;
+    l = k % 50 == 0 ? 0.05 + 0.3 * r : l + 0.002 * (r - 0.45);   /* drift, sometimes a jump */
+    double sl, dF, want = 1.5 * simpleLut(x, y, N(x), -(l - 0.2), &sl);
+    double got = cm_springForce(s, l, &dF);
+    ENSURE(got == want && dF == -1.5 * sl);
+    double v = 0.3 - l;       /* a velocity of both signs */
+    got = cm_damperForce(d, v, &dF);
+    if (v > 0.0) want = -0.5 * simpleLut(x, y, N(x), v, &sl), sl *= -0.5;
+    else want = 2.0 * simpleLut(x, y, N(x), -v, &sl), sl *= -2.0;
+    ENSURE(got == want && dF == sl);
+    got = cm_bufferForce(b, l, &dF);
+    double xs = 0.05 - l;     /* x0Push = -tz0 = 0.05 */
+    want = 0.0, sl = 0.0;
+    if (xs > 0.0) {
+      want = simpleLut(x, y, N(x), xs, &sl);
+      if (!(want > 0.0)) want = 0.0, sl = 0.0;
+    }
+    ENSURE(got == want && dF == -sl);
+  }
+  cm_springFree(s);
+  cm_damperFree(d);
+  cm_bufferFree(b);
+}
+
 const cmtTest test_susp[] = {
     {"susp.spring_scalar", spring_scalar},
     {"susp.spring_table", spring_table},
     {"susp.damper_push_pull", damper_push_pull},
+    {"susp.curve_hint", curve_hint},
     {"susp.buffer_tz0", buffer_tz0},
     {"susp.stabi_eq11", stabi_eq11},
     {"susp.stabi_eq14", stabi_eq14},

@@ -55,7 +55,7 @@ void cm_bufferSetX0(cmBuffer* b, double x0Push, double x0Pull) {
 /* a buffer only pushes (or only pulls): a table that extrapolates below zero
  * between x* = 0 and its first point gives no force there */
 static double engaged(const cmSuspCurve* c, double xs, double* slope) {
-  double f = cm_suspCurveEval(c, xs, slope);
+  double f = cm_suspCurveEvalSlope(c, xs, slope);
   if (f > 0.0) return f;
   *slope = 0.0;
   return 0.0;

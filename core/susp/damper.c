@@ -45,10 +45,10 @@ fail:
 double cm_damperForce(const cmDamper* d, double ldot, double* dFdv) {
   double slope = 0.0, f = 0.0;
   if (d && ldot > 0.0) {
-    if (d->hasPull) f = -d->ampPull * cm_suspCurveEval(&d->pull, ldot, &slope);
+    if (d->hasPull) f = -d->ampPull * cm_suspCurveEvalSlope(&d->pull, ldot, &slope);
     slope *= -d->ampPull;
   } else if (d) {
-    if (d->hasPush) f = d->ampPush * cm_suspCurveEval(&d->push, -ldot, &slope);
+    if (d->hasPush) f = d->ampPush * cm_suspCurveEvalSlope(&d->push, -ldot, &slope);
     slope *= -d->ampPush;                            /* d(-ldot)/dldot = -1 */
   }
   if (dFdv) *dFdv = slope;

@@ -36,6 +36,7 @@ int cm_suspCurveInit(cmSuspCurve* c, const cmSuspChar* f, const char* what, char
   c->rate = 0.0;
   c->lut.n = 0;
   c->lut.x = c->lut.y = NULL;
+  c->hint = 0;
   if (f->n == 0) {
     c->rate = f->rate;
     return cm_suspCheckFinite(f->rate, what, err, nerr);
@@ -64,7 +65,8 @@ double cm_suspCurveEval(const cmSuspCurve* c, double x, double* slope) {
     if (slope) *slope = c->rate;
     return c->rate * x;
   }
-  return slope ? cmu_lut1EvalSlope(&c->lut, x, NULL, slope) : cmu_lut1Eval(&c->lut, x, NULL);
+  if (slope) return cm_suspCurveEvalSlope(c, x, slope);
+  return cmu_lut1Eval(&c->lut, x, NULL);
 }
 
 void cm_suspCurveFree(cmSuspCurve* c) {
@@ -99,7 +101,7 @@ double cm_springForce(const cmSpring* s, double l, double* dFdl) {
   }
   double slope;
   double xs = -(l - s->l0);                          /* EQ 5 */
-  double f = s->amp * cm_suspCurveEval(&s->f, xs, &slope);
+  double f = s->amp * cm_suspCurveEvalSlope(&s->f, xs, &slope);
   if (dFdl) *dFdl = -s->amp * slope;                 /* dx* / dl = -1 */
   return f;
 }

@@ -134,14 +134,10 @@ double cmu_lut1Eval(const cmuLut1* t, double x, int* hint) {
   return cmu_lut1OnSeg(t, lut1Seg(t, x, hint), x);
 }
 
-static double lut1SlopeOnSeg(const cmuLut1* t, int i, double x) {
-  if (t->extrap == CMU_EXTRAP_HOLD && (x < t->x[0] || x > t->x[t->n - 1])) return 0.0;
-  return (t->y[i + 1] - t->y[i]) / (t->x[i + 1] - t->x[i]);
-}
 
 double cmu_lut1Slope(const cmuLut1* t, double x, int* hint) {
   if (t->n < 2) return t->n == 1 ? 0.0 : NAN;
-  return lut1SlopeOnSeg(t, lut1Seg(t, x, hint), x);
+  return cmu_lut1SlopeOnSeg(t, lut1Seg(t, x, hint), x);
 }
 
 double cmu_lut1EvalSlope(const cmuLut1* t, double x, int* hint, double* slope) {
@@ -150,7 +146,7 @@ double cmu_lut1EvalSlope(const cmuLut1* t, double x, int* hint, double* slope) {
     return t->n == 1 ? t->y[0] : NAN;
   }
   int i = lut1Seg(t, x, hint);
-  *slope = lut1SlopeOnSeg(t, i, x);
+  *slope = cmu_lut1SlopeOnSeg(t, i, x);
   return cmu_lut1OnSeg(t, i, x);
 }
 

@@ -86,6 +86,11 @@ static inline double cmu_lut1EvalHint(const cmuLut1* t, double x, int* hint) {
     return cmu_lut1OnSeg(t, i, x);
   return cmu_lut1Eval(t, x, hint);
 }
+/* the slope cmu_lut1Slope gives for x on segment i (n >= 2) */
+static inline double cmu_lut1SlopeOnSeg(const cmuLut1* t, int i, double x) {
+  if (t->extrap == CMU_EXTRAP_HOLD && (x < t->x[0] || x > t->x[t->n - 1])) return 0.0;
+  return (t->y[i + 1] - t->y[i]) / (t->x[i + 1] - t->x[i]);
+}
 /* dy/dx at x: the slope of the segment holding x (at a node the one to its
  * right, at the last node the last one); 0 where the value is held */
 double cmu_lut1Slope(const cmuLut1* t, double x, int* hint);
