@@ -17,8 +17,8 @@ typedef struct cmDvaWr {
 } cmDvaWr;
 
 struct cmDva {
+  struct cmDvaHead h;         /* h.n: active writes (first: dva.h reads it) */
   int cap;
-  int n;                      /* active writes */
   cmDvaWr* wr;                /* (cap x 1) */
 };
 
@@ -87,7 +87,7 @@ static cmDvaWr* find(cmDva* v, int qidx) {
 
 static void drop(cmDva* v, cmDvaWr* w) {
   w->qidx = -1;
-  v->n--;
+  v->h.n--;
 }
 
 int cm_dvaRelease(cmDva* v, int qidx) {
@@ -101,7 +101,7 @@ int cm_dvaRelease(cmDva* v, int qidx) {
 void cm_dvaReleaseAll(cmDva* v) {
   if (!v) return;
   for (int i = 0; i < v->cap; i++) v->wr[i].qidx = -1;
-  v->n = 0;
+  v->h.n = 0;
 }
 
 int cm_dvaWrite(cmDva* v, int qidx, cmDvaMode mode, double value, double value2, long ncycles,
@@ -123,7 +123,7 @@ int cm_dvaWrite(cmDva* v, int qidx, cmDvaMode mode, double value, double value2,
   if (!w) {
     w = find(v, -1);
     if (!w) return CM_DVA_EFULL;
-    v->n++;
+    v->h.n++;
   }
   *w = (cmDvaWr){qidx, mode, ap, value, two ? value2 : 0.0, ncycles, ramp ? nramp : 0, 0};
   return CM_DVA_OK;
@@ -161,7 +161,7 @@ int cm_dvaWriteArgs(cmDva* v, int qidx, cmDvaMode mode, cmDvaAp ap, long ncycles
 }
 
 int cm_dvaCount(const cmDva* v) {
-  return v ? v->n : 0;
+  return v ? v->h.n : 0;
 }
 
 int cm_dvaActive(const cmDva* v, int qidx) {
@@ -191,10 +191,10 @@ static double target(const cmDvaWr* w, double o) {
   return o;
 }
 
-int cm_dvaApply(cmDva* v, cmDict* d, cmDvaAp ap) {
+int cm_dvaApplyAll(cmDva* v, cmDict* d, cmDvaAp ap) {
   if (!v || !d || (unsigned)ap >= CM_DVA_NAP) return CM_DVA_EINVAL;
   int nw = 0, bad = 0;
-  for (int i = 0; i < v->cap && v->n > 0; i++) {
+  for (int i = 0; i < v->cap && v->h.n > 0; i++) {
     cmDvaWr* w = &v->wr[i];
     if (w->qidx < 0 || w->ap != ap) continue;
     if (w->qidx >= cm_dictCount(d)) { drop(v, w); bad = 1; continue; }

@@ -112,7 +112,16 @@ int cm_dvaActive(const cmDva* v, int qidx);
 /* step loop, once per cycle at access point ap: overwrite the quantities of ap's writes and
  * count their cycles. Returns the number of quantities written, or CM_DVA_EQIDX /
  * CM_DVA_EINVAL. */
-int cm_dvaApply(cmDva* v, cmDict* d, cmDvaAp ap);
+/* cm_dvaApply is cm_dvaApplyAll behind an inline test: with no active write (the common
+ * case) the step loop's call is a load and a compare. struct cmDva begins with its head, so
+ * a table may be read through a pointer to it (C11 6.7.2.1) */
+struct cmDvaHead { int n; };
+int cm_dvaApplyAll(cmDva* v, cmDict* d, cmDvaAp ap);
+static inline int cm_dvaApply(cmDva* v, cmDict* d, cmDvaAp ap) {
+  if (v && d && (unsigned)ap < CM_DVA_NAP && ((const struct cmDvaHead*)(void*)v)->n == 0)
+    return 0;                 /* what cm_dvaApplyAll returns without active writes */
+  return cm_dvaApplyAll(v, d, ap);
+}
 
 /* short English text of a CM_DVA_* code */
 const char* cm_dvaStrError(int code);

@@ -468,7 +468,30 @@ static void independent(void) {
   fixFree(&b);
 }
 
+/* cm_dvaApply's inline test for no active writes: nothing written, 0; bad arguments still
+ * CM_DVA_EINVAL; a write made, counted out or released switches between both paths */
+static void apply_none(void) {
+  fix f;
+  ENSURE(fixNew(&f, 4));
+  for (int ap = 0; ap < CM_DVA_NAP; ap++) ENSURE(cyc(&f, 3.5, (cmDvaAp)ap) == 3.5);
+  ENSURE(cm_dvaApply(f.v, f.d, CM_DVA_DM) == 0);
+  ENSURE(cm_dvaApply(f.v, f.d, (cmDvaAp)CM_DVA_NAP) == CM_DVA_EINVAL);
+  ENSURE(cm_dvaApply(f.v, NULL, CM_DVA_DM) == CM_DVA_EINVAL);
+  ENSURE(cm_dvaApply(NULL, f.d, CM_DVA_DM) == CM_DVA_EINVAL);
+  ENSURE(cm_dvaWrite(f.v, f.qx, CM_DVA_ABS, 7.0, 0.0, 2, 0, CM_DVA_DM) == CM_DVA_OK);
+  ENSURE(cyc(&f, 1.0, CM_DVA_DM) == 7.0);
+  ENSURE(cm_dvaApply(f.v, f.d, CM_DVA_DM) == 1);       /* the second and last cycle */
+  ENSURE(cm_dvaCount(f.v) == 0);
+  ENSURE(cyc(&f, 1.0, CM_DVA_DM) == 1.0);
+  ENSURE(cm_dvaWrite(f.v, f.qx, CM_DVA_OFF, 1.0, 0.0, -1, 0, CM_DVA_DM) == CM_DVA_OK);
+  ENSURE(cyc(&f, 1.0, CM_DVA_DM) == 2.0);
+  ENSURE(cm_dvaRelease(f.v, f.qx) == CM_DVA_OK);
+  ENSURE(cyc(&f, 1.0, CM_DVA_DM) == 1.0 && cm_dvaApply(f.v, f.d, CM_DVA_DM) == 0);
+  fixFree(&f);
+}
+
 const cmtTest test_dva[] = {
+    {"dva.apply_none", apply_none},
     {"dva.names", names},
     {"dva.abs", abs_mode},
     {"dva.off", off_mode},
