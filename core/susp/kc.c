@@ -288,25 +288,24 @@ void cm_kcPrepare(cmKcChain* c) {
   c->prep = m->kind == CM_KC_LINEAR2D ? 2 : 1;
 }
 
-/* values of a prepared chain for quantities q0i .. q0i + n - 1: 0 + s (k0 + k1 q0 + k2 q1m)
- * (EQ 17-18) as (s k0 + (s k1) q0) + (s q1s k2) q1, the same bits for s, q1s = +-1; the 0 +
- * still turns -0 into +0 */
-static inline void preparedOut(const cmKcChain* c, int q0i, int n, double q0, double q1,
-                               double* v) {
-  const double *k0 = c->pk[0] + q0i, *k1 = c->pk[1] + q0i, *k2 = c->pk[2] + q0i;
-  if (c->prep == 2)
-    for (int i = 0; i < n; i++) v[i] = 0.0 + ((k0[i] + k1[i] * q0) + k2[i] * q1);  /* EQ 18 */
-  else
-    for (int i = 0; i < n; i++) v[i] = 0.0 + (k0[i] + k1[i] * q0);                 /* EQ 17 */
-}
-
 int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
   if (c->prep && c->nkin == 1 && !(load && c->ncom > 0)) {
-    /* the common chain, prepared: derivatives copied, values formed */
-    *out = c->pre;
-    preparedOut(c, CM_KC_TX, 3, q0, q1, out->t);
-    preparedOut(c, CM_KC_RX, 3, q0, q1, out->r);
-    preparedOut(c, CM_KC_QSPRING, CM_KC_NLEN, q0, q1, out->l);
+    /* the common chain, prepared: the derivatives copied; the values 0 + s (k0 + k1 q0 + k2
+     * q1m) (EQ 17-18) as (s k0 + (s k1) q0) + (s q1s k2) q1, the same bits for s, q1s = +-1
+     * (the 0 + still turns -0 into +0), all ten in one loop over a local array (no store can
+     * alias the coefficients: it vectorizes) */
+    const double *k0 = c->pk[0], *k1 = c->pk[1], *k2 = c->pk[2];
+    double v[CM_KC_NQ];
+    if (c->prep == 2)
+      for (int q = 0; q < CM_KC_NQ; q++) v[q] = 0.0 + ((k0[q] + k1[q] * q0) + k2[q] * q1);
+    else
+      for (int q = 0; q < CM_KC_NQ; q++) v[q] = 0.0 + (k0[q] + k1[q] * q0);
+    memcpy(out->t, v + CM_KC_TX, sizeof out->t);
+    memcpy(out->r, v + CM_KC_RX, sizeof out->r);
+    memcpy(out->l, v + CM_KC_QSPRING, sizeof out->l);
+    memcpy(out->dt, c->pre.dt, sizeof out->dt);
+    memcpy(out->dr, c->pre.dr, sizeof out->dr);
+    memcpy(out->dl, c->pre.dl, sizeof out->dl);
     return 0;
   }
   if (c->nkin == 1 && !(load && c->ncom > 0) &&
