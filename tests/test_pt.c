@@ -1650,7 +1650,55 @@ static void pt_cache_converter(void) {
   cm_ptFree(&b);
 }
 
+/* the step's solver with pivoting (zero and small diagonals, rows swapped), sparse and
+ * dense: the residual of A x = b against the matrix kept here, and the same x from a plain
+ * Gauss-Jordan elimination with full row search written in the test */
+static void pt_solve_pivot(void) {
+  unsigned s = 3;
+  for (int t = 0; t < 400; t++) {
+    int n = 1 + t % CM_PT_NA;
+    double A[CM_PT_NA][CM_PT_NA], b[CM_PT_NA], x[CM_PT_NA], G[CM_PT_NA][CM_PT_NA + 1];
+    for (int i = 0; i < n; i++) {
+      for (int j = 0; j < n; j++) {
+        s = s * 1103515245u + 12345u;
+        double r = (double)(s >> 8) / 16777216.0 - 0.5;
+        A[i][j] = (t % 3 == 0 && (i + j) % 3 == 1) ? 0.0 : r;   /* some sparse ones */
+      }
+      if (t % 2) A[i][i] = i == 0 ? 0.0 : 1e-3 * A[i][i];      /* pivoting needed */
+      A[i][(i + 1) % n] += 2.0;                                /* but not singular */
+      b[i] = x[i] = (double)(i + 1) - 0.3 * (double)t;
+    }
+    ENSURE(cm_ptSolveDense(n, (const double (*)[CM_PT_NA])A, x) == 0);
+    for (int i = 0; i < n; i++) {
+      double r = -b[i], sc = fabs(b[i]);
+      for (int j = 0; j < n; j++) r += A[i][j] * x[j], sc += fabs(A[i][j] * x[j]);
+      ENSURE(fabs(r) <= 1e-12 * sc);
+    }
+    /* Gauss-Jordan on [A b] */
+    for (int i = 0; i < n; i++) {
+      for (int j = 0; j < n; j++) G[i][j] = A[i][j];
+      G[i][n] = b[i];
+    }
+    for (int c = 0; c < n; c++) {
+      int p = c;
+      for (int r = c + 1; r < n; r++)
+        if (fabs(G[r][c]) > fabs(G[p][c])) p = r;
+      for (int k = 0; k <= n; k++) { double u = G[c][k]; G[c][k] = G[p][k]; G[p][k] = u; }
+      for (int r = 0; r < n; r++) {
+        if (r == c) continue;
+        double m = G[r][c] / G[c][c];
+        for (int k = c; k <= n; k++) G[r][k] -= m * G[c][k];
+      }
+    }
+    for (int i = 0; i < n; i++) ENSURE_NEAR(x[i], G[i][n] / G[i][i], 1e-9 * (1.0 + fabs(x[i])));
+  }
+  double Z[CM_PT_NA][CM_PT_NA] = {{0.0}}, bz[CM_PT_NA] = {1.0, 1.0};
+  Z[0][1] = 1.0;
+  ENSURE(cm_ptSolveDense(2, (const double (*)[CM_PT_NA])Z, bz) == -1);  /* singular */
+}
+
 const cmtTest test_pt[] = {
+    {"pt_solve_pivot", pt_solve_pivot},
     {"pt_engine_map", pt_engine_map},
     {"pt_engine_linear", pt_engine_linear},
     {"pt_idle_and_stall", pt_idle_and_stall},

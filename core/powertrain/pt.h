@@ -222,6 +222,10 @@ typedef struct cmPtFac {
   int nop;
   int opA[CM_PT_NA * (CM_PT_NA + 1)], opB[CM_PT_NA * (CM_PT_NA + 1)];
   double opM[CM_PT_NA * (CM_PT_NA + 1)];
+  /* the list's two phases: ops 0 .. nel-1 eliminate (nswap of them swaps), then per row r
+   * from N-1 down the subtractions up to divAt[r] and the division at divAt[r] */
+  int nel, nswap;
+  int divAt[CM_PT_NA];
 } cmPtFac;
 
 /* what the step's linear system depends on besides the speeds, built when it changes (a
@@ -342,6 +346,10 @@ void cm_ptSetRolling(cmPt* pt, const double om[4], int gear);
 void cm_ptSetOff(cmPt* pt);
 /* one step of in->dt; 0, or -1 if the inputs are not usable (message in err) */
 int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr);
+/* the step's linear solver on its own (for tests): A (n x n, n <= CM_PT_NA, rows of
+ * CM_PT_NA) x = b by Gauss elimination with partial pivoting, factorized and solved as the
+ * step does (b becomes x); 0, or -1 if A is singular */
+int cm_ptSolveDense(int n, const double A[][CM_PT_NA], double b[CM_PT_NA]);
 /* register the PT.* quantities of pt->o in d; 0 or -1 (message in err) */
 int cm_ptRegister(cmPt* pt, cmDict* d, char* err, size_t nerr);
 

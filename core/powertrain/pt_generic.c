@@ -247,7 +247,7 @@ void cm_ptSetOff(cmPt* pt) {
  * rows, the multipliers (kept in the eliminated lower part) and the upper triangle. The
  * right-hand side is eliminated later (facSolve) with the same operations in the same order,
  * so a kept factorization gives the result of eliminating A and b together, bit for bit */
-static void facBuild(double A[NA][NA], int n, cmPtFac* f) {
+static inline __attribute__((always_inline)) void facBuild(double A[NA][NA], int n, cmPtFac* f) {
   f->N = n;
   f->singular = 0;
   for (int c = 0; c < n; c++) {
@@ -269,14 +269,22 @@ static void facBuild(double A[NA][NA], int n, cmPtFac* f) {
    * and back substitution: swap, b[a] -= m b[c] (a non-zero multiplier or upper entry),
    * b[a] /= diagonal */
   int z = 0;
+  f->nswap = 0;
   for (int c = 0; c < n; c++) {
-    if (f->piv[c] != c) { f->opA[z] = c; f->opB[z] = -2 - f->piv[c]; f->opM[z++] = 0.0; }
+    if (f->piv[c] != c) {
+      f->opA[z] = c;
+      f->opB[z] = -2 - f->piv[c];
+      f->opM[z++] = 0.0;
+      f->nswap++;
+    }
     for (int i = c + 1; i < n; i++)
       if (A[i][c] != 0.0) { f->opA[z] = i; f->opB[z] = c; f->opM[z++] = A[i][c]; }
   }
+  f->nel = z;
   for (int r = n - 1; r >= 0; r--) {
     for (int k = r + 1; k < n; k++)
       if (A[r][k] != 0.0) { f->opA[z] = r; f->opB[z] = k; f->opM[z++] = A[r][k]; }
+    f->divAt[r] = z;
     f->opA[z] = r;
     f->opB[z] = -1;
     f->opM[z++] = A[r][r];
@@ -288,15 +296,37 @@ static void facBuild(double A[NA][NA], int n, cmPtFac* f) {
  * operations of eliminating A and b together and substituting back, in their order, less
  * those with a zero factor (a zero multiplier is skipped there too; a zero upper entry could
  * only turn a -0 into +0): 0, or -1 if the system is singular */
-static int facSolve(const cmPtFac* f, double b[NA]) {
+static inline __attribute__((always_inline)) int facSolve(const cmPtFac* f, double b[NA]) {
   if (f->singular) return -1;
-  for (int z = 0; z < f->nop; z++) {
-    const int a = f->opA[z], c = f->opB[z];
-    if (c >= 0) b[a] -= f->opM[z] * b[c];
-    else if (c == -1) b[a] /= f->opM[z];
-    else { double t = b[a]; b[a] = b[-2 - c]; b[-2 - c] = t; }
+  /* the list in order, by its phases: no test of the kind per operation where the kind is
+   * known (elimination without swaps: subtractions only; back substitution: a row's
+   * subtractions, then its division) */
+  int z = 0;
+  if (f->nswap == 0) {
+    for (; z < f->nel; z++) b[f->opA[z]] -= f->opM[z] * b[f->opB[z]];
+  } else {
+    for (; z < f->nel; z++) {
+      const int a = f->opA[z], c = f->opB[z];
+      if (c >= 0) b[a] -= f->opM[z] * b[c];
+      else { double t = b[a]; b[a] = b[-2 - c]; b[-2 - c] = t; }
+    }
+  }
+  for (int r = f->N - 1; r >= 0; r--) {
+    double br = b[r];
+    for (; z < f->divAt[r]; z++) br -= f->opM[z] * b[f->opB[z]];
+    b[r] = br / f->opM[z++];
   }
   return 0;
+}
+
+int cm_ptSolveDense(int n, const double A[][CM_PT_NA], double b[CM_PT_NA]) {
+  if (n < 1 || n > NA) return -1;
+  double W[NA][NA];
+  cmPtFac f;
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) W[i][j] = A[i][j];
+  facBuild(W, n, &f);
+  return facSolve(&f, b);
 }
 
 /* fmod(x, 2 pi) (exact, so for |x| < 4 pi it is x or x - 2 pi without the library call) */
