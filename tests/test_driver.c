@@ -472,6 +472,8 @@ static void t_lane_path(void) {
       at = 1;
     }
     maxt = fmax(maxt, r.p.ty);
+    /* the first maneuver keeps its offset 0: exactly +0 (not -0) */
+    if (r.dm->manNo == 0) ENSURE(r.dm->out.laneOffset == 0.0 && !signbit(r.dm->out.laneOffset));
   }
   ENSURE(at);
   ENSURE_NEAR(r.dm->out.laneOffset, 2.0, 1e-9);

@@ -594,22 +594,27 @@ static double clamp01(double v) { return v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v; }
  * limit d the offset goes from the one at its start o0 to its own o1 as
  * o0 + (o1 - o0)(1 - cos(pi x/d))/2, otherwise it steps to o1; past the end of a
  * distance-limited maneuver the path continues into the next maneuvers (in their order,
- * jumps are not foreseen) as long as they steer by Driver */
+ * jumps are not foreseen) as long as they steer by Driver; curv NULL: not wanted */
 static double laneOffAt(const cmDrivMan* dm, double x, double* slope, double* curv) {
   double o0 = dm->laneOff0;
-  *slope = *curv = 0.0;
+  *slope = 0.0;
+  if (curv) *curv = 0.0;
   for (int k = dm->cur; k < dm->nman; k++) {
     const cmDmMan* m = &dm->man[k];
     if (m->lat != CM_DM_LAT_DRIVER) return o0;
     if (!(m->dlimit > 0.0)) return m->laneOff;
     if (x <= m->dlimit) {
+      /* a maneuver that keeps the offset (h = +0): o0 + h (1 - cu) is o0 + 0 (1 - cu >= 0)
+       * and h w su is +0 (su >= 0 for pi u in [0, pi]), without the sine and cosine; the
+       * curvature h w^2 cu would carry the sign of cu, so only when it is not wanted */
+      if (!curv && m->laneOff == o0) return o0 + 0.0;
       const double pi = 3.141592653589793;
       double u = x > 0.0 ? x / m->dlimit : 0.0, h = 0.5 * (m->laneOff - o0), w = pi / m->dlimit;
       double su, cu;
       cmu_sincos(pi * u, &su, &cu);
       if (x > 0.0) {
         *slope = h * w * su;
-        *curv = h * w * w * cu;
+        if (curv) *curv = h * w * w * cu;
       }
       return o0 + h * (1.0 - cu);
     }
@@ -669,13 +674,13 @@ static void outputs(cmDrivMan* dm, double tm, double dt) {
   else if (m->lat == CM_DM_LAT_SWEEP) o->steerAng = cm_dmSweepAt(&m->sweep, dm->steer0, tm);
   else if (m->lat == CM_DM_LAT_SINUS) o->steerAng = cm_dmSinusAt(&m->sinus, dm->steer0, tm);
   else if (m->lat == CM_DM_LAT_DRIVER && !dm->noPose) {
-    double v = qv(dm, dm->vxP, dm->vxIdx), sl, sl2, cv;
+    double v = qv(dm, dm->vxP, dm->vxIdx), sl, sl2;
     const cmDmDrvPrm* p = &dm->drv.prm;
     /* the path at the front axle and its curvature at the preview point */
     double xf = dm->manDist + p->wheelbase, xa = xf + cm_dmPreview(p, v);
     cmDmPath path;
-    o->laneOffset = laneOffAt(dm, dm->manDist, &sl, &cv);
-    path.off = laneOffAt(dm, xf, &path.slope, &cv);
+    o->laneOffset = laneOffAt(dm, dm->manDist, &sl, NULL);    /* curvatures not used */
+    path.off = laneOffAt(dm, xf, &path.slope, NULL);
     double offA = laneOffAt(dm, xa, &sl2, &path.curvAhead);
     path.steady = sl == 0.0 && path.slope == 0.0 && sl2 == 0.0 && offA == path.off;
     o->steerAng = cm_dmSteerStep(&dm->drv, qv(dm, dm->txP, dm->txIdx), qv(dm, dm->tyP, dm->tyIdx),
