@@ -56,6 +56,18 @@ static void pd_pedalpos_amplify_park(void) {
   ENSURE_NEAR(bif.pMC, 150.0, 1e-12);
   bif.Pedal = NAN;
   ENSURE(cm_brakeCalc(&b, &bif, 0.001) < 0);
+  /* every valve signal is checked: inf or NaN in any one of the 16 refuses the step, large
+   * finite ones do not */
+  bif.Pedal = 0.5;
+  for (int k = 0; k < 16; k++) {
+    const double bad[3] = {NAN, INFINITY, -INFINITY};
+    for (int j = 0; j < 3; j++) {
+      bif.V[k] = bad[j];
+      ENSURE(cm_brakeCalc(&b, &bif, 0.001) < 0);
+    }
+    bif.V[k] = k % 2 ? -1e308 : 1e308;
+    ENSURE(cm_brakeCalc(&b, &bif, 0.001) == 0);
+  }
   cm_brakeFree(&b);
 }
 

@@ -41,8 +41,14 @@ int cm_brakeCalc(cmBrake* b, tBrakeIF* bif, double dt) {
   if (!isfinite(bif->Pedal) || !isfinite(bif->Park) || !isfinite(bif->pMC_in) ||
       !isfinite(bif->BooSignal) || !(dt >= 0.0))
     return -1;
-  for (int k = 0; k < 16; k++)
-    if (!isfinite(bif->V[k])) return -1;
+  /* the 16 valve signals at once: 0 x is 0 for finite x, NaN for inf and NaN; two sums
+   * (even and odd signals) that the compiler keeps in one vector register */
+  double z[2] = {0.0, 0.0};
+  for (int k = 0; k < 16; k += 2) {
+    z[0] += 0.0 * bif->V[k];
+    z[1] += 0.0 * bif->V[k + 1];
+  }
+  if (!(z[0] == 0.0 && z[1] == 0.0)) return -1;
   bif->Pedal = clip01(bif->Pedal);
   bif->Park = clip01(bif->Park);
   int rc = -1;
