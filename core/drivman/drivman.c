@@ -761,11 +761,15 @@ static int dmCalc(void* self, const cmStepCtx* ctx) {
     startMan(dm, dm->cur + 1, t, s);
   }
   /* a jump starts the target at once; bounded so that a jump loop cannot hang a cycle */
-  int jmp = runCmds(dm, dm->gcmd0, dm->ngcmd, t - dm->tglob0, s - dm->dglob0, ctx, &warn);
+  /* no commands: runCmds would return -1 (nothing to run) */
+  int jmp = dm->ngcmd > 0
+                ? runCmds(dm, dm->gcmd0, dm->ngcmd, t - dm->tglob0, s - dm->dglob0, ctx, &warn)
+                : -1;
   for (int guard = 0; guard <= dm->nman && jmp != -3; guard++) {
     if (jmp >= 0) startMan(dm, jmp, t, s);
     const cmDmMan* m = &dm->man[dm->cur];
-    jmp = runCmds(dm, m->cmd0, m->ncmd, t - dm->tman0, s - dm->dman0, ctx, &warn);
+    jmp = m->ncmd > 0 ? runCmds(dm, m->cmd0, m->ncmd, t - dm->tman0, s - dm->dman0, ctx, &warn)
+                      : -1;
     if (jmp < 0) break;
   }
   if (jmp == -3) return -1;   /* LogErrS with ErrorClass abort */
