@@ -54,6 +54,12 @@ void cm_tireMF52CfgDefaults(cmTireMF52Cfg* cfg) {
 
 /* ------------------------------------------------------------ the lane block */
 
+/* lane k of a mask: all bits set (a NaN pattern, only ever copied and used bitwise) or 0 */
+static void lanesMask(double* m, int k, int on) {
+  unsigned long long b = on ? ~0ull : 0ull;
+  memcpy(&m[k], &b, sizeof b);
+}
+
 /* the derived values of lane k (CM_MF52_LANE_DERIVED) from a coefficient set and options */
 static void lanesDerived(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c,
                          const cmTireMF52Cfg* g) {
@@ -63,9 +69,22 @@ static void lanesDerived(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c,
   L->vlow[k] = c->VXLOW > CM_TIRE_VFLOOR ? c->VXLOW : CM_TIRE_VFLOOR;
   L->vlowT[k] = c->VXLOW > 0 ? c->VXLOW : 1.0;
   L->mirror[k] = g->side != c->TYRESIDE ? -1.0 : 1.0;
-  L->transient[k] = g->transient ? 1.0 : 0.0;
   L->vmk[k] = g->vMinSlip > CM_TIRE_VFLOOR ? g->vMinSlip : CM_TIRE_VFLOOR;
   L->vma[k] = g->vMinAlpha > CM_TIRE_VFLOOR ? g->vMinAlpha : CM_TIRE_VFLOOR;
+  L->cx[k] = c->PCX1 * c->LCX;                                            /* EQ 109 */
+  L->cy[k] = c->PCY1 * c->LCY;                                            /* EQ 121 */
+  L->r0fz0[k] = c->UNLOADED_RADIUS / L->fz0[k];                           /* EQ 144, 192 */
+  L->kyaF[k] = c->PKY1 * L->fz0[k];                                       /* EQ 130 */
+  L->kyaD[k] = c->PKY2 * L->fz0[k];                                       /* EQ 130 */
+  L->sgaD[k] = c->PTY2 * L->fz0[k];                                       /* EQ 193 */
+  L->nPTX3[k] = -c->PTX3;                                                 /* EQ 192 */
+  L->qsxv[k] = c->QSX1 * c->LVMX;                                         /* EQ 185 */
+  L->gyrc[k] = c->QTZ1 * c->LGYR * c->MBELT;                              /* EQ 198 */
+  L->rhofz0[k] = c->FNOMIN / c->VERTICAL_STIFFNESS;                       /* EQ 99 */
+  lanesMask(L->reOk, k, c->VERTICAL_STIFFNESS > 0 && c->FNOMIN > 0);      /* EQ 98 */
+  lanesMask(L->fz0ok, k, L->fz0[k] > 0);
+  lanesMask(L->transient, k, g->transient != 0);
+  lanesMask(L->qsy0, k, c->QSY1 == 0 && c->QSY2 == 0);                    /* EQ 189 */
 }
 
 /* lane k of the lane block from one coefficient set and the tire's options */
@@ -119,6 +138,7 @@ typedef struct MFOut {
 
 #define V1(x) cmv_set1(x)
 #define LC(name) cmv_load(L->name)
+#define LM(name) ((cmv4u)cmv_load(L->name))   /* a mask of the lane block */
 
 /* x > 0: 1, x < 0: -1, else 0 (NaN: 0) */
 CMV_INLINE cmv4d vSgn_(const cmv4d* x_p) {
@@ -165,7 +185,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d gamma = cmv_load(P->gamma), calpha = cmv_load(P->calpha);
   cmv4d r0 = LC(UNLOADED_RADIUS);
   cmv4d fz0 = LC(fz0);                                                    /* EQ 94 */
-  cmv4u valid = cmv_gt(fz, zero) & cmv_gt(fz0, zero);
+  cmv4u valid = cmv_gt(fz, zero) & LM(fz0ok);
   cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
   /* EQ 202: mu_road / lambda_mu replaces lambda_mu where the spec lists it */
   cmv4d mu = cmv_max(cmv_load(P->mu), zero);
@@ -181,7 +201,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d gx = gamma * LC(LGAX);                                            /* EQ 118 */
   cmv4d shx = (LC(PHX1) + LC(PHX2) * dfz) * LC(LHX);                      /* EQ 115 */
   cmv4d kx = kappa + shx;                                                 /* EQ 108 */
-  cmv4d cx = LC(PCX1) * LC(LCX);                                          /* EQ 109 */
+  cmv4d cx = LC(cx);                                                      /* EQ 109 */
   cmv4d mux = vPos((LC(PDX1) + LC(PDX2) * dfz) * (1.0 - LC(PDX3) * gx * gx) * lmux); /* EQ 117 */
   cmv4d dx = mux * fz;                                                    /* EQ 110, zeta1 = 1 */
   cmv4d ex = vCapE((LC(PEX1) + LC(PEX2) * dfz + LC(PEX3) * dfz * dfz) *
@@ -194,12 +214,12 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d gy = gamma * LC(LGAY);                                            /* EQ 131 */
   cmv4d shy = (LC(PHY1) + LC(PHY2) * dfz) * LC(LHY) + LC(PHY3) * gy;      /* EQ 132 */
   cmv4d ay = alpha + shy;                                                 /* EQ 120 */
-  cmv4d cy = LC(PCY1) * LC(LCY);                                          /* EQ 121 */
+  cmv4d cy = LC(cy);                                                      /* EQ 121 */
   cmv4d muy = vPos((LC(PDY1) + LC(PDY2) * dfz) * (1.0 - LC(PDY3) * gy * gy) * lmuy); /* EQ 123 */
   cmv4d dy = muy * fz;                                                    /* EQ 122, zeta2 = 1 */
   cmv4d ey = vCapE((LC(PEY1) + LC(PEY2) * dfz) *
                    (1.0 - (LC(PEY3) + LC(PEY4) * gy) * vSgn(ay)) * LC(LEY)); /* EQ 124 */
-  cmv4d kya = LC(PKY1) * fz0 * vSin2Atan(fz / (LC(PKY2) * fz0)) *
+  cmv4d kya = LC(kyaF) * vSin2Atan(fz / LC(kyaD)) *
               (1.0 - LC(PKY3) * cmv_abs(gy)) * LC(LKY);                   /* EQ 130 */
   cmv4d by = kya / vPlusEps(cy * dy);                                     /* EQ 127 */
   cmv4d svy = fz * ((LC(PVY1) + LC(PVY2) * dfz) * LC(LVY) +
@@ -217,7 +237,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
              (1.0 + LC(QBZ4) * gz + LC(QBZ5) * cmv_abs(gz)) * LC(LKY) /
              cmv_max(lmuy, V1(MF_EPS));                                   /* EQ 150 */
   cmv4d ct = LC(QCZ1);                                                    /* EQ 143 */
-  cmv4d dt0 = fz * (r0 / fz0) * (LC(QDZ1) + LC(QDZ2) * dfz) * LC(LTR);    /* EQ 144, no sgn Vcx */
+  cmv4d dt0 = fz * LC(r0fz0) * (LC(QDZ1) + LC(QDZ2) * dfz) * LC(LTR);    /* EQ 144, no sgn Vcx */
   cmv4d dtt = dt0 * (1.0 + LC(QDZ3) * gz + LC(QDZ4) * gz * gz);           /* EQ 152, zeta5 = 1 */
   cmv4d br = LC(brc) + LC(QBZ10) * by * cy;                               /* EQ 147, zeta6 = 1 */
   cmv4d dr = fz * r0 * ((LC(QDZ6) + LC(QDZ7) * dfz) * LC(LRES) +
@@ -290,14 +310,13 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d mz = mzp + mzr + s * fx;                                          /* EQ 173 */
 
   /* overturning couple, 10.4.12 */
-  cmv4d mx = fz * r0 * (LC(QSX1) * LC(LVMX) - LC(QSX2) * gamma + LC(QSX3) * fy / fz0) *
+  cmv4d mx = fz * r0 * (LC(qsxv) - LC(QSX2) * gamma + LC(QSX3) * fy / fz0) *
              LC(LMX);                                                     /* EQ 185 */
 
   /* rolling resistance, 10.4.13; it opposes the rolling direction and fades
    * out below VXLOW so that a wheel at rest is not driven backwards */
   cmv4d vq = cmv_load(P->vcx) / LC(vref);
-  cmv4u qsy0 = cmv_eq(LC(QSY1), zero) & cmv_eq(LC(QSY2), zero);
-  cmv4d my = cmv_sel(qsy0, r0 * (svx + kxk * shx),                        /* EQ 189 */
+  cmv4d my = cmv_sel(LM(qsy0), r0 * (svx + kxk * shx),                        /* EQ 189 */
                      -fz * r0 * (LC(QSY1) + LC(QSY2) * fx / fz0 + LC(QSY3) * cmv_abs(vq) +
                                  LC(QSY4) * vq * vq * vq * vq) * LC(LMY)); /* EQ 188 */
   cmv4d ramp = cmv_load(P->vr) / LC(vlow);
@@ -337,9 +356,9 @@ CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
   cmv4d fz = *fz_p;
   cmv4d cz = LC(VERTICAL_STIFFNESS), r0 = LC(UNLOADED_RADIUS);
   cmv4d rho = cmv_max(fz, V1(0)) / cz;                                    /* EQ 97 */
-  cmv4d rhofz0 = LC(FNOMIN) / cz;                                         /* EQ 99 */
+  cmv4d rhofz0 = LC(rhofz0);                                              /* EQ 99 */
   cmv4d rhod = rho / rhofz0;                                              /* EQ 100 */
-  return cmv_sel(cmv_gt(cz, V1(0)) & cmv_gt(LC(FNOMIN), V1(0)),
+  return cmv_sel(LM(reOk),
                  r0 - rhofz0 * (LC(FREFF) * rhod + LC(DREFF) * cmv_atan(LC(BREFF) * rhod)),
                  r0);                                                     /* EQ 98 */
 }
@@ -373,13 +392,13 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
 
   /* relaxation, EQ 190-197 */
   cmv4d h = cmv_load(I->dt);
-  cmv4u trOpt = cmv_ne(LC(transient), zero);
-  cmv4u tr = trOpt & cmv_gt(h, zero) & cmv_gt(fz, zero) & cmv_gt(fz0, zero);
+  cmv4u trOpt = LM(transient);
+  cmv4u tr = trOpt & cmv_gt(h, zero) & cmv_gt(fz, zero) & LM(fz0ok);
   cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
   cmv4d ekx = cmv_exp(LC(PKX3) * dfz);                                    /* of EQ 113 */
-  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * cmv_exp(-LC(PTX3) * dfz) * (r0 / fz0) *
+  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * cmv_exp(LC(nPTX3) * dfz) * LC(r0fz0) *
              LC(LSGKP);                                                   /* EQ 192 */
-  cmv4d sa = LC(PTY1) * vSin2Atan(fz / (LC(PTY2) * fz0)) *
+  cmv4d sa = LC(PTY1) * vSin2Atan(fz / LC(sgaD)) *
              (1.0 - LC(PKY3) * cmv_abs(gamma)) * r0 * LC(LFZO) * LC(LSGAL); /* EQ 193 */
   cmv4d u0 = cmv_load(I->u), v0 = cmv_load(I->v);
   /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
@@ -428,7 +447,7 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
   dFxdOm = cmv_sel(cmv_gt(dFxdOm, zero), dFxdOm * slope, dFxdOm);
   /* gyroscopic couple, EQ 198-201 */
   cmv4u gyr = trOpt & cmv_gt(fz, zero);
-  cmv4d mzg = cmv_and(gyr, LC(QTZ1) * LC(LGYR) * LC(MBELT) * vr * dvdt *
+  cmv4d mzg = cmv_and(gyr, LC(gyrc) * vr * dvdt *
                                cmv_load(R.cosBr));                        /* EQ 198, EQ 199 */
   cmv4d mz = cmv_load(R.mz);
   mz = cmv_sel(gyr, mz + mzg, mz);                                        /* EQ 201 */
@@ -458,6 +477,7 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
 }
 
 #undef LC
+#undef LM
 #undef V1
 
 /* the kernels twice: the baseline instruction set, and on x86-64 an AVX2 clone (one

@@ -165,8 +165,10 @@ void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out);
   X(QTZ1) X(LGYR) X(MBELT)
 
 /* the values derived from the coefficients and the tire's options, a lane per tire */
-#define CM_MF52_LANE_DERIVED(X) \
-  X(fz0) X(brc) X(vref) X(vlow) X(vlowT) X(mirror) X(transient) X(vmk) X(vma)
+#define CM_MF52_LANE_DERIVED(X)                                                           \
+  X(fz0) X(brc) X(vref) X(vlow) X(vlowT) X(mirror) X(transient) X(vmk) X(vma) X(cx) X(cy) \
+  X(r0fz0) X(kyaF) X(kyaD) X(sgaD) X(nPTX3) X(qsxv) X(gyrc) X(rhofz0) X(reOk) X(fz0ok)   \
+  X(qsy0)
 
 /* structure of arrays: name[k] is the coefficient of lane k; plain doubles (any allocator's
  * alignment will do) */
@@ -180,8 +182,21 @@ typedef struct cmTireMF52Lanes {
   double vlow[4];             /* VXLOW floored at CM_TIRE_VFLOOR, the rolling-resistance ramp */
   double vlowT[4];            /* VXLOW (<= 0: 1 m/s), the low-speed damping of the relaxation */
   double mirror[4];           /* -1: cfg.side differs from TYRESIDE (mirrored), else 1 */
-  double transient[4];        /* cfg.transient as 1 or 0 */
+  double transient[4];        /* a mask: all bits set where cfg.transient, else 0 */
   double vmk[4], vma[4];      /* cfg.vMinSlip, cfg.vMinAlpha floored at CM_TIRE_VFLOOR */
+  /* products and quotients of coefficients alone, the same operation on the same operands
+   * as in the equations (so the same bits), computed here once instead of every call */
+  double cx[4], cy[4];        /* PCX1 LCX (EQ 109), PCY1 LCY (EQ 121) */
+  double r0fz0[4];            /* UNLOADED_RADIUS / fz0 (EQ 144, EQ 192) */
+  double kyaF[4], kyaD[4];    /* PKY1 fz0, PKY2 fz0 (EQ 130) */
+  double sgaD[4];             /* PTY2 fz0 (EQ 193) */
+  double nPTX3[4];            /* -PTX3 (EQ 192) */
+  double qsxv[4];             /* QSX1 LVMX (EQ 185) */
+  double gyrc[4];             /* QTZ1 LGYR MBELT (EQ 198) */
+  double rhofz0[4];           /* FNOMIN / VERTICAL_STIFFNESS (EQ 99) */
+  /* masks (all bits set or 0): EQ 97-100 apply (stiffness and FNOMIN > 0); fz0 > 0;
+   * QSY1 = QSY2 = 0 (EQ 189 instead of 188) */
+  double reOk[4], fz0ok[4], qsy0[4];
 } cmTireMF52Lanes;
 
 /* coefficient lanes (structure of arrays), prepared once, and the tires of the lanes */
