@@ -231,11 +231,53 @@ static void helpers(void) {
   ENSURE(cmv_any(cmv_gt(x, cmv_set1(1.9))) && !cmv_any(cmv_gt(x, cmv_set1(2.0))));
 }
 
+/* the Chk forms: in range the bits of the plain forms, and exactly the lanes out of range
+ * (|x| > CMU_FM_TRIGMAX, |x| > CMV_EXPMAX, inf, NaN) or-ed into the mask, which they never
+ * clear; the plain forms give libm's values there */
+static void chk_forms(void) {
+  const double in[] = {0.3, -2.5, 1e-9, 700.0, -0.0, 4.0e4, 0.4375, -699.9};
+  const double out[] = {1e6, -1e22, INFINITY, -INFINITY, NAN, 700.5, -1e300, 2.5e5};
+  for (size_t i = 0; i < 8; i++) {
+    for (unsigned pat = 0; pat < 16; pat++) {   /* lanes out where pat has a bit */
+      cmv4d x;
+      for (int k = 0; k < 4; k++) {
+        size_t j = (i + (size_t)k) % 8;
+        x[k] = pat >> k & 1u ? out[j] : in[j];
+      }
+      cmv4u chk = {0, 0, 0, 0};
+      cmv4d s, c, sp, cp;
+      cmv_sincosChk(x, &s, &c, &chk);
+      cmv_sincos(x, &sp, &cp);
+      cmv4d t = cmv_tanChk(x, &chk), tp = cmv_tan(x);
+      cmv4d s2 = cmv_sinChk(x, &chk), c2 = cmv_cosChk(x, &chk);
+      cmv4u chkE = {0, 0, 0, 0};
+      cmv4d e = cmv_expChk(x, &chkE), ep = cmv_exp(x);
+      for (int k = 0; k < 4; k++) {
+        int trigOut = !(fabs(x[k]) <= CMU_FM_TRIGMAX), expOut = !(fabs(x[k]) <= CMV_EXPMAX);
+        ENSURE((chk[k] != 0) == trigOut && (chk[k] == 0 || chk[k] == ~0ull));
+        ENSURE((chkE[k] != 0) == expOut && (chkE[k] == 0 || chkE[k] == ~0ull));
+        if (!trigOut)
+          ENSURE(sameBits(s[k], sp[k]) && sameBits(c[k], cp[k]) && sameBits(t[k], tp[k]) &&
+                 sameBits(s2[k], sp[k]) && sameBits(c2[k], cp[k]));
+        else
+          ENSURE(ln_ulpErr(sp[k], sin(x[k])) == 0 && ln_ulpErr(tp[k], tan(x[k])) == 0);
+        if (!expOut) ENSURE(sameBits(e[k], ep[k]));
+        else ENSURE(ln_ulpErr(ep[k], exp(x[k])) == 0);
+      }
+      /* an or: a set lane stays set */
+      cmv4u all = {~0ull, ~0ull, ~0ull, ~0ull};
+      (void)cmv_expChk(x, &all);
+      ENSURE(all[0] == ~0ull && all[1] == ~0ull && all[2] == ~0ull && all[3] == ~0ull);
+    }
+  }
+}
+
 const cmtTest test_fastmath_vec[] = {
     {"fastmath_vec.helpers", helpers},
     {"fastmath_vec.atan_range", atan_range},
     {"fastmath_vec.trig_range", trig_range},
     {"fastmath_vec.exp_range", exp_range},
     {"fastmath_vec.lanes_independent", lanes_independent},
+    {"fastmath_vec.chk_forms", chk_forms},
     {NULL, NULL},
 };

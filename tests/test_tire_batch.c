@@ -242,6 +242,50 @@ static void isa_identical(void) {
   }
 }
 
+/* lanes whose sin, cos, tan or exp arguments leave the polynomials' range (a huge camber:
+ * tan of alpha_t, EQ 136-137; a huge load: the exponentials of EQ 113, 192): the kernel
+ * collects them and evaluates the batch again with libm for them; the bits are those of the
+ * kernel that checks at every call (isa 3), also for the lanes beside them */
+static void range_recheck(void) {
+  cmTireMF52Coef c[4];
+  cmTireMF52Cfg g[4];
+  cmTireMF52 a[4], s[4];
+  if (twins(c, g, a, s) != 0) return;
+  cmTireMF52* const ta[4] = {&a[0], &a[1], &a[2], &a[3]};
+  cmTireMF52* const ts[4] = {&s[0], &s[1], &s[2], &s[3]};
+  cmTireMF52Batch ba, bs;
+  cm_tireMF52BatchInit(&ba, ta, 4);
+  cm_tireMF52BatchInit(&bs, ts, 4);
+  double re = cm_tireMF52Re(&c[0], 4000);
+  int outLanes = 0;
+  for (int step = 0; step < 4000; step++) {
+    cmTireIn in[4];
+    cmTireOut oa[4], os[4];
+    for (int k = 0; k < 4; k++) {
+      in[k] = randIn(re);
+      double r = urand();
+      if (r < 0.1) in[k].camber = uni(1e6, 1e18) * (urand() < 0.5 ? -1 : 1);
+      else if (r < 0.2) in[k].fz = uni(1e6, 1e9);
+      if (r < 0.2) outLanes++;
+    }
+    unsigned active = (unsigned)(urand() * 16) & 0xfu;
+    cm_tireMF52BatchEvalIsa(&ba, active, in, oa, 0);
+    cm_tireMF52BatchEvalIsa(&bs, active, in, os, 3);
+    for (int k = 0; k < 4; k++) {
+      if (!(active >> k & 1u)) continue;
+      if (!sameBits(&oa[k], &os[k], sizeof os[k]) || !sameBits(&a[k].u, &s[k].u, sizeof a[k].u) ||
+          !sameBits(&a[k].v, &s[k].v, sizeof a[k].v)) {
+        cmt_fail(__FILE__, __LINE__,
+                 "step %d lane %d (camber %g, Fz %g): Fx %.17g Mz %.17g, checked %.17g %.17g",
+                 step, k, in[k].camber, in[k].fz, oa[k].F[0], oa[k].T[2], os[k].F[0],
+                 os[k].T[2]);
+        return;
+      }
+    }
+  }
+  ENSURE(outLanes > 500);
+}
+
 /* finite inputs give finite outputs on every lane, also where a branch of the scalar model
  * would have skipped the computation (the blended-away lanes may hold inf or NaN inside) */
 static void finite_outputs(void) {
@@ -277,5 +321,6 @@ const cmtTest test_tire_batch[] = {
     {"tire_batch.reinit_after_change", reinit_after_change},
     {"tire_batch.isa_identical", isa_identical},
     {"tire_batch.finite_outputs", finite_outputs},
+    {"tire_batch.range_recheck", range_recheck},
     {NULL, NULL},
 };

@@ -139,6 +139,12 @@ typedef struct MFOut {
 #define V1(x) cmv_set1(x)
 #define LC(name) cmv_load(L->name)
 #define LM(name) ((cmv4u)cmv_load(L->name))   /* a mask of the lane block */
+/* sin, cos, tan, exp with the range check of util/vec4.h: chk NULL checks each call, else
+ * the lanes out of range are collected in *chk (the kernel evaluates again where any was) */
+#define SIN(x) cmv_sinChk((x), chk)
+#define COS(x) cmv_cosChk((x), chk)
+#define TAN(x) cmv_tanChk((x), chk)
+#define EXP(x) cmv_expChk((x), chk)
 
 /* x > 0: 1, x < 0: -1, else 0 (NaN: 0) */
 CMV_INLINE cmv4d vSgn_(const cmv4d* x_p) {
@@ -179,7 +185,7 @@ CMV_INLINE cmv4d vSin2Atan_(const cmv4d* u_p) {
 /* the steady state (EQ 94-189, 202) of four lanes; the scalar model's branches are blends
  * (a lane with Fz <= 0 computes like the others and is zeroed at the end). docs/MODELS.md
  * says how the flattened equations were read. */
-CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) {
+CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, cmv4u* chk) {
   const cmv4d zero = V1(0), one = V1(1);
   cmv4d fz = cmv_load(P->fz), kappa = cmv_load(P->kappa), alpha = cmv_load(P->alpha);
   cmv4d gamma = cmv_load(P->gamma), calpha = cmv_load(P->calpha);
@@ -266,7 +272,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d iX = cmv_atan(pX), iY = cmv_atan(pY), iT0 = cmv_atan(pT0);
   cmv4d iG0 = cmv_atan(pG0), iG1 = cmv_atan(pG1), iK0 = cmv_atan(pK0), iK1 = cmv_atan(pK1);
   cmv4d iEt = cmv_atan(bt * ct * at), iV = cmv_atan(LC(RVY6) * kappa);
-  cmv4d ta = cmv_tan(at), tr = cmv_tan(ar);
+  cmv4d ta = TAN(at), tr = TAN(ar);
   cmv4d et = vCapE((LC(QEZ1) + LC(QEZ2) * dfz + LC(QEZ3) * dfz * dfz) *
                    (1.0 + (LC(QEZ4) + LC(QEZ5) * gz) * (2 / MF_PI) * iEt)); /* EQ 146 */
 
@@ -282,11 +288,11 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d areq = cmv_atan(cmv_sqrt(tr * tr + kr * kr * kappa * kappa)) * vSgn(ar); /* EQ 183 */
 
   /* wave 3: the sines and cosines, and the inner atan of EQ 175 */
-  cmv4d fx0 = dx * cmv_sin(aX) + svx;                                     /* EQ 107 */
-  cmv4d fy0 = dy * cmv_sin(aY) + svy;                                     /* EQ 119 */
-  cmv4d cT0 = cmv_cos(aT0), gxa0 = cmv_cos(aG0), cG1 = cmv_cos(aG1);     /* EQ 135, 156, 155 */
-  cmv4d gyk0 = cmv_cos(aK0), cK1 = cmv_cos(aK1);                          /* EQ 164, 163 */
-  cmv4d sV = cmv_sin(LC(RVY5) * iV);                                      /* EQ 172 */
+  cmv4d fx0 = dx * SIN(aX) + svx;                                     /* EQ 107 */
+  cmv4d fy0 = dy * SIN(aY) + svy;                                     /* EQ 119 */
+  cmv4d cT0 = COS(aT0), gxa0 = COS(aG0), cG1 = COS(aG1);     /* EQ 135, 156, 155 */
+  cmv4d gyk0 = COS(aK0), cK1 = COS(aK1);                          /* EQ 164, 163 */
+  cmv4d sV = SIN(LC(RVY5) * iV);                                      /* EQ 172 */
   cmv4d pT = bt * ateq, iT = cmv_atan(pT);                                /* EQ 175 */
 
   cmv4d t0 = dtt * cT0 * calpha;                                          /* EQ 135 */
@@ -303,7 +309,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d s = r0 * (LC(SSZ1) + LC(SSZ2) * (fy / fz0) + (LC(SSZ3) + LC(SSZ4) * dfz) * gz) *
             LC(LS);                                                       /* EQ 178 */
   cmv4d fyp = fy - svyk;                                                  /* EQ 176 */
-  cmv4d t = dtt * cmv_cos(ct * cmv_atan(pT - et * (pT - iT))) * calpha;   /* EQ 175 */
+  cmv4d t = dtt * COS(ct * cmv_atan(pT - et * (pT - iT))) * calpha;   /* EQ 175 */
   cmv4d mzp = -t * fyp;                                                   /* EQ 174 */
   cmv4d cosBr = vCosAtan(br * areq);
   cmv4d mzr = dr * cosBr * calpha;                                        /* EQ 181 */
@@ -338,9 +344,10 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
 
 /* the steady state alone (cm_tireMF52Steady): the point's exponential first */
 CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
+  cmv4u* chk = NULL;   /* the range checks at each call */
   cmv4d fz0 = LC(fz0);
-  cmv_store(P->ekx, cmv_exp(LC(PKX3) * ((cmv_load(P->fz) - fz0) / fz0)));  /* EQ 95, EQ 113 */
-  steadyLanes(L, P, R);
+  cmv_store(P->ekx, EXP(LC(PKX3) * ((cmv_load(P->fz) - fz0) / fz0)));  /* EQ 95, EQ 113 */
+  steadyLanes(L, P, R, chk);
 }
 
 /* |x| <= lim, the sign kept (relaxation states, tire_slip.c) */
@@ -370,7 +377,7 @@ CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
  * branches as blends), the effective rolling radius (EQ 97-100), the relaxation (EQ
  * 190-197), the steady state and the gyroscopic couple (EQ 198-201). Lanes with Fz <= 0 or
  * without the transient option compute the same and keep what the scalar code keeps. */
-CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
+CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, cmv4u* chk) {
   const cmv4d zero = V1(0);
   /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
   cmv4d m = LC(mirror);
@@ -395,8 +402,8 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
   cmv4u trOpt = LM(transient);
   cmv4u tr = trOpt & cmv_gt(h, zero) & cmv_gt(fz, zero) & LM(fz0ok);
   cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
-  cmv4d ekx = cmv_exp(LC(PKX3) * dfz);                                    /* of EQ 113 */
-  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * cmv_exp(LC(nPTX3) * dfz) * LC(r0fz0) *
+  cmv4d ekx = EXP(LC(PKX3) * dfz);                                    /* of EQ 113 */
+  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * EXP(LC(nPTX3) * dfz) * LC(r0fz0) *
              LC(LSGKP);                                                   /* EQ 192 */
   cmv4d sa = LC(PTY1) * vSin2Atan(fz / LC(sgaD)) *
              (1.0 - LC(PKY3) * cmv_abs(gamma)) * r0 * LC(LFZO) * LC(LSGAL); /* EQ 193 */
@@ -436,7 +443,7 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
   cmv_store(P.vr, vr);
   cmv_store(P.calpha, vCosAtan(tanAlphaT));                               /* EQ 135/149/175/181 */
   cmv_store(P.ekx, ekx);
-  steadyLanes(L, &P, &R);
+  steadyLanes(L, &P, &R, chk);
 
   cmv4d fx = cmv_load(R.fx);
   /* cm_tireSlopeLow: Kxk in the linear range, max(|Fx|, mu Fz) / |kappa'| once sliding */
@@ -478,6 +485,10 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
 
 #undef LC
 #undef LM
+#undef SIN
+#undef COS
+#undef TAN
+#undef EXP
 #undef V1
 
 /* the kernels twice: the baseline instruction set, and on x86-64 an AVX2 clone (one
@@ -491,13 +502,25 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
 #define CM_MF52_AVX2 0
 #endif
 
-static void evalBase(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) { evalBody(L, I, O); }
+/* the kernel with the range check at each call of sin, cos, tan, exp: the rare path of the
+ * kernels below, which collect the lanes out of range and test them once */
+__attribute__((noinline)) static void evalSafe(const cmTireMF52Lanes* L, const MFIn* I,
+                                               MFOut* O) {
+  evalBody(L, I, O, NULL);
+}
+static void evalBase(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
+  cmv4u chk = {0, 0, 0, 0};
+  evalBody(L, I, O, &chk);
+  if (cmv_any(chk)) evalSafe(L, I, O);   /* O rewritten entirely, I unchanged */
+}
 static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) { steadyOnly(L, P, R); }
 
 #if CM_MF52_AVX2
 __attribute__((target("avx2"))) static void evalAvx2(const cmTireMF52Lanes* L, const MFIn* I,
                                                      MFOut* O) {
-  evalBody(L, I, O);
+  cmv4u chk = {0, 0, 0, 0};
+  evalBody(L, I, O, &chk);
+  if (cmv_any(chk)) evalSafe(L, I, O);
 }
 __attribute__((target("avx2"))) static void steadyAvx2(const cmTireMF52Lanes* L, MFPts* P,
                                                        MFRes* R) {
@@ -546,6 +569,10 @@ static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireM
 }
 
 static void kernelEval(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, int isa) {
+  if (isa == 3) {   /* tests: the range checked at each call */
+    evalSafe(L, I, O);
+    return;
+  }
 #if CM_MF52_AVX2
   if (useAvx2(isa)) {
     evalAvx2(L, I, O);

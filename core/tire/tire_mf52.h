@@ -219,7 +219,9 @@ void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in
 
 /* for tests and benchmarks: the same with the kernel's instruction set chosen, isa 0 as
  * cm_tireMF52BatchEval (AVX2 where the processor has it), 1 the baseline (SSE2 on x86-64),
- * 2 AVX2 (the baseline where there is no AVX2 clone or processor support);
+ * 2 AVX2 (the baseline where there is no AVX2 clone or processor support), 3 the baseline
+ * kernel with the range check of sin, cos, tan, exp at each call (the others test the lanes
+ * out of range once and evaluate again with this one where there was any);
  * cm_tireMF52HaveAvx2() says whether isa 2 runs the AVX2 clone */
 void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
                              cmTireOut out[], int isa);

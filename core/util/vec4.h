@@ -319,7 +319,7 @@ CMV_INLINE cmv4u cmv_fmOut_(const cmv4d* x_p) {
 
 /* sin and cos: quadrant n mod 4 picks (sin r, cos r), (cos r, -sin r), (-sin r, -cos r),
  * (-cos r, sin r); sin r as r (1 + z g), so -0 stays -0 */
-CMV_INLINE void cmv_sincos_(const cmv4d* x_p, cmv4d* s, cmv4d* c) {
+CMV_INLINE void cmv_sincosChk_(const cmv4d* x_p, cmv4d* s, cmv4d* c, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4u q;
   cmv4d r = cmv_fmReduce(x, &q), z = r * r;
@@ -328,18 +328,19 @@ CMV_INLINE void cmv_sincos_(const cmv4d* x_p, cmv4d* s, cmv4d* c) {
   *s = cmv_xorsign(cmv_sel(odd, cr, sr), q << 62);
   *c = cmv_xorsign(cmv_sel(odd, sr, cr), (q + 1) << 62);
   cmv4u out = cmv_fmOut(x);
-  if (cmv_any(out))
+  if (chk) *chk |= out;
+  else if (cmv_any(out))
     for (int k = 0; k < 4; k++)
       if (out[k]) {
         (*s)[k] = sin(x[k]);
         (*c)[k] = cos(x[k]);
       }
 }
-#define cmv_sincos(x, s, c) cmv_sincos_((const cmv4d[1]){(x)}, (s), (c))
+#define cmv_sincosChk(x, s, c, chk) cmv_sincosChk_((const cmv4d[1]){(x)}, (s), (c), (chk))
 
 /* tan: sin r / cos r, or -cos r / sin r in the odd quadrants; sin r as r + r z g (half an
  * ulp better for the quotient, as cmu_tan); 0 and -0 returned as they are */
-CMV_INLINE cmv4d cmv_tan_(const cmv4d* x_p) {
+CMV_INLINE cmv4d cmv_tanChk_(const cmv4d* x_p, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4u q;
   cmv4d r = cmv_fmReduce(x, &q), z = r * r;
@@ -348,12 +349,13 @@ CMV_INLINE cmv4d cmv_tan_(const cmv4d* x_p) {
   cmv4d t = cmv_sel(odd, -cr, sr) / cmv_sel(odd, sr, cr);
   t = cmv_sel(cmv_eq(x, cmv_set1(0)), x, t);
   cmv4u out = cmv_fmOut(x);
-  if (cmv_any(out))
+  if (chk) *chk |= out;
+  else if (cmv_any(out))
     for (int k = 0; k < 4; k++)
       if (out[k]) t[k] = tan(x[k]);
   return t;
 }
-#define cmv_tan(x) cmv_tan_((const cmv4d[1]){(x)})
+#define cmv_tanChk(x, chk) cmv_tanChk_((const cmv4d[1]){(x)}, (chk))
 
 /* exp r = 1 + r + r^2/2 + r^3 g(r) on |r| <= ln2/2, g = E0 + r E1 + ... + r^10 E10 */
 #define CMV_E0 0x1.5555555555555p-3
@@ -375,7 +377,7 @@ CMV_INLINE cmv4d cmv_tan_(const cmv4d* x_p) {
 /* exp x = 2^n exp r, n = x log2(e) rounded (by adding 1.5 2^52), r = x - n ln2 with ln2 in
  * two parts (Cody-Waite); 2^n built in the exponent bits, |n| <= 1010 so never subnormal.
  * |x| > CMV_EXPMAX, inf and NaN: libm */
-CMV_INLINE cmv4d cmv_exp_(const cmv4d* x_p) {
+CMV_INLINE cmv4d cmv_expChk_(const cmv4d* x_p, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4d y = x * CMV_LOG2E + 0x1.8p52;
   cmv4d fn = y - 0x1.8p52;
@@ -387,29 +389,47 @@ CMV_INLINE cmv4d cmv_exp_(const cmv4d* x_p) {
   cmv4u n = (cmv4u)y - (cmv4u)cmv_set1(0x1.8p52);   /* n, two's complement */
   e *= (cmv4d)((n + 1023u) << 52);
   cmv4u out = ~cmv_le(cmv_abs(x), cmv_set1(CMV_EXPMAX));
-  if (cmv_any(out))
+  if (chk) *chk |= out;
+  else if (cmv_any(out))
     for (int k = 0; k < 4; k++)
       if (out[k]) e[k] = exp(x[k]);
   return e;
 }
-#define cmv_exp(x) cmv_exp_((const cmv4d[1]){(x)})
+#define cmv_expChk(x, chk) cmv_expChk_((const cmv4d[1]){(x)}, (chk))
 
 #endif /* CMU_FASTMATH_LIBM */
 
-CMV_INLINE cmv4d cmv_sin_(const cmv4d* x_p) {
+/* The range check of sin/cos/tan/exp: the plain names (chk NULL) give lanes out of range
+ * to libm at once, a cmv_any test a call. The Chk forms with a mask chk instead OR the
+ * lanes out of range into *chk and leave them as the polynomial gave them (garbage): a
+ * kernel that calls many of them tests its mask once at the end and, where a lane was out,
+ * evaluates again with the plain forms (in range both give the same bits). */
+#ifdef CMU_FASTMATH_LIBM
+#define cmv_sincosChk(x, s, c, chk) ((void)(chk), cmv_sincos((x), (s), (c)))
+#define cmv_tanChk(x, chk) ((void)(chk), cmv_tan(x))
+#define cmv_expChk(x, chk) ((void)(chk), cmv_exp(x))
+#else
+#define cmv_sincos(x, s, c) cmv_sincosChk((x), (s), (c), NULL)
+#define cmv_tan(x) cmv_tanChk((x), NULL)
+#define cmv_exp(x) cmv_expChk((x), NULL)
+#endif
+
+CMV_INLINE cmv4d cmv_sinChk_(const cmv4d* x_p, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4d s, c;
-  cmv_sincos(x, &s, &c);
+  cmv_sincosChk(x, &s, &c, chk);
   return s;
 }
-#define cmv_sin(x) cmv_sin_((const cmv4d[1]){(x)})
+#define cmv_sinChk(x, chk) cmv_sinChk_((const cmv4d[1]){(x)}, (chk))
+#define cmv_sin(x) cmv_sinChk((x), NULL)
 
-CMV_INLINE cmv4d cmv_cos_(const cmv4d* x_p) {
+CMV_INLINE cmv4d cmv_cosChk_(const cmv4d* x_p, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4d s, c;
-  cmv_sincos(x, &s, &c);
+  cmv_sincosChk(x, &s, &c, chk);
   return c;
 }
-#define cmv_cos(x) cmv_cos_((const cmv4d[1]){(x)})
+#define cmv_cosChk(x, chk) cmv_cosChk_((const cmv4d[1]){(x)}, (chk))
+#define cmv_cos(x) cmv_cosChk((x), NULL)
 
 #endif
