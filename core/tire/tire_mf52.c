@@ -121,20 +121,26 @@ typedef struct MFRes {
   double fx[4], fy[4], fz[4], mx[4], my[4], mz[4], fx0[4], fy0[4], mz0[4], cosBr[4];
 } MFRes;
 
-/* the interface inputs of the lanes and the relaxation states before the step */
-typedef struct MFIn {
-  double vx[4], vy[4], omega[4], fz[4], camber[4], mu[4], dt[4], u[4], v[4];
-} MFIn;
-
-/* X(field of cmTireOut): every output, one lane array each in MFOut */
-#define MF_OUTS(X)                                                                        \
-  X(F0) X(F1) X(F2) X(T0) X(T1) X(T2) X(slip) X(alpha) X(slipSS) X(alphaSS) X(vsx) X(vsy) \
-  X(vBelt) X(re) X(u) X(v) X(fx0) X(fy0) X(mz0) X(mzGyr) X(dFxdOm)
-typedef struct MFOut {
-#define MF_OUT_FIELD(name) double name[4];
-  MF_OUTS(MF_OUT_FIELD)
-#undef MF_OUT_FIELD
-} MFOut;
+/* the interface structures as rows of doubles, four a vector: cmTireIn is two rows (vP,
+ * omega | fz, camber, mu, dt), cmTireOut five and dFxdOm (F, T0 | T1, T2, slip, alpha |
+ * slipSS, alphaSS, vsx, vsy | vBelt, re, u, v | fx0, fy0, mz0, mzGyr | dFxdOm); the kernel
+ * transposes four of them into lanes and back */
+#define MF_AT(T, f, i) (offsetof(T, f) == (i) * sizeof(double))
+_Static_assert(MF_AT(cmTireIn, vP, 0) && MF_AT(cmTireIn, omega, 3) && MF_AT(cmTireIn, fz, 4) &&
+                   MF_AT(cmTireIn, camber, 5) && MF_AT(cmTireIn, mu, 6) &&
+                   MF_AT(cmTireIn, dt, 7) && sizeof(cmTireIn) == 8 * sizeof(double),
+               "cmTireIn: two rows of four doubles");
+_Static_assert(MF_AT(cmTireOut, F, 0) && MF_AT(cmTireOut, T, 3) && MF_AT(cmTireOut, slip, 6) &&
+                   MF_AT(cmTireOut, alpha, 7) && MF_AT(cmTireOut, slipSS, 8) &&
+                   MF_AT(cmTireOut, alphaSS, 9) && MF_AT(cmTireOut, vsx, 10) &&
+                   MF_AT(cmTireOut, vsy, 11) && MF_AT(cmTireOut, vBelt, 12) &&
+                   MF_AT(cmTireOut, re, 13) && MF_AT(cmTireOut, u, 14) &&
+                   MF_AT(cmTireOut, v, 15) && MF_AT(cmTireOut, fx0, 16) &&
+                   MF_AT(cmTireOut, fy0, 17) && MF_AT(cmTireOut, mz0, 18) &&
+                   MF_AT(cmTireOut, mzGyr, 19) && MF_AT(cmTireOut, dFxdOm, 20) &&
+                   sizeof(cmTireOut) == 21 * sizeof(double),
+               "cmTireOut: the 21 doubles in this order");
+#undef MF_AT
 
 #define V1(x) cmv_set1(x)
 #define LC(name) cmv_load(L->name)
@@ -377,19 +383,35 @@ CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
  * branches as blends), the effective rolling radius (EQ 97-100), the relaxation (EQ
  * 190-197), the steady state and the gyroscopic couple (EQ 198-201). Lanes with Fz <= 0 or
  * without the transient option compute the same and keep what the scalar code keeps. */
-CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, cmv4u* chk) {
+CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
+                        const cmTireIn in[], cmTireOut out[], cmv4u* chk) {
   const cmv4d zero = V1(0);
+  /* the inputs of the active lanes (the others: an unloaded tire at rest), two rows a tire
+   * transposed into lanes: vx, vy, (vz), omega and fz, camber, mu, dt */
+  cmv4d iA[4], iB[4], u0 = zero, v0 = zero;
+  for (int k = 0; k < 4; k++) {
+    iA[k] = iB[k] = zero;
+    if (!(active >> k & 1u)) continue;
+    const double* row = (const double*)(const void*)&in[k];
+    iA[k] = cmv_load(row);
+    iB[k] = cmv_load(row + 4);
+    u0[k] = t[k]->u;
+    v0[k] = t[k]->v;
+  }
+  cmv_transpose(&iA[0], &iA[1], &iA[2], &iA[3]);
+  cmv_transpose(&iB[0], &iB[1], &iB[2], &iB[3]);
+  const cmv4d inMu = iB[2];
   /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
   cmv4d m = LC(mirror);
-  cmv4d gamma = m * cmv_load(I->camber);
-  cmv4d fz = cmv_max(cmv_load(I->fz), zero);
+  cmv4d gamma = m * iB[1];
+  cmv4d fz = cmv_max(iB[0], zero);
   cmv4d r0 = LC(UNLOADED_RADIUS), fz0 = LC(fz0);
 
   cmv4d re = vRe(L, fz);                                                  /* EQ 97-100 */
 
   /* slip, EQ 101-106 (cm_tireSlip) */
-  cmv4d vx = cmv_load(I->vx), vy = m * cmv_load(I->vy);
-  cmv4d vr = re * cmv_load(I->omega);                                     /* EQ 106 */
+  cmv4d vx = iA[0], vy = m * iA[1];
+  cmv4d vr = re * iA[3];                                                  /* EQ 106 */
   cmv4d vsx = vx - vr;                                                    /* EQ 101 */
   cmv4d vsy = vy;                                                         /* EQ 103 */
   cmv4d ax = cmv_abs(vx);
@@ -398,7 +420,7 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, cmv4
   cmv4d alpha = cmv_atan(tanAlpha);                                       /* EQ 104, EQ 105 */
 
   /* relaxation, EQ 190-197 */
-  cmv4d h = cmv_load(I->dt);
+  cmv4d h = iB[3];
   cmv4u trOpt = LM(transient);
   cmv4u tr = trOpt & cmv_gt(h, zero) & cmv_gt(fz, zero) & LM(fz0ok);
   cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
@@ -407,7 +429,6 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, cmv4
              LC(LSGKP);                                                   /* EQ 192 */
   cmv4d sa = LC(PTY1) * vSin2Atan(fz / LC(sgaD)) *
              (1.0 - LC(PKY3) * cmv_abs(gamma)) * r0 * LC(LFZO) * LC(LSGAL); /* EQ 193 */
-  cmv4d u0 = cmv_load(I->u), v0 = cmv_load(I->v);
   /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
   cmv4u trk = tr & cmv_gt(sk, V1(MF_EPS));
   cmv4d uN = vClampAbs((u0 - h * vsx) / (1.0 + h * ax / sk), CM_TIRE_MAXSLIP * sk);
@@ -438,7 +459,7 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, cmv4
   cmv_store(P.alpha, alphaT);
   cmv_store(P.gamma, gamma);
   cmv_store(P.fz, fz);
-  cmv_store(P.mu, cmv_load(I->mu));
+  cmv_store(P.mu, inMu);
   cmv_store(P.vcx, vx);
   cmv_store(P.vr, vr);
   cmv_store(P.calpha, vCosAtan(tanAlphaT));                               /* EQ 135/149/175/181 */
@@ -448,7 +469,7 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, cmv4
   cmv4d fx = cmv_load(R.fx);
   /* cm_tireSlopeLow: Kxk in the linear range, max(|Fx|, mu Fz) / |kappa'| once sliding */
   cmv4d ka = cmv_abs(kappaT), afx = cmv_abs(fx);
-  cmv4d fpeak = cmv_max(cmv_load(I->mu), zero) * fz;
+  cmv4d fpeak = cmv_max(inMu, zero) * fz;
   cmv4d f = cmv_sel(cmv_gt(afx, fpeak), afx, fpeak);
   cmv4d slope = cmv_sel(cmv_gt(ka * kxkLow, f), f / ka, kxkLow);
   dFxdOm = cmv_sel(cmv_gt(dFxdOm, zero), dFxdOm * slope, dFxdOm);
@@ -460,27 +481,25 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, cmv4
   mz = cmv_sel(gyr, mz + mzg, mz);                                        /* EQ 201 */
 
   /* the outputs, lateral ones mirrored back (cm_tireSlipOut) */
-  cmv_store(O->F0, fx);
-  cmv_store(O->F1, cmv_load(R.fy) * m);
-  cmv_store(O->F2, cmv_load(R.fz));
-  cmv_store(O->T0, cmv_load(R.mx) * m);
-  cmv_store(O->T1, cmv_load(R.my));
-  cmv_store(O->T2, mz * m);
-  cmv_store(O->slip, kappaT);
-  cmv_store(O->alpha, m * alphaT);
-  cmv_store(O->slipSS, kappa);
-  cmv_store(O->alphaSS, m * alpha);
-  cmv_store(O->vsx, vsx);
-  cmv_store(O->vsy, m * vsy);
-  cmv_store(O->vBelt, vr);
-  cmv_store(O->re, re);
-  cmv_store(O->u, u);
-  cmv_store(O->v, v);   /* the state; the output is m v */
-  cmv_store(O->fx0, cmv_load(R.fx0));
-  cmv_store(O->fy0, cmv_load(R.fy0) * m);
-  cmv_store(O->mz0, cmv_load(R.mz0) * m);
-  cmv_store(O->mzGyr, mzg * m);
-  cmv_store(O->dFxdOm, dFxdOm);
+  /* lanes out of range for the polynomials: nothing written, the caller evaluates again */
+  if (chk && cmv_any(*chk)) return 0;
+  /* the outputs, lateral ones mirrored back (cm_tireSlipOut), five rows of four a tire
+   * (cmTireOut in order) transposed from lanes; the states */
+  cmv4d o[5][4] = {{fx, cmv_load(R.fy) * m, cmv_load(R.fz), cmv_load(R.mx) * m},
+                   {cmv_load(R.my), mz * m, kappaT, m * alphaT},
+                   {kappa, m * alpha, vsx, m * vsy},
+                   {vr, re, u, m * v},
+                   {cmv_load(R.fx0), cmv_load(R.fy0) * m, cmv_load(R.mz0) * m, mzg * m}};
+  for (int g = 0; g < 5; g++) cmv_transpose(&o[g][0], &o[g][1], &o[g][2], &o[g][3]);
+  for (int k = 0; k < 4; k++) {
+    if (!(active >> k & 1u)) continue;
+    double* row = (double*)(void*)&out[k];
+    for (int g = 0; g < 5; g++) cmv_store(row + 4 * g, o[g][k]);
+    row[20] = dFxdOm[k];
+    t[k]->u = u[k];
+    t[k]->v = v[k];
+  }
+  return 1;
 }
 
 #undef LC
@@ -504,23 +523,25 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, cmv4
 
 /* the kernel with the range check at each call of sin, cos, tan, exp: the rare path of the
  * kernels below, which collect the lanes out of range and test them once */
-__attribute__((noinline)) static void evalSafe(const cmTireMF52Lanes* L, const MFIn* I,
-                                               MFOut* O) {
-  evalBody(L, I, O, NULL);
+__attribute__((noinline)) static void evalSafe(const cmTireMF52Lanes* L, cmTireMF52* const t[],
+                                               unsigned active, const cmTireIn in[],
+                                               cmTireOut out[]) {
+  (void)evalBody(L, t, active, in, out, NULL);
 }
-static void evalBase(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
+static void evalBase(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
+                     const cmTireIn in[], cmTireOut out[]) {
   cmv4u chk = {0, 0, 0, 0};
-  evalBody(L, I, O, &chk);
-  if (cmv_any(chk)) evalSafe(L, I, O);   /* O rewritten entirely, I unchanged */
+  /* 0: a lane out of range, nothing written yet */
+  if (!evalBody(L, t, active, in, out, &chk)) evalSafe(L, t, active, in, out);
 }
 static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) { steadyOnly(L, P, R); }
 
 #if CM_MF52_AVX2
-__attribute__((target("avx2"))) static void evalAvx2(const cmTireMF52Lanes* L, const MFIn* I,
-                                                     MFOut* O) {
+__attribute__((target("avx2"))) static void evalAvx2(const cmTireMF52Lanes* L,
+                                                     cmTireMF52* const t[], unsigned active,
+                                                     const cmTireIn in[], cmTireOut out[]) {
   cmv4u chk = {0, 0, 0, 0};
-  evalBody(L, I, O, &chk);
-  if (cmv_any(chk)) evalSafe(L, I, O);
+  if (!evalBody(L, t, active, in, out, &chk)) evalSafe(L, t, active, in, out);
 }
 __attribute__((target("avx2"))) static void steadyAvx2(const cmTireMF52Lanes* L, MFPts* P,
                                                        MFRes* R) {
@@ -568,19 +589,19 @@ static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireM
   lanesFillBase(L, c, g);
 }
 
-static void kernelEval(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, int isa) {
+static void kernelEval(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
+                       const cmTireIn in[], cmTireOut out[], int isa) {
   if (isa == 3) {   /* tests: the range checked at each call */
-    evalSafe(L, I, O);
+    evalSafe(L, t, active, in, out);
     return;
   }
 #if CM_MF52_AVX2
   if (useAvx2(isa)) {
-    evalAvx2(L, I, O);
+    evalAvx2(L, t, active, in, out);
     return;
   }
 #endif
-  (void)isa;
-  evalBase(L, I, O);
+  evalBase(L, t, active, in, out);
 }
 
 static void kernelSteady(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
@@ -639,55 +660,13 @@ void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg
 }
 
 /* the lanes of active (bit k: tire t[k], in[k], out[k]) through the kernel with block L;
- * the other lanes evaluate an unloaded tire at rest and are dropped */
+ * the other lanes evaluate an unloaded tire at rest and are dropped (in[k], out[k] and t[k]
+ * of an inactive lane are not accessed) */
 static void evalLanes(cmTireMF52* const t[], const cmTireMF52Lanes* L, unsigned active,
                       const cmTireIn in[], cmTireOut out[], int isa) {
-  MFIn I;
-  MFOut O;
   active &= 0xfu;
   if (!active) return;
-  memset(&I, 0, sizeof I);
-  for (int k = 0; k < 4; k++) {
-    if (!(active >> k & 1u)) continue;
-    const cmTireIn* x = &in[k];
-    I.vx[k] = x->vP[0];
-    I.vy[k] = x->vP[1];
-    I.omega[k] = x->omega;
-    I.fz[k] = x->fz;
-    I.camber[k] = x->camber;
-    I.mu[k] = x->mu;
-    I.dt[k] = x->dt;
-    I.u[k] = t[k]->u;
-    I.v[k] = t[k]->v;
-  }
-  kernelEval(L, &I, &O, isa);
-  for (int k = 0; k < 4; k++) {
-    if (!(active >> k & 1u)) continue;
-    cmTireOut* o = &out[k];
-    o->F[0] = O.F0[k];
-    o->F[1] = O.F1[k];
-    o->F[2] = O.F2[k];
-    o->T[0] = O.T0[k];
-    o->T[1] = O.T1[k];
-    o->T[2] = O.T2[k];
-    o->slip = O.slip[k];
-    o->alpha = O.alpha[k];
-    o->slipSS = O.slipSS[k];
-    o->alphaSS = O.alphaSS[k];
-    o->vsx = O.vsx[k];
-    o->vsy = O.vsy[k];
-    o->vBelt = O.vBelt[k];
-    o->re = O.re[k];
-    o->u = O.u[k];
-    o->v = L->mirror[k] * O.v[k];
-    o->fx0 = O.fx0[k];
-    o->fy0 = O.fy0[k];
-    o->mz0 = O.mz0[k];
-    o->mzGyr = O.mzGyr[k];
-    o->dFxdOm = O.dFxdOm[k];
-    t[k]->u = O.u[k];
-    t[k]->v = O.v[k];
-  }
+  kernelEval(L, t, active, in, out, isa);
 }
 
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {

@@ -141,6 +141,18 @@ CMV_INLINE int cmv_any_(const cmv4u* m_p) {
 }
 #define cmv_any(m) cmv_any_((const cmv4u[1]){(m)})
 
+/* the rows a, b, c, d of a 4 x 4 matrix replaced by its columns (data moves only) */
+CMV_INLINE void cmv_transpose(cmv4d* a, cmv4d* b, cmv4d* c, cmv4d* d) {
+  cmv4d t0 = __builtin_shufflevector(*a, *b, 0, 4, 2, 6);   /* a0 b0 a2 b2 */
+  cmv4d t1 = __builtin_shufflevector(*a, *b, 1, 5, 3, 7);   /* a1 b1 a3 b3 */
+  cmv4d t2 = __builtin_shufflevector(*c, *d, 0, 4, 2, 6);
+  cmv4d t3 = __builtin_shufflevector(*c, *d, 1, 5, 3, 7);
+  *a = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  *b = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  *c = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  *d = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+}
+
 #define CMV_SIGN 0x8000000000000000ull
 CMV_INLINE cmv4d cmv_abs_(const cmv4d* x_p) {
   cmv4d x = *x_p;
