@@ -278,13 +278,15 @@ CMV_INLINE cmv4d cmv_atan_(const cmv4d* x_p) {
   cmv4d x = *x_p;
   cmv4d a = cmv_abs(x);
   cmv4u m1 = cmv_ge(a, cmv_set1(0.4375)), m2 = cmv_ge(a, cmv_set1(2.4375));
-  cmv4u mid = m1 & ~m2;
-  cmv4d num = cmv_sel(m2, cmv_set1(-1.0), a - cmv_and(m1, cmv_set1(1.0)));
-  cmv4d den = cmv_sel(m2, a, cmv_and(m1, a) + 1.0);
-  cmv4d hi = (cmv4d)((cmv4u)cmv_and(m2, cmv_set1(0x1.921fb54442d18p+0)) |
-                     (cmv4u)cmv_and(mid, cmv_set1(0x1.921fb54442d18p-1)));
-  cmv4d lo = (cmv4d)((cmv4u)cmv_and(m2, cmv_set1(0x1.1a62633145c07p-54)) |
-                     (cmv4u)cmv_and(mid, cmv_set1(0x1.1a62633145c07p-55)));
+  /* with c1 = 1 (a >= 7/16) or 0 and c2 = 1 (a >= 39/16) or 0, in as few operations as the
+   * blends they replace would take (each exact): numerator (a, not where c2) - c1 (a, a - 1,
+   * -1), denominator c1 a + (1 - c2) (1, a + 1, a), atan c = (c1 + c2) pi/4 as hi + lo
+   * (0, pi/4, pi/2: the products by 0, 1, 2 are exact) */
+  cmv4d c1 = cmv_and(m1, cmv_set1(1.0));
+  cmv4d num = cmv_andnot(m2, a) - c1;
+  cmv4d den = cmv_and(m1, a) + cmv_andnot(m2, cmv_set1(1.0));
+  cmv4d n4 = c1 + cmv_and(m2, cmv_set1(1.0));
+  cmv4d hi = n4 * 0x1.921fb54442d18p-1, lo = n4 * 0x1.1a62633145c07p-55;
   cmv4d t = num / den, z = t * t;
   static const double A[11] = {CMV_A0, CMV_A1, CMV_A2, CMV_A3, CMV_A4, CMV_A5,
                                CMV_A6, CMV_A7, CMV_A8, CMV_A9, CMV_A10};
