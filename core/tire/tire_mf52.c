@@ -389,14 +389,24 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   /* the inputs of the active lanes (the others: an unloaded tire at rest), two rows a tire
    * transposed into lanes: vx, vy, (vz), omega and fz, camber, mu, dt */
   cmv4d iA[4], iB[4], u0 = zero, v0 = zero;
-  for (int k = 0; k < 4; k++) {
-    iA[k] = iB[k] = zero;
-    if (!(active >> k & 1u)) continue;
-    const double* row = (const double*)(const void*)&in[k];
-    iA[k] = cmv_load(row);
-    iB[k] = cmv_load(row + 4);
-    u0[k] = t[k]->u;
-    v0[k] = t[k]->v;
+  if (active == 0xfu) {   /* the car's four wheels: no lane tests */
+    for (int k = 0; k < 4; k++) {
+      const double* row = (const double*)(const void*)&in[k];
+      iA[k] = cmv_load(row);
+      iB[k] = cmv_load(row + 4);
+    }
+    u0 = (cmv4d){t[0]->u, t[1]->u, t[2]->u, t[3]->u};
+    v0 = (cmv4d){t[0]->v, t[1]->v, t[2]->v, t[3]->v};
+  } else {
+    for (int k = 0; k < 4; k++) {
+      iA[k] = iB[k] = zero;
+      if (!(active >> k & 1u)) continue;
+      const double* row = (const double*)(const void*)&in[k];
+      iA[k] = cmv_load(row);
+      iB[k] = cmv_load(row + 4);
+      u0[k] = t[k]->u;
+      v0[k] = t[k]->v;
+    }
   }
   cmv_transpose(&iA[0], &iA[1], &iA[2], &iA[3]);
   cmv_transpose(&iB[0], &iB[1], &iB[2], &iB[3]);
@@ -492,7 +502,7 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
                    {cmv_load(R.fx0), cmv_load(R.fy0) * m, cmv_load(R.mz0) * m, mzg * m}};
   for (int g = 0; g < 5; g++) cmv_transpose(&o[g][0], &o[g][1], &o[g][2], &o[g][3]);
   for (int k = 0; k < 4; k++) {
-    if (!(active >> k & 1u)) continue;
+    if (active != 0xfu && !(active >> k & 1u)) continue;
     double* row = (double*)(void*)&out[k];
     for (int g = 0; g < 5; g++) cmv_store(row + 4 * g, o[g][k]);
     row[20] = dFxdOm[k];
