@@ -691,6 +691,11 @@ void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n) {
   if (n < 0) n = 0;
   if (n > 4) n = 4;
   b->n = n;
+#if CM_MF52_AVX2
+  b->kern = useAvx2(0) ? evalAvx2 : evalBase;
+#else
+  b->kern = evalBase;
+#endif
   for (int k = 0; k < 4; k++) {
     b->t[k] = n > 0 ? t[k < n ? k : 0] : NULL;
     if (n > 0) lanesSet(&b->L, k, b->t[k]->c, &b->t[k]->cfg);   /* beyond n: copies of lane 0 */
@@ -704,5 +709,6 @@ void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn
 
 void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
                           cmTireOut out[]) {
-  evalLanes(b->t, &b->L, active & ((1u << b->n) - 1u), in, out, 0);
+  active &= (1u << b->n) - 1u;
+  if (active) b->kern(&b->L, b->t, active, in, out);   /* the kernel chosen by BatchInit */
 }

@@ -204,6 +204,9 @@ typedef struct cmTireMF52Batch {
   cmTireMF52Lanes L;
   cmTireMF52* t[4];
   int n;
+  /* the kernel for this processor (AVX2 clone or baseline), chosen by BatchInit */
+  void (*kern)(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
+               const cmTireIn in[], cmTireOut out[]);
 } cmTireMF52Batch;
 
 /* lanes 0..n-1 are tires t[0..n-1] (n <= 4; the tires keep their own cfg and relaxation
