@@ -173,17 +173,23 @@ CMV_INLINE cmv4d cmv_xorsign_(const cmv4d* x_p, const cmv4u* s_p) {
   return (cmv4d)((cmv4u)x ^ (s & CMV_SIGN));
 }
 #define cmv_xorsign(x, s) cmv_xorsign_((const cmv4d[1]){(x)}, (const cmv4u[1]){(s)})
-/* a > b ? a : b and a < b ? a : b, the operand order of the scalar "x > y ? x : y" */
+/* a > b ? a : b and a < b ? a : b, the operand order of the scalar "x > y ? x : y" (b where
+ * either is NaN or both are zeros): the semantics of the x86 (v)maxpd / (v)minpd, which GCC
+ * and clang emit for this per-lane form (one instruction; a compare and a blend otherwise) */
 CMV_INLINE cmv4d cmv_max_(const cmv4d* a_p, const cmv4d* b_p) {
   cmv4d a = *a_p;
   cmv4d b = *b_p;
-  return cmv_sel(cmv_gt(a, b), a, b);
+  cmv4d r;
+  for (int k = 0; k < 4; k++) r[k] = a[k] > b[k] ? a[k] : b[k];
+  return r;
 }
 #define cmv_max(a, b) cmv_max_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
 CMV_INLINE cmv4d cmv_min_(const cmv4d* a_p, const cmv4d* b_p) {
   cmv4d a = *a_p;
   cmv4d b = *b_p;
-  return cmv_sel(cmv_lt(a, b), a, b);
+  cmv4d r;
+  for (int k = 0; k < 4; k++) r[k] = a[k] < b[k] ? a[k] : b[k];
+  return r;
 }
 #define cmv_min(a, b) cmv_min_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
 
