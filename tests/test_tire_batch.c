@@ -286,6 +286,47 @@ static void range_recheck(void) {
   ENSURE(outLanes > 500);
 }
 
+/* the relaxation states held at |kappa'|, |tan alpha'| <= CM_TIRE_MAXSLIP (10): a spinning
+ * or locked wheel (steady kappa +-20) and a sideways slide (tan alpha +-30) settle at
+ * kappa' = +-10 and alpha' = +-atan 10, a milder slip (kappa 4, tan alpha -3) at its own
+ * value, lane by lane in one batch (both clamps of the lane form, their signs and order) */
+static void relax_clamp(void) {
+  cmTireMF52Coef c[4];
+  cmTireMF52Cfg g[4];
+  if (coefSets(c) != 0) return;
+  cfgs(g);
+  cmTireMF52Cfg cfg = g[0];
+  cfg.side = c[0].TYRESIDE;   /* not mirrored */
+  cfg.transient = 1;
+  cmTireMF52 a[4];
+  for (int k = 0; k < 4; k++) cm_tireMF52Init(&a[k], &c[0], &cfg);
+  cmTireMF52* const ta[4] = {&a[0], &a[1], &a[2], &a[3]};
+  cmTireMF52Batch b;
+  cm_tireMF52BatchInit(&b, ta, 4);
+  const double vx = 5, fz = 4000, re = cm_tireMF52Re(&c[0], fz);
+  const double kap[4] = {20, -20, 4, 0}, tana[4] = {0, 0, -3, 30};
+  for (int pass = 0; pass < 2; pass++) {
+    cmTireIn in[4];
+    cmTireOut o[4];
+    for (int k = 0; k < 4; k++) {
+      int j = pass ? 3 - k : k;   /* the same cases in other lanes */
+      in[k] = (cmTireIn){{vx, vx * tana[j], 0}, vx * (1 + kap[j]) / re, fz, 0, 1, 1e-3};
+      a[k].u = a[k].v = 0;
+    }
+    for (int step = 0; step < 3000; step++) cm_tireMF52BatchEval(&b, 0xfu, in, o);
+    for (int k = 0; k < 4; k++) {
+      int j = pass ? 3 - k : k;
+      double ek = j == 0 ? 10 : j == 1 ? -10 : kap[j];
+      double ea = j == 3 ? atan(10) : atan(tana[j]);
+      if (!(fabs(o[k].slip - ek) <= 1e-9 && fabs(o[k].alpha - ea) <= 1e-9)) {
+        cmt_fail(__FILE__, __LINE__, "pass %d lane %d: kappa' %.17g (expected %g), alpha' %.17g (%.17g)",
+                 pass, k, o[k].slip, ek, o[k].alpha, ea);
+        return;
+      }
+    }
+  }
+}
+
 /* finite inputs give finite outputs on every lane, also where a branch of the scalar model
  * would have skipped the computation (the blended-away lanes may hold inf or NaN inside) */
 static void finite_outputs(void) {
@@ -322,5 +363,6 @@ const cmtTest test_tire_batch[] = {
     {"tire_batch.isa_identical", isa_identical},
     {"tire_batch.finite_outputs", finite_outputs},
     {"tire_batch.range_recheck", range_recheck},
+    {"tire_batch.relax_clamp", relax_clamp},
     {NULL, NULL},
 };

@@ -168,7 +168,7 @@ CMV_INLINE cmv4d vPlusEps_(const cmv4d* x_p) {
 /* the spec marks curvature factors (<= 1) */
 CMV_INLINE cmv4d vCapE_(const cmv4d* e_p) {
   cmv4d e = *e_p;
-  return cmv_sel(cmv_gt(e, V1(1)), V1(1), e);
+  return cmv_min(V1(1), e);   /* 1 < e ? 1 : e, i.e. e > 1 ? 1 : e (NaN stays): one minpd */
 }
 #define vCapE(e) vCapE_((const cmv4d[1]){(e)})
 /* x < 0: 0 (the spec's "(> 0)"; NaN stays) */
@@ -332,7 +332,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
                      -fz * r0 * (LC(QSY1) + LC(QSY2) * fx / fz0 + LC(QSY3) * cmv_abs(vq) +
                                  LC(QSY4) * vq * vq * vq * vq) * LC(LMY)); /* EQ 188 */
   cmv4d ramp = cmv_load(P->vr) / LC(vlow);
-  my *= cmv_sel(cmv_gt(ramp, one), one, cmv_sel(cmv_lt(ramp, -one), -one, ramp));
+  my *= cmv_min(one, cmv_max(-one, ramp));   /* ramp clamped to [-1, 1], NaN stays */
 
   /* Fz <= 0 (or no nominal load): no force, the load as it is (never negative) */
   cmv_store(R->fx, cmv_and(valid, fx));
@@ -360,7 +360,10 @@ CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
 CMV_INLINE cmv4d vClampAbs_(const cmv4d* x_p, const cmv4d* lim_p) {
   cmv4d x = *x_p;
   cmv4d lim = *lim_p;
-  return cmv_sel(cmv_gt(x, lim), lim, cmv_sel(cmv_lt(x, -lim), -lim, x));
+  /* x > lim ? lim : (x < -lim ? -lim : x) as min(lim, max(-lim, x)) in the operand order
+   * of cmv_max/min (maxpd/minpd): the same value for every x (NaN stays) where lim > 0,
+   * the only lanes whose result is kept (sigma > 1e-6; elsewhere it is blended away) */
+  return cmv_min(lim, cmv_max(-lim, x));
 }
 #define vClampAbs(x, lim) vClampAbs_((const cmv4d[1]){(x)}, (const cmv4d[1]){(lim)})
 
@@ -480,7 +483,7 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   /* cm_tireSlopeLow: Kxk in the linear range, max(|Fx|, mu Fz) / |kappa'| once sliding */
   cmv4d ka = cmv_abs(kappaT), afx = cmv_abs(fx);
   cmv4d fpeak = cmv_max(inMu, zero) * fz;
-  cmv4d f = cmv_sel(cmv_gt(afx, fpeak), afx, fpeak);
+  cmv4d f = cmv_max(afx, fpeak);
   cmv4d slope = cmv_sel(cmv_gt(ka * kxkLow, f), f / ka, kxkLow);
   dFxdOm = cmv_sel(cmv_gt(dFxdOm, zero), dFxdOm * slope, dFxdOm);
   /* gyroscopic couple, EQ 198-201 */
