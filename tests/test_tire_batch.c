@@ -242,6 +242,91 @@ static void isa_identical(void) {
   }
 }
 
+/* lanes whose sin, cos, tan or exp arguments leave the polynomials' range (a huge camber:
+ * tan of alpha_t, EQ 136-137; a huge load: the exponentials of EQ 113, 192): the kernel
+ * collects them and evaluates the batch again with libm for them; the bits are those of the
+ * kernel that checks at every call (isa 3), also for the lanes beside them */
+static void range_recheck(void) {
+  cmTireMF52Coef c[4];
+  cmTireMF52Cfg g[4];
+  cmTireMF52 a[4], s[4];
+  if (twins(c, g, a, s) != 0) return;
+  cmTireMF52* const ta[4] = {&a[0], &a[1], &a[2], &a[3]};
+  cmTireMF52* const ts[4] = {&s[0], &s[1], &s[2], &s[3]};
+  cmTireMF52Batch ba, bs;
+  cm_tireMF52BatchInit(&ba, ta, 4);
+  cm_tireMF52BatchInit(&bs, ts, 4);
+  double re = cm_tireMF52Re(&c[0], 4000);
+  int outLanes = 0;
+  for (int step = 0; step < 4000; step++) {
+    cmTireIn in[4];
+    cmTireOut oa[4], os[4];
+    for (int k = 0; k < 4; k++) {
+      in[k] = randIn(re);
+      double r = urand();
+      if (r < 0.1) in[k].camber = uni(1e6, 1e18) * (urand() < 0.5 ? -1 : 1);
+      else if (r < 0.2) in[k].fz = uni(1e6, 1e9);
+      if (r < 0.2) outLanes++;
+    }
+    unsigned active = (unsigned)(urand() * 16) & 0xfu;
+    cm_tireMF52BatchEvalIsa(&ba, active, in, oa, 0);
+    cm_tireMF52BatchEvalIsa(&bs, active, in, os, 3);
+    for (int k = 0; k < 4; k++) {
+      if (!(active >> k & 1u)) continue;
+      if (!sameBits(&oa[k], &os[k], sizeof os[k]) || !sameBits(&a[k].u, &s[k].u, sizeof a[k].u) ||
+          !sameBits(&a[k].v, &s[k].v, sizeof a[k].v)) {
+        cmt_fail(__FILE__, __LINE__,
+                 "step %d lane %d (camber %g, Fz %g): Fx %.17g Mz %.17g, checked %.17g %.17g",
+                 step, k, in[k].camber, in[k].fz, oa[k].F[0], oa[k].T[2], os[k].F[0],
+                 os[k].T[2]);
+        return;
+      }
+    }
+  }
+  ENSURE(outLanes > 500);
+}
+
+/* the relaxation states held at |kappa'|, |tan alpha'| <= CM_TIRE_MAXSLIP (10): a spinning
+ * or locked wheel (steady kappa +-20) and a sideways slide (tan alpha +-30) settle at
+ * kappa' = +-10 and alpha' = +-atan 10, a milder slip (kappa 4, tan alpha -3) at its own
+ * value, lane by lane in one batch (both clamps of the lane form, their signs and order) */
+static void relax_clamp(void) {
+  cmTireMF52Coef c[4];
+  cmTireMF52Cfg g[4];
+  if (coefSets(c) != 0) return;
+  cfgs(g);
+  cmTireMF52Cfg cfg = g[0];
+  cfg.side = c[0].TYRESIDE;   /* not mirrored */
+  cfg.transient = 1;
+  cmTireMF52 a[4];
+  for (int k = 0; k < 4; k++) cm_tireMF52Init(&a[k], &c[0], &cfg);
+  cmTireMF52* const ta[4] = {&a[0], &a[1], &a[2], &a[3]};
+  cmTireMF52Batch b;
+  cm_tireMF52BatchInit(&b, ta, 4);
+  const double vx = 5, fz = 4000, re = cm_tireMF52Re(&c[0], fz);
+  const double kap[4] = {20, -20, 4, 0}, tana[4] = {0, 0, -3, 30};
+  for (int pass = 0; pass < 2; pass++) {
+    cmTireIn in[4];
+    cmTireOut o[4];
+    for (int k = 0; k < 4; k++) {
+      int j = pass ? 3 - k : k;   /* the same cases in other lanes */
+      in[k] = (cmTireIn){{vx, vx * tana[j], 0}, vx * (1 + kap[j]) / re, fz, 0, 1, 1e-3};
+      a[k].u = a[k].v = 0;
+    }
+    for (int step = 0; step < 3000; step++) cm_tireMF52BatchEval(&b, 0xfu, in, o);
+    for (int k = 0; k < 4; k++) {
+      int j = pass ? 3 - k : k;
+      double ek = j == 0 ? 10 : j == 1 ? -10 : kap[j];
+      double ea = j == 3 ? atan(10) : atan(tana[j]);
+      if (!(fabs(o[k].slip - ek) <= 1e-9 && fabs(o[k].alpha - ea) <= 1e-9)) {
+        cmt_fail(__FILE__, __LINE__, "pass %d lane %d: kappa' %.17g (expected %g), alpha' %.17g (%.17g)",
+                 pass, k, o[k].slip, ek, o[k].alpha, ea);
+        return;
+      }
+    }
+  }
+}
+
 /* finite inputs give finite outputs on every lane, also where a branch of the scalar model
  * would have skipped the computation (the blended-away lanes may hold inf or NaN inside) */
 static void finite_outputs(void) {
@@ -277,5 +362,7 @@ const cmtTest test_tire_batch[] = {
     {"tire_batch.reinit_after_change", reinit_after_change},
     {"tire_batch.isa_identical", isa_identical},
     {"tire_batch.finite_outputs", finite_outputs},
+    {"tire_batch.range_recheck", range_recheck},
+    {"tire_batch.relax_clamp", relax_clamp},
     {NULL, NULL},
 };

@@ -54,6 +54,12 @@ void cm_tireMF52CfgDefaults(cmTireMF52Cfg* cfg) {
 
 /* ------------------------------------------------------------ the lane block */
 
+/* lane k of a mask: all bits set (a NaN pattern, only ever copied and used bitwise) or 0 */
+static void lanesMask(double* m, int k, int on) {
+  unsigned long long b = on ? ~0ull : 0ull;
+  memcpy(&m[k], &b, sizeof b);
+}
+
 /* the derived values of lane k (CM_MF52_LANE_DERIVED) from a coefficient set and options */
 static void lanesDerived(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c,
                          const cmTireMF52Cfg* g) {
@@ -63,9 +69,22 @@ static void lanesDerived(cmTireMF52Lanes* L, int k, const cmTireMF52Coef* c,
   L->vlow[k] = c->VXLOW > CM_TIRE_VFLOOR ? c->VXLOW : CM_TIRE_VFLOOR;
   L->vlowT[k] = c->VXLOW > 0 ? c->VXLOW : 1.0;
   L->mirror[k] = g->side != c->TYRESIDE ? -1.0 : 1.0;
-  L->transient[k] = g->transient ? 1.0 : 0.0;
   L->vmk[k] = g->vMinSlip > CM_TIRE_VFLOOR ? g->vMinSlip : CM_TIRE_VFLOOR;
   L->vma[k] = g->vMinAlpha > CM_TIRE_VFLOOR ? g->vMinAlpha : CM_TIRE_VFLOOR;
+  L->cx[k] = c->PCX1 * c->LCX;                                            /* EQ 109 */
+  L->cy[k] = c->PCY1 * c->LCY;                                            /* EQ 121 */
+  L->r0fz0[k] = c->UNLOADED_RADIUS / L->fz0[k];                           /* EQ 144, 192 */
+  L->kyaF[k] = c->PKY1 * L->fz0[k];                                       /* EQ 130 */
+  L->kyaD[k] = c->PKY2 * L->fz0[k];                                       /* EQ 130 */
+  L->sgaD[k] = c->PTY2 * L->fz0[k];                                       /* EQ 193 */
+  L->nPTX3[k] = -c->PTX3;                                                 /* EQ 192 */
+  L->qsxv[k] = c->QSX1 * c->LVMX;                                         /* EQ 185 */
+  L->gyrc[k] = c->QTZ1 * c->LGYR * c->MBELT;                              /* EQ 198 */
+  L->rhofz0[k] = c->FNOMIN / c->VERTICAL_STIFFNESS;                       /* EQ 99 */
+  lanesMask(L->reOk, k, c->VERTICAL_STIFFNESS > 0 && c->FNOMIN > 0);      /* EQ 98 */
+  lanesMask(L->fz0ok, k, L->fz0[k] > 0);
+  lanesMask(L->transient, k, g->transient != 0);
+  lanesMask(L->qsy0, k, c->QSY1 == 0 && c->QSY2 == 0);                    /* EQ 189 */
 }
 
 /* lane k of the lane block from one coefficient set and the tire's options */
@@ -102,23 +121,36 @@ typedef struct MFRes {
   double fx[4], fy[4], fz[4], mx[4], my[4], mz[4], fx0[4], fy0[4], mz0[4], cosBr[4];
 } MFRes;
 
-/* the interface inputs of the lanes and the relaxation states before the step */
-typedef struct MFIn {
-  double vx[4], vy[4], omega[4], fz[4], camber[4], mu[4], dt[4], u[4], v[4];
-} MFIn;
-
-/* X(field of cmTireOut): every output, one lane array each in MFOut */
-#define MF_OUTS(X)                                                                        \
-  X(F0) X(F1) X(F2) X(T0) X(T1) X(T2) X(slip) X(alpha) X(slipSS) X(alphaSS) X(vsx) X(vsy) \
-  X(vBelt) X(re) X(u) X(v) X(fx0) X(fy0) X(mz0) X(mzGyr) X(dFxdOm)
-typedef struct MFOut {
-#define MF_OUT_FIELD(name) double name[4];
-  MF_OUTS(MF_OUT_FIELD)
-#undef MF_OUT_FIELD
-} MFOut;
+/* the interface structures as rows of doubles, four a vector: cmTireIn is two rows (vP,
+ * omega | fz, camber, mu, dt), cmTireOut five and dFxdOm (F, T0 | T1, T2, slip, alpha |
+ * slipSS, alphaSS, vsx, vsy | vBelt, re, u, v | fx0, fy0, mz0, mzGyr | dFxdOm); the kernel
+ * transposes four of them into lanes and back */
+#define MF_AT(T, f, i) (offsetof(T, f) == (i) * sizeof(double))
+_Static_assert(MF_AT(cmTireIn, vP, 0) && MF_AT(cmTireIn, omega, 3) && MF_AT(cmTireIn, fz, 4) &&
+                   MF_AT(cmTireIn, camber, 5) && MF_AT(cmTireIn, mu, 6) &&
+                   MF_AT(cmTireIn, dt, 7) && sizeof(cmTireIn) == 8 * sizeof(double),
+               "cmTireIn: two rows of four doubles");
+_Static_assert(MF_AT(cmTireOut, F, 0) && MF_AT(cmTireOut, T, 3) && MF_AT(cmTireOut, slip, 6) &&
+                   MF_AT(cmTireOut, alpha, 7) && MF_AT(cmTireOut, slipSS, 8) &&
+                   MF_AT(cmTireOut, alphaSS, 9) && MF_AT(cmTireOut, vsx, 10) &&
+                   MF_AT(cmTireOut, vsy, 11) && MF_AT(cmTireOut, vBelt, 12) &&
+                   MF_AT(cmTireOut, re, 13) && MF_AT(cmTireOut, u, 14) &&
+                   MF_AT(cmTireOut, v, 15) && MF_AT(cmTireOut, fx0, 16) &&
+                   MF_AT(cmTireOut, fy0, 17) && MF_AT(cmTireOut, mz0, 18) &&
+                   MF_AT(cmTireOut, mzGyr, 19) && MF_AT(cmTireOut, dFxdOm, 20) &&
+                   sizeof(cmTireOut) == 21 * sizeof(double),
+               "cmTireOut: the 21 doubles in this order");
+#undef MF_AT
 
 #define V1(x) cmv_set1(x)
 #define LC(name) cmv_load(L->name)
+#define LM(name) ((cmv4u)cmv_load(L->name))   /* a mask of the lane block */
+/* sin, cos, tan, exp with the range check of util/vec4.h: chk NULL checks each call, else
+ * the lanes out of range are collected in *chk (the kernel evaluates again where any was) */
+#define SIN(x) cmv_sinChk((x), chk)
+#define COS(x) cmv_cosChk((x), chk)
+#define TAN(x) cmv_tanChk((x), chk)
+#define EXP(x) cmv_expChk((x), chk)
 
 /* x > 0: 1, x < 0: -1, else 0 (NaN: 0) */
 CMV_INLINE cmv4d vSgn_(const cmv4d* x_p) {
@@ -136,7 +168,7 @@ CMV_INLINE cmv4d vPlusEps_(const cmv4d* x_p) {
 /* the spec marks curvature factors (<= 1) */
 CMV_INLINE cmv4d vCapE_(const cmv4d* e_p) {
   cmv4d e = *e_p;
-  return cmv_sel(cmv_gt(e, V1(1)), V1(1), e);
+  return cmv_min(V1(1), e);   /* 1 < e ? 1 : e, i.e. e > 1 ? 1 : e (NaN stays): one minpd */
 }
 #define vCapE(e) vCapE_((const cmv4d[1]){(e)})
 /* x < 0: 0 (the spec's "(> 0)"; NaN stays) */
@@ -159,13 +191,13 @@ CMV_INLINE cmv4d vSin2Atan_(const cmv4d* u_p) {
 /* the steady state (EQ 94-189, 202) of four lanes; the scalar model's branches are blends
  * (a lane with Fz <= 0 computes like the others and is zeroed at the end). docs/MODELS.md
  * says how the flattened equations were read. */
-CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) {
+CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, cmv4u* chk) {
   const cmv4d zero = V1(0), one = V1(1);
   cmv4d fz = cmv_load(P->fz), kappa = cmv_load(P->kappa), alpha = cmv_load(P->alpha);
   cmv4d gamma = cmv_load(P->gamma), calpha = cmv_load(P->calpha);
   cmv4d r0 = LC(UNLOADED_RADIUS);
   cmv4d fz0 = LC(fz0);                                                    /* EQ 94 */
-  cmv4u valid = cmv_gt(fz, zero) & cmv_gt(fz0, zero);
+  cmv4u valid = cmv_gt(fz, zero) & LM(fz0ok);
   cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
   /* EQ 202: mu_road / lambda_mu replaces lambda_mu where the spec lists it */
   cmv4d mu = cmv_max(cmv_load(P->mu), zero);
@@ -181,7 +213,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d gx = gamma * LC(LGAX);                                            /* EQ 118 */
   cmv4d shx = (LC(PHX1) + LC(PHX2) * dfz) * LC(LHX);                      /* EQ 115 */
   cmv4d kx = kappa + shx;                                                 /* EQ 108 */
-  cmv4d cx = LC(PCX1) * LC(LCX);                                          /* EQ 109 */
+  cmv4d cx = LC(cx);                                                      /* EQ 109 */
   cmv4d mux = vPos((LC(PDX1) + LC(PDX2) * dfz) * (1.0 - LC(PDX3) * gx * gx) * lmux); /* EQ 117 */
   cmv4d dx = mux * fz;                                                    /* EQ 110, zeta1 = 1 */
   cmv4d ex = vCapE((LC(PEX1) + LC(PEX2) * dfz + LC(PEX3) * dfz * dfz) *
@@ -194,12 +226,12 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d gy = gamma * LC(LGAY);                                            /* EQ 131 */
   cmv4d shy = (LC(PHY1) + LC(PHY2) * dfz) * LC(LHY) + LC(PHY3) * gy;      /* EQ 132 */
   cmv4d ay = alpha + shy;                                                 /* EQ 120 */
-  cmv4d cy = LC(PCY1) * LC(LCY);                                          /* EQ 121 */
+  cmv4d cy = LC(cy);                                                      /* EQ 121 */
   cmv4d muy = vPos((LC(PDY1) + LC(PDY2) * dfz) * (1.0 - LC(PDY3) * gy * gy) * lmuy); /* EQ 123 */
   cmv4d dy = muy * fz;                                                    /* EQ 122, zeta2 = 1 */
   cmv4d ey = vCapE((LC(PEY1) + LC(PEY2) * dfz) *
                    (1.0 - (LC(PEY3) + LC(PEY4) * gy) * vSgn(ay)) * LC(LEY)); /* EQ 124 */
-  cmv4d kya = LC(PKY1) * fz0 * vSin2Atan(fz / (LC(PKY2) * fz0)) *
+  cmv4d kya = LC(kyaF) * vSin2Atan(fz / LC(kyaD)) *
               (1.0 - LC(PKY3) * cmv_abs(gy)) * LC(LKY);                   /* EQ 130 */
   cmv4d by = kya / vPlusEps(cy * dy);                                     /* EQ 127 */
   cmv4d svy = fz * ((LC(PVY1) + LC(PVY2) * dfz) * LC(LVY) +
@@ -217,7 +249,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
              (1.0 + LC(QBZ4) * gz + LC(QBZ5) * cmv_abs(gz)) * LC(LKY) /
              cmv_max(lmuy, V1(MF_EPS));                                   /* EQ 150 */
   cmv4d ct = LC(QCZ1);                                                    /* EQ 143 */
-  cmv4d dt0 = fz * (r0 / fz0) * (LC(QDZ1) + LC(QDZ2) * dfz) * LC(LTR);    /* EQ 144, no sgn Vcx */
+  cmv4d dt0 = fz * LC(r0fz0) * (LC(QDZ1) + LC(QDZ2) * dfz) * LC(LTR);    /* EQ 144, no sgn Vcx */
   cmv4d dtt = dt0 * (1.0 + LC(QDZ3) * gz + LC(QDZ4) * gz * gz);           /* EQ 152, zeta5 = 1 */
   cmv4d br = LC(brc) + LC(QBZ10) * by * cy;                               /* EQ 147, zeta6 = 1 */
   cmv4d dr = fz * r0 * ((LC(QDZ6) + LC(QDZ7) * dfz) * LC(LRES) +
@@ -246,7 +278,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d iX = cmv_atan(pX), iY = cmv_atan(pY), iT0 = cmv_atan(pT0);
   cmv4d iG0 = cmv_atan(pG0), iG1 = cmv_atan(pG1), iK0 = cmv_atan(pK0), iK1 = cmv_atan(pK1);
   cmv4d iEt = cmv_atan(bt * ct * at), iV = cmv_atan(LC(RVY6) * kappa);
-  cmv4d ta = cmv_tan(at), tr = cmv_tan(ar);
+  cmv4d ta = TAN(at), tr = TAN(ar);
   cmv4d et = vCapE((LC(QEZ1) + LC(QEZ2) * dfz + LC(QEZ3) * dfz * dfz) *
                    (1.0 + (LC(QEZ4) + LC(QEZ5) * gz) * (2 / MF_PI) * iEt)); /* EQ 146 */
 
@@ -262,11 +294,11 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d areq = cmv_atan(cmv_sqrt(tr * tr + kr * kr * kappa * kappa)) * vSgn(ar); /* EQ 183 */
 
   /* wave 3: the sines and cosines, and the inner atan of EQ 175 */
-  cmv4d fx0 = dx * cmv_sin(aX) + svx;                                     /* EQ 107 */
-  cmv4d fy0 = dy * cmv_sin(aY) + svy;                                     /* EQ 119 */
-  cmv4d cT0 = cmv_cos(aT0), gxa0 = cmv_cos(aG0), cG1 = cmv_cos(aG1);     /* EQ 135, 156, 155 */
-  cmv4d gyk0 = cmv_cos(aK0), cK1 = cmv_cos(aK1);                          /* EQ 164, 163 */
-  cmv4d sV = cmv_sin(LC(RVY5) * iV);                                      /* EQ 172 */
+  cmv4d fx0 = dx * SIN(aX) + svx;                                     /* EQ 107 */
+  cmv4d fy0 = dy * SIN(aY) + svy;                                     /* EQ 119 */
+  cmv4d cT0 = COS(aT0), gxa0 = COS(aG0), cG1 = COS(aG1);     /* EQ 135, 156, 155 */
+  cmv4d gyk0 = COS(aK0), cK1 = COS(aK1);                          /* EQ 164, 163 */
+  cmv4d sV = SIN(LC(RVY5) * iV);                                      /* EQ 172 */
   cmv4d pT = bt * ateq, iT = cmv_atan(pT);                                /* EQ 175 */
 
   cmv4d t0 = dtt * cT0 * calpha;                                          /* EQ 135 */
@@ -283,25 +315,24 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
   cmv4d s = r0 * (LC(SSZ1) + LC(SSZ2) * (fy / fz0) + (LC(SSZ3) + LC(SSZ4) * dfz) * gz) *
             LC(LS);                                                       /* EQ 178 */
   cmv4d fyp = fy - svyk;                                                  /* EQ 176 */
-  cmv4d t = dtt * cmv_cos(ct * cmv_atan(pT - et * (pT - iT))) * calpha;   /* EQ 175 */
+  cmv4d t = dtt * COS(ct * cmv_atan(pT - et * (pT - iT))) * calpha;   /* EQ 175 */
   cmv4d mzp = -t * fyp;                                                   /* EQ 174 */
   cmv4d cosBr = vCosAtan(br * areq);
   cmv4d mzr = dr * cosBr * calpha;                                        /* EQ 181 */
   cmv4d mz = mzp + mzr + s * fx;                                          /* EQ 173 */
 
   /* overturning couple, 10.4.12 */
-  cmv4d mx = fz * r0 * (LC(QSX1) * LC(LVMX) - LC(QSX2) * gamma + LC(QSX3) * fy / fz0) *
+  cmv4d mx = fz * r0 * (LC(qsxv) - LC(QSX2) * gamma + LC(QSX3) * fy / fz0) *
              LC(LMX);                                                     /* EQ 185 */
 
   /* rolling resistance, 10.4.13; it opposes the rolling direction and fades
    * out below VXLOW so that a wheel at rest is not driven backwards */
   cmv4d vq = cmv_load(P->vcx) / LC(vref);
-  cmv4u qsy0 = cmv_eq(LC(QSY1), zero) & cmv_eq(LC(QSY2), zero);
-  cmv4d my = cmv_sel(qsy0, r0 * (svx + kxk * shx),                        /* EQ 189 */
+  cmv4d my = cmv_sel(LM(qsy0), r0 * (svx + kxk * shx),                        /* EQ 189 */
                      -fz * r0 * (LC(QSY1) + LC(QSY2) * fx / fz0 + LC(QSY3) * cmv_abs(vq) +
                                  LC(QSY4) * vq * vq * vq * vq) * LC(LMY)); /* EQ 188 */
   cmv4d ramp = cmv_load(P->vr) / LC(vlow);
-  my *= cmv_sel(cmv_gt(ramp, one), one, cmv_sel(cmv_lt(ramp, -one), -one, ramp));
+  my *= cmv_min(one, cmv_max(-one, ramp));   /* ramp clamped to [-1, 1], NaN stays */
 
   /* Fz <= 0 (or no nominal load): no force, the load as it is (never negative) */
   cmv_store(R->fx, cmv_and(valid, fx));
@@ -319,16 +350,20 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R) 
 
 /* the steady state alone (cm_tireMF52Steady): the point's exponential first */
 CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
+  cmv4u* chk = NULL;   /* the range checks at each call */
   cmv4d fz0 = LC(fz0);
-  cmv_store(P->ekx, cmv_exp(LC(PKX3) * ((cmv_load(P->fz) - fz0) / fz0)));  /* EQ 95, EQ 113 */
-  steadyLanes(L, P, R);
+  cmv_store(P->ekx, EXP(LC(PKX3) * ((cmv_load(P->fz) - fz0) / fz0)));  /* EQ 95, EQ 113 */
+  steadyLanes(L, P, R, chk);
 }
 
 /* |x| <= lim, the sign kept (relaxation states, tire_slip.c) */
 CMV_INLINE cmv4d vClampAbs_(const cmv4d* x_p, const cmv4d* lim_p) {
   cmv4d x = *x_p;
   cmv4d lim = *lim_p;
-  return cmv_sel(cmv_gt(x, lim), lim, cmv_sel(cmv_lt(x, -lim), -lim, x));
+  /* x > lim ? lim : (x < -lim ? -lim : x) as min(lim, max(-lim, x)) in the operand order
+   * of cmv_max/min (maxpd/minpd): the same value for every x (NaN stays) where lim > 0,
+   * the only lanes whose result is kept (sigma > 1e-6; elsewhere it is blended away) */
+  return cmv_min(lim, cmv_max(-lim, x));
 }
 #define vClampAbs(x, lim) vClampAbs_((const cmv4d[1]){(x)}, (const cmv4d[1]){(lim)})
 
@@ -337,9 +372,9 @@ CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
   cmv4d fz = *fz_p;
   cmv4d cz = LC(VERTICAL_STIFFNESS), r0 = LC(UNLOADED_RADIUS);
   cmv4d rho = cmv_max(fz, V1(0)) / cz;                                    /* EQ 97 */
-  cmv4d rhofz0 = LC(FNOMIN) / cz;                                         /* EQ 99 */
+  cmv4d rhofz0 = LC(rhofz0);                                              /* EQ 99 */
   cmv4d rhod = rho / rhofz0;                                              /* EQ 100 */
-  return cmv_sel(cmv_gt(cz, V1(0)) & cmv_gt(LC(FNOMIN), V1(0)),
+  return cmv_sel(LM(reOk),
                  r0 - rhofz0 * (LC(FREFF) * rhod + LC(DREFF) * cmv_atan(LC(BREFF) * rhod)),
                  r0);                                                     /* EQ 98 */
 }
@@ -351,19 +386,45 @@ CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
  * branches as blends), the effective rolling radius (EQ 97-100), the relaxation (EQ
  * 190-197), the steady state and the gyroscopic couple (EQ 198-201). Lanes with Fz <= 0 or
  * without the transient option compute the same and keep what the scalar code keeps. */
-CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
+CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
+                        const cmTireIn in[], cmTireOut out[], cmv4u* chk) {
   const cmv4d zero = V1(0);
+  /* the inputs of the active lanes (the others: an unloaded tire at rest), two rows a tire
+   * transposed into lanes: vx, vy, (vz), omega and fz, camber, mu, dt */
+  cmv4d iA[4], iB[4], u0 = zero, v0 = zero;
+  if (active == 0xfu) {   /* the car's four wheels: no lane tests */
+    for (int k = 0; k < 4; k++) {
+      const double* row = (const double*)(const void*)&in[k];
+      iA[k] = cmv_load(row);
+      iB[k] = cmv_load(row + 4);
+    }
+    u0 = (cmv4d){t[0]->u, t[1]->u, t[2]->u, t[3]->u};
+    v0 = (cmv4d){t[0]->v, t[1]->v, t[2]->v, t[3]->v};
+  } else {
+    for (int k = 0; k < 4; k++) {
+      iA[k] = iB[k] = zero;
+      if (!(active >> k & 1u)) continue;
+      const double* row = (const double*)(const void*)&in[k];
+      iA[k] = cmv_load(row);
+      iB[k] = cmv_load(row + 4);
+      u0[k] = t[k]->u;
+      v0[k] = t[k]->v;
+    }
+  }
+  cmv_transpose(&iA[0], &iA[1], &iA[2], &iA[3]);
+  cmv_transpose(&iB[0], &iB[1], &iB[2], &iB[3]);
+  const cmv4d inMu = iB[2];
   /* mirror a tire fitted for the other side: lateral inputs in, lateral outputs out */
   cmv4d m = LC(mirror);
-  cmv4d gamma = m * cmv_load(I->camber);
-  cmv4d fz = cmv_max(cmv_load(I->fz), zero);
+  cmv4d gamma = m * iB[1];
+  cmv4d fz = cmv_max(iB[0], zero);
   cmv4d r0 = LC(UNLOADED_RADIUS), fz0 = LC(fz0);
 
   cmv4d re = vRe(L, fz);                                                  /* EQ 97-100 */
 
   /* slip, EQ 101-106 (cm_tireSlip) */
-  cmv4d vx = cmv_load(I->vx), vy = m * cmv_load(I->vy);
-  cmv4d vr = re * cmv_load(I->omega);                                     /* EQ 106 */
+  cmv4d vx = iA[0], vy = m * iA[1];
+  cmv4d vr = re * iA[3];                                                  /* EQ 106 */
   cmv4d vsx = vx - vr;                                                    /* EQ 101 */
   cmv4d vsy = vy;                                                         /* EQ 103 */
   cmv4d ax = cmv_abs(vx);
@@ -372,16 +433,15 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
   cmv4d alpha = cmv_atan(tanAlpha);                                       /* EQ 104, EQ 105 */
 
   /* relaxation, EQ 190-197 */
-  cmv4d h = cmv_load(I->dt);
-  cmv4u trOpt = cmv_ne(LC(transient), zero);
-  cmv4u tr = trOpt & cmv_gt(h, zero) & cmv_gt(fz, zero) & cmv_gt(fz0, zero);
+  cmv4d h = iB[3];
+  cmv4u trOpt = LM(transient);
+  cmv4u tr = trOpt & cmv_gt(h, zero) & cmv_gt(fz, zero) & LM(fz0ok);
   cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
-  cmv4d ekx = cmv_exp(LC(PKX3) * dfz);                                    /* of EQ 113 */
-  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * cmv_exp(-LC(PTX3) * dfz) * (r0 / fz0) *
+  cmv4d ekx = EXP(LC(PKX3) * dfz);                                    /* of EQ 113 */
+  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * EXP(LC(nPTX3) * dfz) * LC(r0fz0) *
              LC(LSGKP);                                                   /* EQ 192 */
-  cmv4d sa = LC(PTY1) * vSin2Atan(fz / (LC(PTY2) * fz0)) *
+  cmv4d sa = LC(PTY1) * vSin2Atan(fz / LC(sgaD)) *
              (1.0 - LC(PKY3) * cmv_abs(gamma)) * r0 * LC(LFZO) * LC(LSGAL); /* EQ 193 */
-  cmv4d u0 = cmv_load(I->u), v0 = cmv_load(I->v);
   /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
   cmv4u trk = tr & cmv_gt(sk, V1(MF_EPS));
   cmv4d uN = vClampAbs((u0 - h * vsx) / (1.0 + h * ax / sk), CM_TIRE_MAXSLIP * sk);
@@ -412,52 +472,55 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
   cmv_store(P.alpha, alphaT);
   cmv_store(P.gamma, gamma);
   cmv_store(P.fz, fz);
-  cmv_store(P.mu, cmv_load(I->mu));
+  cmv_store(P.mu, inMu);
   cmv_store(P.vcx, vx);
   cmv_store(P.vr, vr);
   cmv_store(P.calpha, vCosAtan(tanAlphaT));                               /* EQ 135/149/175/181 */
   cmv_store(P.ekx, ekx);
-  steadyLanes(L, &P, &R);
+  steadyLanes(L, &P, &R, chk);
 
   cmv4d fx = cmv_load(R.fx);
   /* cm_tireSlopeLow: Kxk in the linear range, max(|Fx|, mu Fz) / |kappa'| once sliding */
   cmv4d ka = cmv_abs(kappaT), afx = cmv_abs(fx);
-  cmv4d fpeak = cmv_max(cmv_load(I->mu), zero) * fz;
-  cmv4d f = cmv_sel(cmv_gt(afx, fpeak), afx, fpeak);
+  cmv4d fpeak = cmv_max(inMu, zero) * fz;
+  cmv4d f = cmv_max(afx, fpeak);
   cmv4d slope = cmv_sel(cmv_gt(ka * kxkLow, f), f / ka, kxkLow);
   dFxdOm = cmv_sel(cmv_gt(dFxdOm, zero), dFxdOm * slope, dFxdOm);
   /* gyroscopic couple, EQ 198-201 */
   cmv4u gyr = trOpt & cmv_gt(fz, zero);
-  cmv4d mzg = cmv_and(gyr, LC(QTZ1) * LC(LGYR) * LC(MBELT) * vr * dvdt *
+  cmv4d mzg = cmv_and(gyr, LC(gyrc) * vr * dvdt *
                                cmv_load(R.cosBr));                        /* EQ 198, EQ 199 */
   cmv4d mz = cmv_load(R.mz);
   mz = cmv_sel(gyr, mz + mzg, mz);                                        /* EQ 201 */
 
   /* the outputs, lateral ones mirrored back (cm_tireSlipOut) */
-  cmv_store(O->F0, fx);
-  cmv_store(O->F1, cmv_load(R.fy) * m);
-  cmv_store(O->F2, cmv_load(R.fz));
-  cmv_store(O->T0, cmv_load(R.mx) * m);
-  cmv_store(O->T1, cmv_load(R.my));
-  cmv_store(O->T2, mz * m);
-  cmv_store(O->slip, kappaT);
-  cmv_store(O->alpha, m * alphaT);
-  cmv_store(O->slipSS, kappa);
-  cmv_store(O->alphaSS, m * alpha);
-  cmv_store(O->vsx, vsx);
-  cmv_store(O->vsy, m * vsy);
-  cmv_store(O->vBelt, vr);
-  cmv_store(O->re, re);
-  cmv_store(O->u, u);
-  cmv_store(O->v, v);   /* the state; the output is m v */
-  cmv_store(O->fx0, cmv_load(R.fx0));
-  cmv_store(O->fy0, cmv_load(R.fy0) * m);
-  cmv_store(O->mz0, cmv_load(R.mz0) * m);
-  cmv_store(O->mzGyr, mzg * m);
-  cmv_store(O->dFxdOm, dFxdOm);
+  /* lanes out of range for the polynomials: nothing written, the caller evaluates again */
+  if (chk && cmv_any(*chk)) return 0;
+  /* the outputs, lateral ones mirrored back (cm_tireSlipOut), five rows of four a tire
+   * (cmTireOut in order) transposed from lanes; the states */
+  cmv4d o[5][4] = {{fx, cmv_load(R.fy) * m, cmv_load(R.fz), cmv_load(R.mx) * m},
+                   {cmv_load(R.my), mz * m, kappaT, m * alphaT},
+                   {kappa, m * alpha, vsx, m * vsy},
+                   {vr, re, u, m * v},
+                   {cmv_load(R.fx0), cmv_load(R.fy0) * m, cmv_load(R.mz0) * m, mzg * m}};
+  for (int g = 0; g < 5; g++) cmv_transpose(&o[g][0], &o[g][1], &o[g][2], &o[g][3]);
+  for (int k = 0; k < 4; k++) {
+    if (active != 0xfu && !(active >> k & 1u)) continue;
+    double* row = (double*)(void*)&out[k];
+    for (int g = 0; g < 5; g++) cmv_store(row + 4 * g, o[g][k]);
+    row[20] = dFxdOm[k];
+    t[k]->u = u[k];
+    t[k]->v = v[k];
+  }
+  return 1;
 }
 
 #undef LC
+#undef LM
+#undef SIN
+#undef COS
+#undef TAN
+#undef EXP
 #undef V1
 
 /* the kernels twice: the baseline instruction set, and on x86-64 an AVX2 clone (one
@@ -471,13 +534,27 @@ CMV_INLINE void evalBody(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) {
 #define CM_MF52_AVX2 0
 #endif
 
-static void evalBase(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O) { evalBody(L, I, O); }
+/* the kernel with the range check at each call of sin, cos, tan, exp: the rare path of the
+ * kernels below, which collect the lanes out of range and test them once */
+__attribute__((noinline)) static void evalSafe(const cmTireMF52Lanes* L, cmTireMF52* const t[],
+                                               unsigned active, const cmTireIn in[],
+                                               cmTireOut out[]) {
+  (void)evalBody(L, t, active, in, out, NULL);
+}
+static void evalBase(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
+                     const cmTireIn in[], cmTireOut out[]) {
+  cmv4u chk = {0, 0, 0, 0};
+  /* 0: a lane out of range, nothing written yet */
+  if (!evalBody(L, t, active, in, out, &chk)) evalSafe(L, t, active, in, out);
+}
 static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) { steadyOnly(L, P, R); }
 
 #if CM_MF52_AVX2
-__attribute__((target("avx2"))) static void evalAvx2(const cmTireMF52Lanes* L, const MFIn* I,
-                                                     MFOut* O) {
-  evalBody(L, I, O);
+__attribute__((target("avx2"))) static void evalAvx2(const cmTireMF52Lanes* L,
+                                                     cmTireMF52* const t[], unsigned active,
+                                                     const cmTireIn in[], cmTireOut out[]) {
+  cmv4u chk = {0, 0, 0, 0};
+  if (!evalBody(L, t, active, in, out, &chk)) evalSafe(L, t, active, in, out);
 }
 __attribute__((target("avx2"))) static void steadyAvx2(const cmTireMF52Lanes* L, MFPts* P,
                                                        MFRes* R) {
@@ -525,15 +602,19 @@ static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireM
   lanesFillBase(L, c, g);
 }
 
-static void kernelEval(const cmTireMF52Lanes* L, const MFIn* I, MFOut* O, int isa) {
+static void kernelEval(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
+                       const cmTireIn in[], cmTireOut out[], int isa) {
+  if (isa == 3) {   /* tests: the range checked at each call */
+    evalSafe(L, t, active, in, out);
+    return;
+  }
 #if CM_MF52_AVX2
   if (useAvx2(isa)) {
-    evalAvx2(L, I, O);
+    evalAvx2(L, t, active, in, out);
     return;
   }
 #endif
-  (void)isa;
-  evalBase(L, I, O);
+  evalBase(L, t, active, in, out);
 }
 
 static void kernelSteady(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
@@ -592,55 +673,13 @@ void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg
 }
 
 /* the lanes of active (bit k: tire t[k], in[k], out[k]) through the kernel with block L;
- * the other lanes evaluate an unloaded tire at rest and are dropped */
+ * the other lanes evaluate an unloaded tire at rest and are dropped (in[k], out[k] and t[k]
+ * of an inactive lane are not accessed) */
 static void evalLanes(cmTireMF52* const t[], const cmTireMF52Lanes* L, unsigned active,
                       const cmTireIn in[], cmTireOut out[], int isa) {
-  MFIn I;
-  MFOut O;
   active &= 0xfu;
   if (!active) return;
-  memset(&I, 0, sizeof I);
-  for (int k = 0; k < 4; k++) {
-    if (!(active >> k & 1u)) continue;
-    const cmTireIn* x = &in[k];
-    I.vx[k] = x->vP[0];
-    I.vy[k] = x->vP[1];
-    I.omega[k] = x->omega;
-    I.fz[k] = x->fz;
-    I.camber[k] = x->camber;
-    I.mu[k] = x->mu;
-    I.dt[k] = x->dt;
-    I.u[k] = t[k]->u;
-    I.v[k] = t[k]->v;
-  }
-  kernelEval(L, &I, &O, isa);
-  for (int k = 0; k < 4; k++) {
-    if (!(active >> k & 1u)) continue;
-    cmTireOut* o = &out[k];
-    o->F[0] = O.F0[k];
-    o->F[1] = O.F1[k];
-    o->F[2] = O.F2[k];
-    o->T[0] = O.T0[k];
-    o->T[1] = O.T1[k];
-    o->T[2] = O.T2[k];
-    o->slip = O.slip[k];
-    o->alpha = O.alpha[k];
-    o->slipSS = O.slipSS[k];
-    o->alphaSS = O.alphaSS[k];
-    o->vsx = O.vsx[k];
-    o->vsy = O.vsy[k];
-    o->vBelt = O.vBelt[k];
-    o->re = O.re[k];
-    o->u = O.u[k];
-    o->v = L->mirror[k] * O.v[k];
-    o->fx0 = O.fx0[k];
-    o->fy0 = O.fy0[k];
-    o->mz0 = O.mz0[k];
-    o->mzGyr = O.mzGyr[k];
-    o->dFxdOm = O.dFxdOm[k];
-    t[k]->u = O.u[k];
-    t[k]->v = O.v[k];
-  }
+  kernelEval(L, t, active, in, out, isa);
 }
 
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
@@ -655,6 +694,11 @@ void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n) {
   if (n < 0) n = 0;
   if (n > 4) n = 4;
   b->n = n;
+#if CM_MF52_AVX2
+  b->kern = useAvx2(0) ? evalAvx2 : evalBase;
+#else
+  b->kern = evalBase;
+#endif
   for (int k = 0; k < 4; k++) {
     b->t[k] = n > 0 ? t[k < n ? k : 0] : NULL;
     if (n > 0) lanesSet(&b->L, k, b->t[k]->c, &b->t[k]->cfg);   /* beyond n: copies of lane 0 */
@@ -668,5 +712,6 @@ void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn
 
 void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
                           cmTireOut out[]) {
-  evalLanes(b->t, &b->L, active & ((1u << b->n) - 1u), in, out, 0);
+  active &= (1u << b->n) - 1u;
+  if (active) b->kern(&b->L, b->t, active, in, out);   /* the kernel chosen by BatchInit */
 }

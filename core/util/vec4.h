@@ -141,6 +141,18 @@ CMV_INLINE int cmv_any_(const cmv4u* m_p) {
 }
 #define cmv_any(m) cmv_any_((const cmv4u[1]){(m)})
 
+/* the rows a, b, c, d of a 4 x 4 matrix replaced by its columns (data moves only) */
+CMV_INLINE void cmv_transpose(cmv4d* a, cmv4d* b, cmv4d* c, cmv4d* d) {
+  cmv4d t0 = __builtin_shufflevector(*a, *b, 0, 4, 2, 6);   /* a0 b0 a2 b2 */
+  cmv4d t1 = __builtin_shufflevector(*a, *b, 1, 5, 3, 7);   /* a1 b1 a3 b3 */
+  cmv4d t2 = __builtin_shufflevector(*c, *d, 0, 4, 2, 6);
+  cmv4d t3 = __builtin_shufflevector(*c, *d, 1, 5, 3, 7);
+  *a = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  *b = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  *c = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  *d = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+}
+
 #define CMV_SIGN 0x8000000000000000ull
 CMV_INLINE cmv4d cmv_abs_(const cmv4d* x_p) {
   cmv4d x = *x_p;
@@ -161,17 +173,23 @@ CMV_INLINE cmv4d cmv_xorsign_(const cmv4d* x_p, const cmv4u* s_p) {
   return (cmv4d)((cmv4u)x ^ (s & CMV_SIGN));
 }
 #define cmv_xorsign(x, s) cmv_xorsign_((const cmv4d[1]){(x)}, (const cmv4u[1]){(s)})
-/* a > b ? a : b and a < b ? a : b, the operand order of the scalar "x > y ? x : y" */
+/* a > b ? a : b and a < b ? a : b, the operand order of the scalar "x > y ? x : y" (b where
+ * either is NaN or both are zeros): the semantics of the x86 (v)maxpd / (v)minpd, which GCC
+ * and clang emit for this per-lane form (one instruction; a compare and a blend otherwise) */
 CMV_INLINE cmv4d cmv_max_(const cmv4d* a_p, const cmv4d* b_p) {
   cmv4d a = *a_p;
   cmv4d b = *b_p;
-  return cmv_sel(cmv_gt(a, b), a, b);
+  cmv4d r;
+  for (int k = 0; k < 4; k++) r[k] = a[k] > b[k] ? a[k] : b[k];
+  return r;
 }
 #define cmv_max(a, b) cmv_max_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
 CMV_INLINE cmv4d cmv_min_(const cmv4d* a_p, const cmv4d* b_p) {
   cmv4d a = *a_p;
   cmv4d b = *b_p;
-  return cmv_sel(cmv_lt(a, b), a, b);
+  cmv4d r;
+  for (int k = 0; k < 4; k++) r[k] = a[k] < b[k] ? a[k] : b[k];
+  return r;
 }
 #define cmv_min(a, b) cmv_min_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
 
@@ -266,13 +284,15 @@ CMV_INLINE cmv4d cmv_atan_(const cmv4d* x_p) {
   cmv4d x = *x_p;
   cmv4d a = cmv_abs(x);
   cmv4u m1 = cmv_ge(a, cmv_set1(0.4375)), m2 = cmv_ge(a, cmv_set1(2.4375));
-  cmv4u mid = m1 & ~m2;
-  cmv4d num = cmv_sel(m2, cmv_set1(-1.0), a - cmv_and(m1, cmv_set1(1.0)));
-  cmv4d den = cmv_sel(m2, a, cmv_and(m1, a) + 1.0);
-  cmv4d hi = (cmv4d)((cmv4u)cmv_and(m2, cmv_set1(0x1.921fb54442d18p+0)) |
-                     (cmv4u)cmv_and(mid, cmv_set1(0x1.921fb54442d18p-1)));
-  cmv4d lo = (cmv4d)((cmv4u)cmv_and(m2, cmv_set1(0x1.1a62633145c07p-54)) |
-                     (cmv4u)cmv_and(mid, cmv_set1(0x1.1a62633145c07p-55)));
+  /* with c1 = 1 (a >= 7/16) or 0 and c2 = 1 (a >= 39/16) or 0, in as few operations as the
+   * blends they replace would take (each exact): numerator (a, not where c2) - c1 (a, a - 1,
+   * -1), denominator c1 a + (1 - c2) (1, a + 1, a), atan c = (c1 + c2) pi/4 as hi + lo
+   * (0, pi/4, pi/2: the products by 0, 1, 2 are exact) */
+  cmv4d c1 = cmv_and(m1, cmv_set1(1.0));
+  cmv4d num = cmv_andnot(m2, a) - c1;
+  cmv4d den = cmv_and(m1, a) + cmv_andnot(m2, cmv_set1(1.0));
+  cmv4d n4 = c1 + cmv_and(m2, cmv_set1(1.0));
+  cmv4d hi = n4 * 0x1.921fb54442d18p-1, lo = n4 * 0x1.1a62633145c07p-55;
   cmv4d t = num / den, z = t * t;
   static const double A[11] = {CMV_A0, CMV_A1, CMV_A2, CMV_A3, CMV_A4, CMV_A5,
                                CMV_A6, CMV_A7, CMV_A8, CMV_A9, CMV_A10};
@@ -319,7 +339,7 @@ CMV_INLINE cmv4u cmv_fmOut_(const cmv4d* x_p) {
 
 /* sin and cos: quadrant n mod 4 picks (sin r, cos r), (cos r, -sin r), (-sin r, -cos r),
  * (-cos r, sin r); sin r as r (1 + z g), so -0 stays -0 */
-CMV_INLINE void cmv_sincos_(const cmv4d* x_p, cmv4d* s, cmv4d* c) {
+CMV_INLINE void cmv_sincosChk_(const cmv4d* x_p, cmv4d* s, cmv4d* c, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4u q;
   cmv4d r = cmv_fmReduce(x, &q), z = r * r;
@@ -328,18 +348,19 @@ CMV_INLINE void cmv_sincos_(const cmv4d* x_p, cmv4d* s, cmv4d* c) {
   *s = cmv_xorsign(cmv_sel(odd, cr, sr), q << 62);
   *c = cmv_xorsign(cmv_sel(odd, sr, cr), (q + 1) << 62);
   cmv4u out = cmv_fmOut(x);
-  if (cmv_any(out))
+  if (chk) *chk |= out;
+  else if (cmv_any(out))
     for (int k = 0; k < 4; k++)
       if (out[k]) {
         (*s)[k] = sin(x[k]);
         (*c)[k] = cos(x[k]);
       }
 }
-#define cmv_sincos(x, s, c) cmv_sincos_((const cmv4d[1]){(x)}, (s), (c))
+#define cmv_sincosChk(x, s, c, chk) cmv_sincosChk_((const cmv4d[1]){(x)}, (s), (c), (chk))
 
 /* tan: sin r / cos r, or -cos r / sin r in the odd quadrants; sin r as r + r z g (half an
  * ulp better for the quotient, as cmu_tan); 0 and -0 returned as they are */
-CMV_INLINE cmv4d cmv_tan_(const cmv4d* x_p) {
+CMV_INLINE cmv4d cmv_tanChk_(const cmv4d* x_p, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4u q;
   cmv4d r = cmv_fmReduce(x, &q), z = r * r;
@@ -348,12 +369,13 @@ CMV_INLINE cmv4d cmv_tan_(const cmv4d* x_p) {
   cmv4d t = cmv_sel(odd, -cr, sr) / cmv_sel(odd, sr, cr);
   t = cmv_sel(cmv_eq(x, cmv_set1(0)), x, t);
   cmv4u out = cmv_fmOut(x);
-  if (cmv_any(out))
+  if (chk) *chk |= out;
+  else if (cmv_any(out))
     for (int k = 0; k < 4; k++)
       if (out[k]) t[k] = tan(x[k]);
   return t;
 }
-#define cmv_tan(x) cmv_tan_((const cmv4d[1]){(x)})
+#define cmv_tanChk(x, chk) cmv_tanChk_((const cmv4d[1]){(x)}, (chk))
 
 /* exp r = 1 + r + r^2/2 + r^3 g(r) on |r| <= ln2/2, g = E0 + r E1 + ... + r^10 E10 */
 #define CMV_E0 0x1.5555555555555p-3
@@ -375,7 +397,7 @@ CMV_INLINE cmv4d cmv_tan_(const cmv4d* x_p) {
 /* exp x = 2^n exp r, n = x log2(e) rounded (by adding 1.5 2^52), r = x - n ln2 with ln2 in
  * two parts (Cody-Waite); 2^n built in the exponent bits, |n| <= 1010 so never subnormal.
  * |x| > CMV_EXPMAX, inf and NaN: libm */
-CMV_INLINE cmv4d cmv_exp_(const cmv4d* x_p) {
+CMV_INLINE cmv4d cmv_expChk_(const cmv4d* x_p, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4d y = x * CMV_LOG2E + 0x1.8p52;
   cmv4d fn = y - 0x1.8p52;
@@ -387,29 +409,47 @@ CMV_INLINE cmv4d cmv_exp_(const cmv4d* x_p) {
   cmv4u n = (cmv4u)y - (cmv4u)cmv_set1(0x1.8p52);   /* n, two's complement */
   e *= (cmv4d)((n + 1023u) << 52);
   cmv4u out = ~cmv_le(cmv_abs(x), cmv_set1(CMV_EXPMAX));
-  if (cmv_any(out))
+  if (chk) *chk |= out;
+  else if (cmv_any(out))
     for (int k = 0; k < 4; k++)
       if (out[k]) e[k] = exp(x[k]);
   return e;
 }
-#define cmv_exp(x) cmv_exp_((const cmv4d[1]){(x)})
+#define cmv_expChk(x, chk) cmv_expChk_((const cmv4d[1]){(x)}, (chk))
 
 #endif /* CMU_FASTMATH_LIBM */
 
-CMV_INLINE cmv4d cmv_sin_(const cmv4d* x_p) {
+/* The range check of sin/cos/tan/exp: the plain names (chk NULL) give lanes out of range
+ * to libm at once, a cmv_any test a call. The Chk forms with a mask chk instead OR the
+ * lanes out of range into *chk and leave them as the polynomial gave them (garbage): a
+ * kernel that calls many of them tests its mask once at the end and, where a lane was out,
+ * evaluates again with the plain forms (in range both give the same bits). */
+#ifdef CMU_FASTMATH_LIBM
+#define cmv_sincosChk(x, s, c, chk) ((void)(chk), cmv_sincos((x), (s), (c)))
+#define cmv_tanChk(x, chk) ((void)(chk), cmv_tan(x))
+#define cmv_expChk(x, chk) ((void)(chk), cmv_exp(x))
+#else
+#define cmv_sincos(x, s, c) cmv_sincosChk((x), (s), (c), NULL)
+#define cmv_tan(x) cmv_tanChk((x), NULL)
+#define cmv_exp(x) cmv_expChk((x), NULL)
+#endif
+
+CMV_INLINE cmv4d cmv_sinChk_(const cmv4d* x_p, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4d s, c;
-  cmv_sincos(x, &s, &c);
+  cmv_sincosChk(x, &s, &c, chk);
   return s;
 }
-#define cmv_sin(x) cmv_sin_((const cmv4d[1]){(x)})
+#define cmv_sinChk(x, chk) cmv_sinChk_((const cmv4d[1]){(x)}, (chk))
+#define cmv_sin(x) cmv_sinChk((x), NULL)
 
-CMV_INLINE cmv4d cmv_cos_(const cmv4d* x_p) {
+CMV_INLINE cmv4d cmv_cosChk_(const cmv4d* x_p, cmv4u* chk) {
   cmv4d x = *x_p;
   cmv4d s, c;
-  cmv_sincos(x, &s, &c);
+  cmv_sincosChk(x, &s, &c, chk);
   return c;
 }
-#define cmv_cos(x) cmv_cos_((const cmv4d[1]){(x)})
+#define cmv_cosChk(x, chk) cmv_cosChk_((const cmv4d[1]){(x)}, (chk))
+#define cmv_cos(x) cmv_cosChk((x), NULL)
 
 #endif
