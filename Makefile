@@ -14,10 +14,16 @@ WARN    := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
 # step, bit-identical results: ISO C mode keeps -ffp-contract=off); -fno-math-errno: sqrt
 # inline without the errno path (math errno is never read here)
 OPT     ?= -O3 -g -fno-math-errno
+# link-time optimization (GCC): the hooks between the families (vehicle -> road, tires, K&C,
+# powertrain) inlined across files, -4 % instructions per step, bit-identical results;
+# fat objects so that libcmsim.a also links without it. The clang and sanitizer builds
+# leave it out (LTO= ).
+LTO     ?= -flto=auto -ffat-lto-objects
 CPPFLAGS += -Icore -Iparser -D_DEFAULT_SOURCE -DCMSIM_VERSION='"$(VERSION)"' \
             -DCMSIM_DATADIR='"$(CURDIR)/data"' -D_POSIX_C_SOURCE=200809L
 CFLAGS  ?=
-CFLAGS  += -std=c11 $(WARN) $(OPT)
+CFLAGS  += -std=c11 $(WARN) $(OPT) $(LTO)
+LDFLAGS += $(LTO)
 LDLIBS  += -lz -lm
 
 PARSER_SRC := $(wildcard parser/*.c)
@@ -86,13 +92,13 @@ test-slurm: $(BIN)/cmsim
 
 # the same tests under ASan+UBSan, in a separate build tree
 sanitize:
-	$(MAKE) --no-print-directory B=build-san BIN=build-san/bin \
+	$(MAKE) --no-print-directory B=build-san BIN=build-san/bin LTO= \
 	  OPT='-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all' \
 	  LDFLAGS='-fsanitize=address,undefined' test
 
 # zero-warning build with clang (the default build uses $(CC), normally gcc), tests included
 clang:
-	$(MAKE) --no-print-directory CC=clang B=build-clang BIN=build-clang/bin all build-clang/tests/runner
+	$(MAKE) --no-print-directory CC=clang LTO= B=build-clang BIN=build-clang/bin all build-clang/tests/runner
 
 # libFuzzer on the infofile reader; FUZZ_SECONDS bounds the run (not part of CI)
 FUZZ_SECONDS ?= 60

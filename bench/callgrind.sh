@@ -39,9 +39,12 @@ echo "  instructions of startup + settling + 2000 steps: $T2"
 echo "  instructions from process start to the first step and exit (--tend 0.001): $T0"
 # the stepping thread alone: the background writer's share (bgwrite.c, pre-faulting and
 # zeroing buffers) depends on the timing of the two threads and moves the total by ~1,000
+# (with link-time optimization cm_run is inlined into the CLI's runOne: then that)
 main_step() {
   callgrind_annotate --inclusive=yes --threshold=100 "$1" 2>/dev/null |
-    awk '/core\/run.c:cm_run/ { n = $1; gsub(",", "", n); print n; exit }'
+    awk '/core\/run.c:cm_run / { n = $1; gsub(",", "", n); print n; exit }
+         /cli_run.c:runOne / && !r { r = $1; gsub(",", "", r) }
+         END { if (r) print r }' | head -1
 }
 M2=$(main_step "$DIR/cg.2.out")
 M4=$(main_step "$DIR/cg.4.out")
