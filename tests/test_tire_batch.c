@@ -92,6 +92,17 @@ static int twins(cmTireMF52Coef c[4], cmTireMF52Cfg g[4], cmTireMF52 a[4], cmTir
   return 0;
 }
 
+/* twins() and a batch of four over each set (ba over a, bs over s): 0 on success */
+static int twinBatches(cmTireMF52Coef c[4], cmTireMF52Cfg g[4], cmTireMF52 a[4], cmTireMF52 s[4],
+                       cmTireMF52Batch* ba, cmTireMF52Batch* bs) {
+  if (twins(c, g, a, s) != 0) return -1;
+  cmTireMF52* const ta[4] = {&a[0], &a[1], &a[2], &a[3]};
+  cmTireMF52* const ts[4] = {&s[0], &s[1], &s[2], &s[3]};
+  cm_tireMF52BatchInit(ba, ta, 4);
+  cm_tireMF52BatchInit(bs, ts, 4);
+  return 0;
+}
+
 static int sameBits(const void* a, const void* b, size_t n) { return memcmp(a, b, n) == 0; }
 
 /* lane k of the batch == the one-tire evaluation of an identical twin, outputs and states */
@@ -214,12 +225,8 @@ static void isa_identical(void) {
   cmTireMF52Coef c[4];
   cmTireMF52Cfg g[4];
   cmTireMF52 a[4], s[4];
-  if (twins(c, g, a, s) != 0) return;
-  cmTireMF52* const ta[4] = {&a[0], &a[1], &a[2], &a[3]};
-  cmTireMF52* const ts[4] = {&s[0], &s[1], &s[2], &s[3]};
   cmTireMF52Batch ba, bs;
-  cm_tireMF52BatchInit(&ba, ta, 4);
-  cm_tireMF52BatchInit(&bs, ts, 4);
+  if (twinBatches(c, g, a, s, &ba, &bs) != 0) return;
   double re = cm_tireMF52Re(&c[0], 4000);
   if (getenv("CMT_FM_VERBOSE"))
     printf("tire_batch.isa_identical: AVX2 clone %s\n",
@@ -250,12 +257,8 @@ static void range_recheck(void) {
   cmTireMF52Coef c[4];
   cmTireMF52Cfg g[4];
   cmTireMF52 a[4], s[4];
-  if (twins(c, g, a, s) != 0) return;
-  cmTireMF52* const ta[4] = {&a[0], &a[1], &a[2], &a[3]};
-  cmTireMF52* const ts[4] = {&s[0], &s[1], &s[2], &s[3]};
   cmTireMF52Batch ba, bs;
-  cm_tireMF52BatchInit(&ba, ta, 4);
-  cm_tireMF52BatchInit(&bs, ts, 4);
+  if (twinBatches(c, g, a, s, &ba, &bs) != 0) return;
   double re = cm_tireMF52Re(&c[0], 4000);
   int outLanes = 0;
   for (int step = 0; step < 4000; step++) {

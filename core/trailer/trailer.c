@@ -127,9 +127,8 @@ static void matTVec(double r[3], const double M[3][3], const double a[3]) {
 }
 
 /* position and velocity (Fr0) of a point p (Fr1) of a body with the rotation R (Fr1 -> Fr0,
- * of s->quat), and its angular velocity (Fr0) */
-static void pointState(const cmVhclState* s, const double R[3][3], const double p[3], double x[3], double v[3],
-                       double w[3]) {
+ * of s->quat) */
+static void pointXV(const cmVhclState* s, const double R[3][3], const double p[3], double x[3], double v[3]) {
   double vb[3];
   const double* u = s->u;
   vb[0] = u[0] + u[4] * p[2] - u[5] * p[1];
@@ -138,7 +137,13 @@ static void pointState(const cmVhclState* s, const double R[3][3], const double 
   matVec(x, R, p);
   for (int i = 0; i < 3; i++) x[i] += s->r[i];
   matVec(v, R, vb);
-  matVec(w, R, u + 3);
+}
+
+/* the same and the body's angular velocity (Fr0) */
+static void pointState(const cmVhclState* s, const double R[3][3], const double p[3], double x[3], double v[3],
+                       double w[3]) {
+  pointXV(s, R, p, x, v);
+  matVec(w, R, s->u + 3);
 }
 
 static double yawOf(const double q[4]) {
@@ -202,18 +207,6 @@ static void trapez(cmTrailer* t, const double Rt[3][3], double back, const doubl
   }
 }
 
-/* position and velocity (Fr0) of the point p (Fr1) of a body (pointState without the
- * angular velocity) */
-static void pointXV(const cmVhclState* s, const double R[3][3], const double p[3], double x[3], double v[3]) {
-  double vb[3];
-  const double* u = s->u;
-  vb[0] = u[0] + u[4] * p[2] - u[5] * p[1];
-  vb[1] = u[1] + u[5] * p[0] - u[3] * p[2];
-  vb[2] = u[2] + u[3] * p[1] - u[4] * p[0];
-  matVec(x, R, p);
-  for (int i = 0; i < 3; i++) x[i] += s->r[i];
-  matVec(v, R, vb);
-}
 
 /* the hitch force from both states; applied to the trailer now and to the car next step.
  * The car has already made this cycle's step (its slot comes first): its hitch point is
