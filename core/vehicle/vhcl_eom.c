@@ -48,22 +48,10 @@ void cm_quatToMat(const double q[4], double R[3][3]) {
   R[2][2] = 1 - 2 * (x * x + y * y);
 }
 
-/* sines and cosines of a carrier's cardan angles, computed once per carrier and step
- * (cardanZXY and the two cardanRate calls use the same angles) */
+/* sines and cosines of a carrier's cardan angles (X and Z come from the carriers' lanes) */
 typedef struct cardanSC {
   double cx, sx, cy, sy, cz, sz;
 } cardanSC;
-
-/* the two the angular velocity needs (cardanRate): X and Z */
-static void cardanSinCosXZ(cardanSC* t, const double r[3]) {
-  cmu_sincos(r[0], &t->sx, &t->cx);
-  cmu_sincos(r[2], &t->sz, &t->cz);
-}
-
-static void cardanSinCos(cardanSC* t, const double r[3]) {
-  cardanSinCosXZ(t, r);
-  cmu_sincos(r[1], &t->sy, &t->cy);
-}
 
 /* carrier rotation relative to Fr1 from cardan angles, sequence Z-X-Y (spec 5.2) */
 static void cardanZXY(double Rc[3][3], const cardanSC* t) {
@@ -336,15 +324,16 @@ CMU_CLONES static void carrierInertia4(const cmVhcl* c, carriers4* g, const doub
     return;
   }
   for (int l = 0; l < 4; l++) {
-    cardanSC sc;
-    cardanSinCos(&sc, c->o.kc[l].r);
-    double Rc[3][3];
-    cardanZXY(Rc, &sc);
     if (wp[l].I[0] == wp[l].I[2]) {
       double ia = wp[l].I[0], ie = wp[l].I[1] - wp[l].I[0];
       for (int i = 0, m = 0; i < 3; i++)
         for (int j = 0; j <= i; j++, m++) g->I[m][l] = ie * g->ey[i][l] * g->ey[j][l] + (i == j ? ia : 0.0);
     } else {
+      /* the full rotation: the lanes' X and Z angles and the third, Y */
+      cardanSC sc = {cx[l], sx[l], 0, 0, cz[l], sz[l]};
+      cmu_sincos(c->o.kc[l].r[1], &sc.sy, &sc.cy);
+      double Rc[3][3];
+      cardanZXY(Rc, &sc);
       const double* I = wp[l].I;
       for (int i = 0, m = 0; i < 3; i++)
         for (int j = 0; j <= i; j++, m++)
