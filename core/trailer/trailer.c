@@ -165,11 +165,11 @@ static double wrapPi(double a) {
  * With b2 > b1 the bars meet ahead of the car's joints: the trailer turns about that
  * virtual pivot. Force on the trailer F at its coupling point with the torque T about it,
  * the car's torque Tc about its hitch point. */
-static void trapez(cmTrailer* t, const double Rt[3][3], double back, const double dp[3], const double dv[3],
-                   double F[3], double T[3], double Tc[3]) {
+static void trapez(cmTrailer* t, const double Rc[3][3], const double Rt[3][3], double back,
+                   const double dp[3], const double dv[3], double F[3], double T[3], double Tc[3]) {
   const cmHitchPrm* h = &t->hitch;
   double xc[3], vc[3], wc[3], xt[3], vt[3], wt[3];
-  pointState(&t->car->v.s, t->Rcar, t->carHitch, xc, vc, wc);
+  pointState(&t->car->v.s, Rc, t->carHitch, xc, vc, wc);
   pointState(&t->v.s, Rt, t->hitchPos, xt, vt, wt);
   for (int i = 0; i < 3; i++) {
     xc[i] -= back * vc[i];
@@ -181,7 +181,7 @@ static void trapez(cmTrailer* t, const double Rt[3][3], double back, const doubl
     double pa[3] = {t->carHitch[0] + 0.5 * h->ab, t->carHitch[1] + s * 0.5 * h->b1, t->carHitch[2]};
     double pb[3] = {t->hitchPos[0] - 0.5 * h->ab, t->hitchPos[1] + s * 0.5 * h->b2, t->hitchPos[2]};
     double xa[3], va[3], xb[3], vb[3], w[3];
-    pointState(&t->car->v.s, t->Rcar, pa, xa, va, w);
+    pointState(&t->car->v.s, Rc, pa, xa, va, w);
     pointState(&t->v.s, Rt, pb, xb, vb, w);
     double d[3], len = 0, rate = 0;
     for (int i = 0; i < 3; i++) {
@@ -225,9 +225,9 @@ static void hitch(cmTrailer* t, double back) {
   cmVhclInput* ci = &t->car->v.in;
   double* F = ti->extF;
   double* T = ti->extT;
-  memcpy(t->Rcar, cm_vhclRot(&t->car->v), sizeof t->Rcar);   /* the car's new orientation */
+  const double (*Rc)[3] = cm_vhclRot(&t->car->v);   /* the car's new orientation */
   const double (*R)[3] = cm_vhclRot(&t->v);
-  pointXV(&t->car->v.s, t->Rcar, t->carHitch, xc, vc);
+  pointXV(&t->car->v.s, Rc, t->carHitch, xc, vc);
   for (int i = 0; i < 3; i++) xc[i] -= back * vc[i];
   pointXV(&t->v.s, R, t->hitchPos, xt, vt);
   for (int i = 0; i < 3; i++) {
@@ -235,12 +235,12 @@ static void hitch(cmTrailer* t, double back) {
     dv[i] = vc[i] - vt[i];
   }
   double* Tc = t->carHitchT0;
-  if (t->hitch.kind == CM_HITCH_TRAPEZ) trapez(t, R, back, dp, dv, F, T, Tc);
+  if (t->hitch.kind == CM_HITCH_TRAPEZ) trapez(t, Rc, R, back, dp, dv, F, T, Tc);
   else {
     if (t->hitch.kind != CM_HITCH_BALL) {
       /* the relative angular velocity (Fr0) for BallDamp and BallFric's torques */
       double wc[3], wt[3];
-      matVec(wc, t->Rcar, t->car->v.s.u + 3);
+      matVec(wc, Rc, t->car->v.s.u + 3);
       matVec(wt, R, t->v.s.u + 3);
       for (int i = 0; i < 3; i++) dw[i] = wt[i] - wc[i];
     }

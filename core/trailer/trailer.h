@@ -126,7 +126,6 @@ typedef struct cmTrailer {
   double bucklingMax;                /* [rad], <= 0: no limit */
   int nLoad;                         /* TrailerLoad.N (Tr.Load.N.*, N = 0..2) */
   int stick;                         /* BallFric: the friction holds */
-  double Rcar[3][3];                 /* the car's rotation this cycle (hitch, outputs) */
   double brkDt, brkAlpha;            /* the brake's delay factor for the step brkDt */
   int staticIter, settleSteps;       /* start: Newton iterations of the pair (-1: failed,
                                       * settled by damped steps alone) and damped steps */
