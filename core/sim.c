@@ -206,11 +206,10 @@ static int calcModels(cmSim* s, int k0, int k1, const cmStepCtx* ctx) {
 }
 
 /* the sum of the checked doubles (the runs of adjacent quantities); NaN or Inf if one is.
- * Lanes of four in vector registers where the compiler has them (GCC/clang vector
- * extensions: two SSE2 or one AVX2 add per four doubles; the loads are memcpy, so no
- * alignment is assumed); a chain of ~400 dependent scalar additions would cost its latency,
+ * Lanes of four in vector registers (GCC/clang vector extensions, as in util/vec4.h: two
+ * SSE2 or one AVX2 add per four doubles; the loads are memcpy, so no alignment is
+ * assumed); a chain of ~400 dependent scalar additions would cost its latency,
  * ~4 cycles each, every step. */
-#if defined(__GNUC__)
 typedef double checkLanes __attribute__((vector_size(32)));
 CMU_CLONES
 static double checkSum(const cmCheckRun* run, int nrun) {
@@ -237,21 +236,6 @@ static double checkSum(const cmCheckRun* run, int nrun) {
   a0 += a1;
   return t + ((a0[0] + a0[1]) + (a0[2] + a0[3]));
 }
-#else
-static double checkSum(const cmCheckRun* run, int nrun) {
-  double s0 = 0.0, s1 = 0.0;
-  for (int r = 0; r < nrun; r++) {
-    const double* x = run[r].p;
-    int n = run[r].n, i = 0;
-    for (; i + 1 < n; i += 2) {
-      s0 += x[i];
-      s1 += x[i + 1];
-    }
-    if (i < n) s0 += x[i];
-  }
-  return s0 + s1;
-}
-#endif
 
 /* the state after the cycle: every double quantity finite */
 static int healthy(cmSim* s) {
