@@ -138,43 +138,66 @@ static void bodyBlock(double A[6][6], const massSum* ms) {
  * -1 if S is not positive definite. */
 CMU_CLONES static int blockSolve(const cmVhclOut* o, const massSum* ms, const double f[CM_VHCL_NU],
                                  int nw, double x[CM_VHCL_NU]) {
-  double S[6][6], r[6];
-  bodyBlock(S, ms);
-  for (int i = 0; i < 6; i++) r[i] = f[i];
-  /* absent wheels (k >= nw: no column, unit diagonal, no force) change nothing */
-  for (int k = 0; k < nw; k++) {
-    const double* Bk = o->Mcol[k];
-    double id = 1.0 / o->Mqq[k];
-    /* whole rows, though only the lower triangle is used: a fixed-length loop vectorises */
-    for (int i = 0; i < 6; i++) {
-      double bi = Bk[i] * id;
-      r[i] -= bi * f[6 + k];
-      for (int j = 0; j < 6; j++) S[i][j] -= bi * Bk[j];
+  /* S = A - sum_k b_k b_k' / D_k over the wheels k, in its lower triangle (all the Cholesky
+   * reads): columns 0-3 of each row as one lane vector, held in registers while the wheels'
+   * terms come off in the wheels' order (element by element the operations of a plain
+   * loop, so the same bits), the three elements right of column 3 alone. A (bodyBlock's
+   * lower triangle) is written in directly. Absent wheels (k >= nw: no column, unit
+   * diagonal, no force) change nothing. */
+  union {
+    cmv4d v[6][2];          /* rows padded to 8 doubles: columns 0-3 are one aligned vector */
+    double d[6][8];
+  } S;
+  double r[6];
+  {
+    const double m = ms->m, *c = ms->mc, *J = ms->J;
+    cmv4d row[6] = {{m, 0, 0, 0},          {0, m, 0, -c[2]},       {0, 0, m, c[1]},
+                    {0, -c[2], c[1], J[0]}, {c[2], 0, -c[0], J[1]}, {-c[1], c[0], 0, J[3]}};
+    double s44 = J[2], s54 = J[4], s55 = J[5];
+    for (int i = 0; i < 6; i++) r[i] = f[i];
+    for (int k = 0; k < nw; k++) {
+      const double* Bk = o->Mcol[k];
+      double id = 1.0 / o->Mqq[k];
+      cmv4d b;
+      memcpy(&b, Bk, sizeof b);
+      for (int i = 0; i < 6; i++) {
+        double bi = Bk[i] * id;
+        r[i] -= bi * f[6 + k];
+        row[i] -= cmv_set1(bi) * b;
+      }
+      double b4 = Bk[4] * id, b5 = Bk[5] * id;
+      s44 -= b4 * Bk[4];
+      s54 -= b5 * Bk[4];
+      s55 -= b5 * Bk[5];
     }
+    for (int i = 0; i < 6; i++) S.v[i][0] = row[i];
+    S.d[4][4] = s44;
+    S.d[5][4] = s54;
+    S.d[5][5] = s55;
   }
   /* Cholesky S = L L' in the lower triangle; the loops unrolled whole (GCC does not by
    * itself for triangular bounds): no loop overhead on a 6 x 6 */
   CMU_UNROLL for (int j = 0; j < 6; j++) {
-    double s = S[j][j];
-    CMU_UNROLL for (int k = 0; k < j; k++) s -= S[j][k] * S[j][k];
+    double s = S.d[j][j];
+    CMU_UNROLL for (int k = 0; k < j; k++) s -= S.d[j][k] * S.d[j][k];
     if (!(s > 0)) return -1;
     double d = sqrt(s), id = 1.0 / d;
-    S[j][j] = d;
+    S.d[j][j] = d;
     CMU_UNROLL for (int i = j + 1; i < 6; i++) {
-      double t = S[i][j];
-      CMU_UNROLL for (int k = 0; k < j; k++) t -= S[i][k] * S[j][k];
-      S[i][j] = t * id;
+      double t = S.d[i][j];
+      CMU_UNROLL for (int k = 0; k < j; k++) t -= S.d[i][k] * S.d[j][k];
+      S.d[i][j] = t * id;
     }
   }
   CMU_UNROLL for (int i = 0; i < 6; i++) {     /* L y = r */
     double t = r[i];
-    CMU_UNROLL for (int k = 0; k < i; k++) t -= S[i][k] * r[k];
-    r[i] = t / S[i][i];
+    CMU_UNROLL for (int k = 0; k < i; k++) t -= S.d[i][k] * r[k];
+    r[i] = t / S.d[i][i];
   }
   CMU_UNROLL for (int i = 5; i >= 0; i--) {    /* L' x = y */
     double t = r[i];
-    CMU_UNROLL for (int k = i + 1; k < 6; k++) t -= S[k][i] * r[k];
-    r[i] = t / S[i][i];
+    CMU_UNROLL for (int k = i + 1; k < 6; k++) t -= S.d[k][i] * r[k];
+    r[i] = t / S.d[i][i];
   }
   for (int i = 0; i < 6; i++) x[i] = r[i];
   for (int k = 0; k < 4; k++) {
