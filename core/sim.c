@@ -11,6 +11,7 @@
 
 /* runs of adjacent checked doubles shorter than this are checked one by one */
 #define CM_CHECK_RUNMIN 8
+_Static_assert(CM_CHECK_RUNMIN >= 8, "checkSum reads a run's last eight doubles from its end");
 
 cmSim* cm_simNew(const cmSimConfig* cfg, char* err, size_t nerr) {
   if (!(cfg->dt > 0.0) || !(cfg->dt <= 1.0) || !isfinite(cfg->tend)) {
@@ -209,32 +210,30 @@ static int calcModels(cmSim* s, int k0, int k1, const cmStepCtx* ctx) {
  * Lanes of four in vector registers (GCC/clang vector extensions, as in util/vec4.h: two
  * SSE2 or one AVX2 add per four doubles; the loads are memcpy, so no alignment is
  * assumed); a chain of ~400 dependent scalar additions would cost its latency,
- * ~4 cycles each, every step. */
+ * ~4 cycles each, every step. Eight doubles a turn; a run's last eight are read again
+ * from its end (every run has at least CM_CHECK_RUNMIN = 8): a double counted twice is
+ * still finite if it is, and the run needs no scalar tail. */
 typedef double checkLanes __attribute__((vector_size(32)));
 CMU_CLONES
 static double checkSum(const cmCheckRun* run, int nrun) {
   checkLanes a0 = {0, 0, 0, 0}, a1 = {0, 0, 0, 0};
-  double t = 0.0;
   for (int r = 0; r < nrun; r++) {
     const double* x = run[r].p;
-    int n = run[r].n, i = 0;
-    for (; i + 8 <= n; i += 8) {
-      checkLanes u, v;
-      memcpy(&u, x + i, sizeof u);
-      memcpy(&v, x + i + 4, sizeof v);
+    const double* last = x + run[r].n - 8;
+    checkLanes u, v;
+    for (; x < last; x += 8) {
+      memcpy(&u, x, sizeof u);
+      memcpy(&v, x + 4, sizeof v);
       a0 += u;
       a1 += v;
     }
-    if (i + 4 <= n) {
-      checkLanes u;
-      memcpy(&u, x + i, sizeof u);
-      a0 += u;
-      i += 4;
-    }
-    for (; i < n; i++) t += x[i];
+    memcpy(&u, last, sizeof u);
+    memcpy(&v, last + 4, sizeof v);
+    a0 += u;
+    a1 += v;
   }
   a0 += a1;
-  return t + ((a0[0] + a0[1]) + (a0[2] + a0[3]));
+  return (a0[0] + a0[1]) + (a0[2] + a0[3]);
 }
 
 /* the state after the cycle: every double quantity finite */
