@@ -49,6 +49,7 @@ void cm_simFree(cmSim* s) {
   free(s->checkidx);
   free(s->checkrun);
   free(s->checkone);
+  free(s->checkquad);
   free(s);
 }
 
@@ -146,8 +147,9 @@ int cm_simStart(cmSim* s, char* err, size_t nerr) {
   s->checkidx = malloc(cap * sizeof *s->checkidx);
   s->checkrun = malloc(cap * sizeof *s->checkrun);
   s->checkone = malloc(cap * sizeof *s->checkone);
+  s->checkquad = malloc(cap * sizeof *s->checkquad);
   uintptr_t* addr = malloc(cap * sizeof *addr);
-  if (!s->checkidx || !s->checkrun || !s->checkone || !addr) {
+  if (!s->checkidx || !s->checkrun || !s->checkone || !s->checkquad || !addr) {
     free(addr);
     snprintf(err, nerr, "out of memory");
     return -1;
@@ -170,13 +172,17 @@ int cm_simStart(cmSim* s, char* err, size_t nerr) {
     else s->checkrun[s->nrun++] = (cmCheckRun){(const double*)addr[i], 1};
   }
   free(addr);
-  /* a short run costs more as a run (the loop's set-up) than as single doubles */
+  /* a short run costs more as a run (the loop's set-up) than as two groups of four (4 to
+   * 7 doubles, the middle ones read twice) or as single doubles (1 to 3) */
   int nlong = 0;
-  s->none = 0;
+  s->nquad = s->none = 0;
   for (int r = 0; r < s->nrun; r++) {
     cmCheckRun run = s->checkrun[r];
     if (run.n >= CM_CHECK_RUNMIN) s->checkrun[nlong++] = run;
-    else
+    else if (run.n >= 4) {
+      s->checkquad[s->nquad++] = run.p;
+      s->checkquad[s->nquad++] = run.p + run.n - 4;
+    } else
       for (int i = 0; i < run.n; i++) s->checkone[s->none++] = run.p + i;
   }
   s->nrun = nlong;
@@ -215,12 +221,11 @@ static int calcModels(cmSim* s, int k0, int k1, const cmStepCtx* ctx) {
  * still finite if it is, and the run needs no scalar tail. */
 typedef double checkLanes __attribute__((vector_size(32)));
 CMU_CLONES
-static double checkSum(const cmCheckRun* run, int nrun) {
-  checkLanes a0 = {0, 0, 0, 0}, a1 = {0, 0, 0, 0};
-  for (int r = 0; r < nrun; r++) {
-    const double* x = run[r].p;
-    const double* last = x + run[r].n - 8;
-    checkLanes u, v;
+static double checkSum(const cmSim* s) {
+  checkLanes a0 = {0, 0, 0, 0}, a1 = {0, 0, 0, 0}, u, v;
+  for (int r = 0; r < s->nrun; r++) {
+    const double* x = s->checkrun[r].p;
+    const double* last = x + s->checkrun[r].n - 8;
     for (; x < last; x += 8) {
       memcpy(&u, x, sizeof u);
       memcpy(&v, x + 4, sizeof v);
@@ -229,6 +234,12 @@ static double checkSum(const cmCheckRun* run, int nrun) {
     }
     memcpy(&u, last, sizeof u);
     memcpy(&v, last + 4, sizeof v);
+    a0 += u;
+    a1 += v;
+  }
+  for (int i = 0; i < s->nquad; i += 2) {
+    memcpy(&u, s->checkquad[i], sizeof u);
+    memcpy(&v, s->checkquad[i + 1], sizeof v);
     a0 += u;
     a1 += v;
   }
@@ -241,7 +252,7 @@ static int healthy(cmSim* s) {
   /* a sum is finite if every term is: one test per cycle, the search only when it is not
    * (NaN and Inf propagate; a sum of finite terms that overflows only sends the check to the
    * search, which then finds nothing) */
-  double s1 = checkSum(s->checkrun, s->nrun), s2 = 0.0;
+  double s1 = checkSum(s), s2 = 0.0;
   int i;
   for (i = 0; i + 1 < s->none; i += 2) {
     s1 += *s->checkone[i];

@@ -72,8 +72,10 @@ typedef struct cmSim {
   int* checkidx;              /* double quantities checked for NaN/Inf each cycle (ncheck) */
   cmCheckRun* checkrun;       /* ... their storage as runs of adjacent doubles (nrun, the
                                * runs of CM_CHECK_RUNMIN and more) */
+  const double** checkquad;   /* ... the runs of 4 to CM_CHECK_RUNMIN - 1 as two groups of
+                               * four, from their start and from their end (nquad, even) */
   const double** checkone;    /* ... and the doubles of the shorter runs one by one (none) */
-  int ncheck, nrun, none;
+  int ncheck, nrun, nquad, none;
   int nfloat;                 /* float quantities checked after the doubles in checkidx */
   cmStateVar state[CM_MAXSTATE];     /* snapshot state (nstate) */
   int nstate;

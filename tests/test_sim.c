@@ -122,16 +122,17 @@ static const cmKind badKind = {"Bad", badParams, 2, "", badCreate, badReg, NULL,
 static const cmKind* const badKinds[] = {&badKind, NULL};
 static const cmFamily badFamily = {"Test", CM_SLOT_TRAILER, badKinds};
 
-/* ---- 23 adjacent quantities (one run: the 8-wide, 4-wide and single parts of the check);
+/* ---- n <= 23 adjacent quantities (one run: with n = 23 the eight-wide turns and the last
+ * eight read again from the end; 4 <= n < 8 two groups of four, n < 4 single doubles);
  * element idx becomes NaN (how 0) or -Inf (how 1) at cycle when ---- */
 typedef struct Arr {
-  double when, idx, how, x[23];
+  double when, idx, how, n, x[23];
 } Arr;
 static void* arrCreate(const double* prm, char* err, size_t nerr) {
   (void)err;
   (void)nerr;
   Arr* a = calloc(1, sizeof *a);
-  if (a) { a->when = prm[0]; a->idx = prm[1]; a->how = prm[2]; }
+  if (a) { a->when = prm[0]; a->idx = prm[1]; a->how = prm[2]; a->n = prm[3]; }
   return a;
 }
 static int arrReg(void* self, cmDict* d, const char* prefix, char* err, size_t nerr) {
@@ -139,7 +140,7 @@ static int arrReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
   (void)err;
   (void)nerr;
   Arr* a = self;
-  for (int i = 0; i < 23; i++) {
+  for (int i = 0; i < (int)a->n; i++) {
     char name[32];
     snprintf(name, sizeof name, "Arr.x%d", i);
     if (cm_dictAdd(d, name, "", CM_QDOUBLE, &a->x[i]) < 0) return -1;
@@ -153,8 +154,8 @@ static int arrCalc(void* self, const cmStepCtx* ctx) {
   return 0;
 }
 static const cmParam arrParams[] = {{"when", 1, 0, 0, 1e9, "-", 1, ""}, {"idx", 1, 0, 0, 22, "-", 1, ""},
-                                    {"how", 1, 0, 0, 1, "-", 1, ""}};
-static const cmKind arrKind = {"Arr", arrParams, 3, "", arrCreate, arrReg, NULL, arrCalc, free};
+                                    {"how", 1, 0, 0, 1, "-", 1, ""}, {"n", 1, 23, 1, 23, "-", 1, ""}};
+static const cmKind arrKind = {"Arr", arrParams, 4, "", arrCreate, arrReg, NULL, arrCalc, free};
 static const cmKind* const arrKinds[] = {&arrKind, NULL};
 static const cmFamily arrFamily = {"Test", CM_SLOT_TRAILER, arrKinds};
 
@@ -295,21 +296,23 @@ static void huge_finite_is_fine(void) {
 
 /* every position of a long run is checked (vector lanes and the tail), NaN and Inf */
 static void nan_in_long_run(void) {
+  static const int lens[] = {23, 8, 9, 15, 16, 17, 7, 6, 5, 4, 3, 2, 1};
   for (int how = 0; how <= 1; how++)
-    for (int idx = 0; idx < 23; idx++) {
-      cmSim* s = newSim(0.001, 0.05);
-      ENSURE(s != NULL);
-      char err[256], want[64];
-      double prm[3] = {3, idx, how};
-      ENSURE(cm_simAddModel(s, &arrFamily, &arrKind, prm, "", err, sizeof err) == 0);
-      ENSURE(cm_simStart(s, err, sizeof err) == 0);
-      int rc, n = 0;
-      while ((rc = cm_simStep(s)) == CM_SIM_RUNNING) n++;
-      ENSURE(rc == CM_SIM_ERROR && n == 3);
-      snprintf(want, sizeof want, "t = 0.004 s: Arr.x%d became %s", idx, how == 0 ? "NaN" : "infinite");
-      ENSURE_STR(cm_simError(s), want);
-      cm_simFree(s);
-    }
+    for (int ln = 0; ln < (int)(sizeof lens / sizeof lens[0]); ln++)
+      for (int idx = 0; idx < lens[ln]; idx++) {
+        cmSim* s = newSim(0.001, 0.05);
+        ENSURE(s != NULL);
+        char err[256], want[64];
+        double prm[4] = {3, idx, how, lens[ln]};
+        ENSURE(cm_simAddModel(s, &arrFamily, &arrKind, prm, "", err, sizeof err) == 0);
+        ENSURE(cm_simStart(s, err, sizeof err) == 0);
+        int rc, n = 0;
+        while ((rc = cm_simStep(s)) == CM_SIM_RUNNING) n++;
+        ENSURE(rc == CM_SIM_ERROR && n == 3);
+        snprintf(want, sizeof want, "t = 0.004 s: Arr.x%d became %s", idx, how == 0 ? "NaN" : "infinite");
+        ENSURE_STR(cm_simError(s), want);
+        cm_simFree(s);
+      }
 }
 
 static void model_error_and_warning(void) {
