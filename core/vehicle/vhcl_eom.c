@@ -319,7 +319,7 @@ static inline void inertiaVec4(double r[3][4], const double I[6][4], const doubl
  * a carrier symmetric about its axis (Ixx = Izz, as a wheel is) that is Ixx 1 + (Iyy - Ixx)
  * ey ey', which needs only the axis ey, i.e. not the third angle (the axis of the Y turn is
  * the wheel's own). ey is column 1 of cardanZXY either way. */
-CMU_CLONES static void carrierInertia4(const cmVhcl* c, carriers4* g, const double sx[4], const double cx[4],
+CMU_CLONES static void carrierInertia4(const cmVhcl* c, carriers4* restrict g, const double sx[4], const double cx[4],
                                        const double sz[4], const double cz[4]) {
   const cmVhclWheelPrm* wp = c->p.wheel;
   EACH {
@@ -366,8 +366,10 @@ CMU_CLONES static void carrierInertia4(const cmVhcl* c, carriers4* g, const doub
 }
 
 /* pass 1: the carriers' kinematics, the contact geometry, the normal loads and the tires'
- * inputs (o->tin); returns the wheels in contact (fz > 0) as bits */
-CMU_CLONES static unsigned carriersToTires(cmVhcl* c, int nw, carriers4* g) {
+ * inputs (o->tin); returns the wheels in contact (fz > 0) as bits. g (restrict: the
+ * caller's own, reached by no other pointer) lets the compiler keep the lane loops free of
+ * the overlap checks it would otherwise add against c's arrays. */
+CMU_CLONES static unsigned carriersToTires(cmVhcl* c, int nw, carriers4* restrict g) {
   const cmVhclPrm* p = &c->p;
   const cmVhclState* s = &c->s;
   cmVhclOut* o = &c->o;
@@ -509,8 +511,8 @@ CMU_CLONES static unsigned carriersToTires(cmVhcl* c, int nw, carriers4* g) {
 
 /* pass 2, after the tires: the tire forces and torques in Fr1, the spin torques, and the
  * carriers' Kane terms into the mass sums and generalized forces */
-CMU_CLONES static void carriersForces(cmVhcl* c, int nw, const double g1[3], const carriers4* g, massSum* ms,
-                           double f[CM_VHCL_NU]) {
+CMU_CLONES static void carriersForces(cmVhcl* c, int nw, const double g1[3], const carriers4* restrict g,
+                                      massSum* restrict ms, double f[CM_VHCL_NU]) {
   const cmVhclPrm* p = &c->p;
   const cmVhclState* s = &c->s;
   cmVhclOut* o = &c->o;
