@@ -82,7 +82,7 @@ typedef cmVhclMassSum massSum;
 /* a body whose velocity is v + w x c + a*qd (a = 0 for the vehicle body) and whose
  * angular velocity is w + b*qd: add its share of m V'V + W'IW to the blocks of M and
  * V'(F) + W'(T) to f. slot: index of its compression speed (-1 for the body). */
-static void addBody(massSum* ms, cmVhclOut* o, double f[CM_VHCL_NU], double m, const double I[3][3],
+static void addBody(massSum* restrict ms, cmVhclOut* o, double f[restrict CM_VHCL_NU], double m, const double I[3][3],
                     const double c[3], const double a[3], const double b[3], int slot,
                     const double F[3], const double T[3]) {
   /* generalized force: V'F = [F ; c x F ; a.F], W'T = [0 ; T ; b.T] */
@@ -617,7 +617,7 @@ CMU_CLONES int cm_vhclEval(cmVhcl* c) {
   const double* w = s->u + 3;
   const double* qd0 = s->u + 6;
   massSum ms = {0, {0, 0, 0}, {0, 0, 0, 0, 0, 0}};
-  double* f = o->f;
+  double* restrict f = o->f;
   memset(f, 0, sizeof o->f);
   const int nw = p->nwheel ? p->nwheel : 4;
   /* the compression speeds of absent wheels: a unit mass with no force (udot = 0) */
