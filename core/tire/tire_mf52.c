@@ -152,6 +152,42 @@ _Static_assert(MF_AT(cmTireOut, F, 0) && MF_AT(cmTireOut, T, 3) && MF_AT(cmTireO
 #define TAN(x) cmv_tanChk((x), chk)
 #define EXP(x) cmv_expChk((x), chk)
 
+/* Two independent calls of one lane function F (cmv_atan, TAN, EXP) on a and b, results
+ * in *ra and *rb. pr is the kernel's constant: 0 (the four-lane kernel) two four-lane
+ * calls; 1 (the paired kernel of a batch of at most two tires, whose lanes 2 and 3 repeat
+ * lanes 0 and 1: same coefficients, same inputs) one call on [a0 a1 b0 b1] split back as
+ * [r0 r1 r0 r1] and [r2 r3 r2 r3] - what the two calls give, bit for bit, as F is lane-wise
+ * (util/vec4.h, cmv_lo2). The equations are written once, with these pairs. */
+#define PAIR(F, a, b, ra, rb)                \
+  do {                                       \
+    const cmv4d pa_ = (a), pb_ = (b);        \
+    if (pr) {                                \
+      const cmv4d pr_ = F(cmv_lo2(pa_, pb_)); \
+      *(ra) = cmv_dupLo(pr_);                \
+      *(rb) = cmv_dupHi(pr_);                \
+    } else {                                 \
+      *(ra) = F(pa_);                        \
+      *(rb) = F(pb_);                        \
+    }                                        \
+  } while (0)
+/* the same for sine and cosine: ca, cb 1 take the cosine of a, b, 0 the sine (one
+ * cmv_sincos gives both) */
+#define PAIRSC(a, ca, b, cb, ra, rb)                        \
+  do {                                                      \
+    const cmv4d pa_ = (a), pb_ = (b);                       \
+    cmv4d ps_, pc_;                                         \
+    if (pr) {                                               \
+      cmv_sincosChk(cmv_lo2(pa_, pb_), &ps_, &pc_, chk);    \
+      *(ra) = cmv_dupLo((ca) ? pc_ : ps_);                  \
+      *(rb) = cmv_dupHi((cb) ? pc_ : ps_);                  \
+    } else {                                                \
+      cmv_sincosChk(pa_, &ps_, &pc_, chk);                  \
+      *(ra) = (ca) ? pc_ : ps_;                             \
+      cmv_sincosChk(pb_, &ps_, &pc_, chk);                  \
+      *(rb) = (cb) ? pc_ : ps_;                             \
+    }                                                       \
+  } while (0)
+
 /* x > 0: 1, x < 0: -1, else 0 (NaN: 0) */
 CMV_INLINE cmv4d vSgn_(const cmv4d* x_p) {
   cmv4d x = *x_p;
@@ -190,8 +226,10 @@ CMV_INLINE cmv4d vSin2Atan_(const cmv4d* u_p) {
 
 /* the steady state (EQ 94-189, 202) of four lanes; the scalar model's branches are blends
  * (a lane with Fz <= 0 computes like the others and is zeroed at the end). docs/MODELS.md
- * says how the flattened equations were read. */
-CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, cmv4u* chk) {
+ * says how the flattened equations were read. pr (a constant): 1 where lanes 2, 3 repeat
+ * lanes 0, 1 (block and points), the independent calls then in pairs (PAIR) */
+CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, cmv4u* chk,
+                            const int pr) {
   const cmv4d zero = V1(0), one = V1(1);
   cmv4d fz = cmv_load(P->fz), kappa = cmv_load(P->kappa), alpha = cmv_load(P->alpha);
   cmv4d gamma = cmv_load(P->gamma), calpha = cmv_load(P->calpha);
@@ -272,33 +310,41 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
                vCosAtan(LC(RVY4) * alpha);                                /* EQ 171, zeta2 = 1 */
   cmv4d kr = kxk / kyap;
 
-  /* wave 1: Bx of each curve and its atan; the atan of EQ 146, of EQ 172; the tangents */
+  /* wave 1: Bx of each curve and its atan; the atan of EQ 146; the tangents (in pairs,
+   * PAIR above: one call each in the paired kernel) */
   cmv4d pX = bx * kx, pY = by * ay, pT0 = bt * at;                        /* EQ 107, 119, 135 */
   cmv4d pG0 = bxa * shxa, pG1 = bxa * as, pK0 = byk * shyk, pK1 = byk * ks; /* EQ 156, 155, 164, 163 */
-  cmv4d iX = cmv_atan(pX), iY = cmv_atan(pY), iT0 = cmv_atan(pT0);
-  cmv4d iG0 = cmv_atan(pG0), iG1 = cmv_atan(pG1), iK0 = cmv_atan(pK0), iK1 = cmv_atan(pK1);
-  cmv4d iEt = cmv_atan(bt * ct * at), iV = cmv_atan(LC(RVY6) * kappa);
-  cmv4d ta = TAN(at), tr = TAN(ar);
+  cmv4d iX, iY, iT0, iG0, iG1, iK0, iK1, iEt, ta, tr;
+  PAIR(cmv_atan, pX, pY, &iX, &iY);
+  PAIR(cmv_atan, pT0, pG0, &iT0, &iG0);
+  PAIR(cmv_atan, pG1, pK0, &iG1, &iK0);
+  PAIR(cmv_atan, pK1, bt * ct * at, &iK1, &iEt);
+  PAIR(TAN, at, ar, &ta, &tr);
   cmv4d et = vCapE((LC(QEZ1) + LC(QEZ2) * dfz + LC(QEZ3) * dfz * dfz) *
                    (1.0 + (LC(QEZ4) + LC(QEZ5) * gz) * (2 / MF_PI) * iEt)); /* EQ 146 */
 
-  /* wave 2: C atan{Bx - E(Bx - atan Bx)} of each curve, alpha_t,eq and alpha_r,eq */
-  cmv4d aX = cx * cmv_atan(pX - ex * (pX - iX));
-  cmv4d aY = cy * cmv_atan(pY - ey * (pY - iY));
-  cmv4d aT0 = ct * cmv_atan(pT0 - et * (pT0 - iT0));
-  cmv4d aG0 = cxa * cmv_atan(pG0 - exa * (pG0 - iG0));
-  cmv4d aG1 = cxa * cmv_atan(pG1 - exa * (pG1 - iG1));
-  cmv4d aK0 = cyk * cmv_atan(pK0 - eyk * (pK0 - iK0));
-  cmv4d aK1 = cyk * cmv_atan(pK1 - eyk * (pK1 - iK1));
-  cmv4d ateq = cmv_atan(cmv_sqrt(ta * ta + kr * kr * kappa * kappa)) * vSgn(at); /* EQ 182 */
-  cmv4d areq = cmv_atan(cmv_sqrt(tr * tr + kr * kr * kappa * kappa)) * vSgn(ar); /* EQ 183 */
+  /* wave 2: C atan{Bx - E(Bx - atan Bx)} of each curve, alpha_t,eq and alpha_r,eq, the
+   * atan of EQ 172 */
+  cmv4d wX, wY, wT0, wG0, wG1, wK0, wK1, wTeq, wReq, iV;
+  PAIR(cmv_atan, pX - ex * (pX - iX), pY - ey * (pY - iY), &wX, &wY);
+  PAIR(cmv_atan, pT0 - et * (pT0 - iT0), pG0 - exa * (pG0 - iG0), &wT0, &wG0);
+  PAIR(cmv_atan, pG1 - exa * (pG1 - iG1), pK0 - eyk * (pK0 - iK0), &wG1, &wK0);
+  PAIR(cmv_atan, pK1 - eyk * (pK1 - iK1), cmv_sqrt(ta * ta + kr * kr * kappa * kappa), &wK1,
+       &wTeq);
+  PAIR(cmv_atan, cmv_sqrt(tr * tr + kr * kr * kappa * kappa), LC(RVY6) * kappa, &wReq, &iV);
+  cmv4d aX = cx * wX, aY = cy * wY, aT0 = ct * wT0;
+  cmv4d aG0 = cxa * wG0, aG1 = cxa * wG1, aK0 = cyk * wK0, aK1 = cyk * wK1;
+  cmv4d ateq = wTeq * vSgn(at);                                           /* EQ 182 */
+  cmv4d areq = wReq * vSgn(ar);                                           /* EQ 183 */
 
   /* wave 3: the sines and cosines, and the inner atan of EQ 175 */
-  cmv4d fx0 = dx * SIN(aX) + svx;                                     /* EQ 107 */
-  cmv4d fy0 = dy * SIN(aY) + svy;                                     /* EQ 119 */
-  cmv4d cT0 = COS(aT0), gxa0 = COS(aG0), cG1 = COS(aG1);     /* EQ 135, 156, 155 */
-  cmv4d gyk0 = COS(aK0), cK1 = COS(aK1);                          /* EQ 164, 163 */
-  cmv4d sV = SIN(LC(RVY5) * iV);                                      /* EQ 172 */
+  cmv4d sX, sY, cT0, gxa0, cG1, gyk0, cK1, sV;
+  PAIRSC(aX, 0, aY, 0, &sX, &sY);
+  PAIRSC(aT0, 1, aG0, 1, &cT0, &gxa0);                                    /* EQ 135, 156 */
+  PAIRSC(aG1, 1, aK0, 1, &cG1, &gyk0);                                    /* EQ 155, 164 */
+  PAIRSC(aK1, 1, LC(RVY5) * iV, 0, &cK1, &sV);                            /* EQ 163, 172 */
+  cmv4d fx0 = dx * sX + svx;                                              /* EQ 107 */
+  cmv4d fy0 = dy * sY + svy;                                              /* EQ 119 */
   cmv4d pT = bt * ateq, iT = cmv_atan(pT);                                /* EQ 175 */
 
   cmv4d t0 = dtt * cT0 * calpha;                                          /* EQ 135 */
@@ -348,12 +394,13 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
 }
 
 
-/* the steady state alone (cm_tireMF52Steady): the point's exponential first */
+/* the steady state alone (cm_tireMF52Steady): the point's exponential first; one point in
+ * all four lanes, so the paired form */
 CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
   cmv4u* chk = NULL;   /* the range checks at each call */
   cmv4d fz0 = LC(fz0);
   cmv_store(P->ekx, EXP(LC(PKX3) * ((cmv_load(P->fz) - fz0) / fz0)));  /* EQ 95, EQ 113 */
-  steadyLanes(L, P, R, chk);
+  steadyLanes(L, P, R, chk, 1);
 }
 
 /* |x| <= lim, the sign kept (relaxation states, tire_slip.c) */
@@ -367,16 +414,25 @@ CMV_INLINE cmv4d vClampAbs_(const cmv4d* x_p, const cmv4d* lim_p) {
 }
 #define vClampAbs(x, lim) vClampAbs_((const cmv4d[1]){(x)}, (const cmv4d[1]){(lim)})
 
-/* the effective rolling radius of four lanes (cm_tireMF52Re), EQ 97-100 */
-CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
+/* the effective rolling radius of four lanes (cm_tireMF52Re), EQ 97-100: rho_Fz of EQ 100
+ * (vRhod), and Re from it and atan(BREFF rho_Fz) (vReOf; evalBody pairs that atan) */
+CMV_INLINE cmv4d vRhod_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
   cmv4d fz = *fz_p;
-  cmv4d cz = LC(VERTICAL_STIFFNESS), r0 = LC(UNLOADED_RADIUS);
+  cmv4d cz = LC(VERTICAL_STIFFNESS);
   cmv4d rho = cmv_max(fz, V1(0)) / cz;                                    /* EQ 97 */
-  cmv4d rhofz0 = LC(rhofz0);                                              /* EQ 99 */
-  cmv4d rhod = rho / rhofz0;                                              /* EQ 100 */
-  return cmv_sel(LM(reOk),
-                 r0 - rhofz0 * (LC(FREFF) * rhod + LC(DREFF) * cmv_atan(LC(BREFF) * rhod)),
+  return rho / LC(rhofz0);                                                /* EQ 99, 100 */
+}
+#define vRhod(L, fz) vRhod_((L), (const cmv4d[1]){(fz)})
+CMV_INLINE cmv4d vReOf_(const cmTireMF52Lanes* L, const cmv4d* rhod_p, const cmv4d* at_p) {
+  cmv4d rhod = *rhod_p;
+  cmv4d r0 = LC(UNLOADED_RADIUS);
+  return cmv_sel(LM(reOk), r0 - LC(rhofz0) * (LC(FREFF) * rhod + LC(DREFF) * *at_p),
                  r0);                                                     /* EQ 98 */
+}
+#define vReOf(L, rhod, at) vReOf_((L), (const cmv4d[1]){(rhod)}, (const cmv4d[1]){(at)})
+CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
+  cmv4d rhod = vRhod(L, *fz_p);
+  return vReOf(L, rhod, cmv_atan(LC(BREFF) * rhod));
 }
 #define vRe(L, fz) vRe_((L), (const cmv4d[1]){(fz)})
 
@@ -385,14 +441,32 @@ CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
  * cm_tireKappaLagDOm, cm_tireSlopeLow, cm_tireSlipOut, same operations in the same order,
  * branches as blends), the effective rolling radius (EQ 97-100), the relaxation (EQ
  * 190-197), the steady state and the gyroscopic couple (EQ 198-201). Lanes with Fz <= 0 or
- * without the transient option compute the same and keep what the scalar code keeps. */
+ * without the transient option compute the same and keep what the scalar code keeps.
+ * pr (a constant): 0 the four-lane kernel; 1 the paired kernel of at most two tires
+ * (active < 4, a block whose lanes 2, 3 repeat lanes 0, 1): tires 0, 1 in lanes 0, 1 and
+ * again in 2, 3, every lane function called once for two (PAIR). */
 CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
-                        const cmTireIn in[], cmTireOut out[], cmv4u* chk) {
+                        const cmTireIn in[], cmTireOut out[], cmv4u* chk, const int pr) {
   const cmv4d zero = V1(0);
   /* the inputs of the active lanes (the others: an unloaded tire at rest), two rows a tire
    * transposed into lanes: vx, vy, (vz), omega and fz, camber, mu, dt */
   cmv4d iA[4], iB[4], u0 = zero, v0 = zero;
-  if (active == 0xfu) {   /* the car's four wheels: no lane tests */
+  if (pr) {   /* lanes 0, 1, and the same in 2, 3 */
+    for (int k = 0; k < 2; k++) {
+      iA[k] = iB[k] = zero;
+      if (active >> k & 1u) {
+        const double* row = (const double*)(const void*)&in[k];
+        iA[k] = cmv_load(row);
+        iB[k] = cmv_load(row + 4);
+        u0[k] = t[k]->u;
+        v0[k] = t[k]->v;
+      }
+      iA[k + 2] = iA[k];
+      iB[k + 2] = iB[k];
+    }
+    u0 = cmv_dupLo(u0);
+    v0 = cmv_dupLo(v0);
+  } else if (active == 0xfu) {   /* the car's four wheels: no lane tests */
     for (int k = 0; k < 4; k++) {
       const double* row = (const double*)(const void*)&in[k];
       iA[k] = cmv_load(row);
@@ -420,26 +494,28 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   cmv4d fz = cmv_max(iB[0], zero);
   cmv4d r0 = LC(UNLOADED_RADIUS), fz0 = LC(fz0);
 
-  cmv4d re = vRe(L, fz);                                                  /* EQ 97-100 */
-
-  /* slip, EQ 101-106 (cm_tireSlip) */
+  /* the rolling radius (EQ 97-100) and the slip angle (EQ 104, 105): one pair of atan */
   cmv4d vx = iA[0], vy = m * iA[1];
-  cmv4d vr = re * iA[3];                                                  /* EQ 106 */
-  cmv4d vsx = vx - vr;                                                    /* EQ 101 */
   cmv4d vsy = vy;                                                         /* EQ 103 */
   cmv4d ax = cmv_abs(vx);
-  cmv4d kappa = -vsx / cmv_max(ax, LC(vmk));                              /* EQ 102 */
   cmv4d tanAlpha = vsy / cmv_max(ax, LC(vma));
-  cmv4d alpha = cmv_atan(tanAlpha);                                       /* EQ 104, EQ 105 */
+  cmv4d rhod = vRhod(L, fz), atRe, alpha;
+  PAIR(cmv_atan, LC(BREFF) * rhod, tanAlpha, &atRe, &alpha);
+  cmv4d re = vReOf(L, rhod, atRe);                                        /* EQ 97-100 */
+
+  /* slip, EQ 101-106 (cm_tireSlip) */
+  cmv4d vr = re * iA[3];                                                  /* EQ 106 */
+  cmv4d vsx = vx - vr;                                                    /* EQ 101 */
+  cmv4d kappa = -vsx / cmv_max(ax, LC(vmk));                              /* EQ 102 */
 
   /* relaxation, EQ 190-197 */
   cmv4d h = iB[3];
   cmv4u trOpt = LM(transient);
   cmv4u tr = trOpt & cmv_gt(h, zero) & cmv_gt(fz, zero) & LM(fz0ok);
   cmv4d dfz = (fz - fz0) / fz0;                                           /* EQ 95 */
-  cmv4d ekx = EXP(LC(PKX3) * dfz);                                    /* of EQ 113 */
-  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * EXP(LC(nPTX3) * dfz) * LC(r0fz0) *
-             LC(LSGKP);                                                   /* EQ 192 */
+  cmv4d ekx, ePtx;                                           /* of EQ 113, of EQ 192 */
+  PAIR(EXP, LC(PKX3) * dfz, LC(nPTX3) * dfz, &ekx, &ePtx);
+  cmv4d sk = fz * (LC(PTX1) + LC(PTX2) * dfz) * ePtx * LC(r0fz0) * LC(LSGKP); /* EQ 192 */
   cmv4d sa = LC(PTY1) * vSin2Atan(fz / LC(sgaD)) *
              (1.0 - LC(PKY3) * cmv_abs(gamma)) * r0 * LC(LFZO) * LC(LSGAL); /* EQ 193 */
   /* EQ 190 sigma du/dt + |Vcx| u = -sigma Vsx, implicit Euler (stable at any speed) */
@@ -477,7 +553,7 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   cmv_store(P.vr, vr);
   cmv_store(P.calpha, vCosAtan(tanAlphaT));                               /* EQ 135/149/175/181 */
   cmv_store(P.ekx, ekx);
-  steadyLanes(L, &P, &R, chk);
+  steadyLanes(L, &P, &R, chk, pr);
 
   cmv4d fx = cmv_load(R.fx);
   /* cm_tireSlopeLow: Kxk in the linear range, max(|Fx|, mu Fz) / |kappa'| once sliding */
@@ -534,28 +610,34 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
 #define CM_MF52_AVX2 0
 #endif
 
-/* the kernel with the range check at each call of sin, cos, tan, exp: the rare path of the
- * kernels below, which collect the lanes out of range and test them once */
+/* the kernels with the range check at each call of sin, cos, tan, exp (four-lane and
+ * paired): the rare path of the kernels below, which collect the lanes out of range and
+ * test them once */
 __attribute__((noinline)) static void evalSafe(const cmTireMF52Lanes* L, cmTireMF52* const t[],
                                                unsigned active, const cmTireIn in[],
                                                cmTireOut out[]) {
-  (void)evalBody(L, t, active, in, out, NULL);
+  (void)evalBody(L, t, active, in, out, NULL, 0);
 }
-static void evalBase(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
-                     const cmTireIn in[], cmTireOut out[]) {
-  cmv4u chk = {0, 0, 0, 0};
-  /* 0: a lane out of range, nothing written yet */
-  if (!evalBody(L, t, active, in, out, &chk)) evalSafe(L, t, active, in, out);
+__attribute__((noinline)) static void evalSafe2(const cmTireMF52Lanes* L,
+                                                cmTireMF52* const t[], unsigned active,
+                                                const cmTireIn in[], cmTireOut out[]) {
+  (void)evalBody(L, t, active, in, out, NULL, 1);
 }
+/* a kernel: evalBody with the range collected (0: a lane out of range, nothing written
+ * yet: again with the check at each call), four-lane (pr 0) or paired (pr 1) */
+#define CM_MF52_KERNEL(name, attr, pr, safe)                                          \
+  attr static void name(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active, \
+                        const cmTireIn in[], cmTireOut out[]) {                        \
+    cmv4u chk = {0, 0, 0, 0};                                                         \
+    if (!evalBody(L, t, active, in, out, &chk, pr)) safe(L, t, active, in, out);      \
+  }
+CM_MF52_KERNEL(evalBase, , 0, evalSafe)
+CM_MF52_KERNEL(evalBase2, , 1, evalSafe2)
 static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) { steadyOnly(L, P, R); }
 
 #if CM_MF52_AVX2
-__attribute__((target("avx2"))) static void evalAvx2(const cmTireMF52Lanes* L,
-                                                     cmTireMF52* const t[], unsigned active,
-                                                     const cmTireIn in[], cmTireOut out[]) {
-  cmv4u chk = {0, 0, 0, 0};
-  if (!evalBody(L, t, active, in, out, &chk)) evalSafe(L, t, active, in, out);
-}
+CM_MF52_KERNEL(evalAvx2, __attribute__((target("avx2"))), 0, evalSafe)
+CM_MF52_KERNEL(evalAvx2_2, __attribute__((target("avx2"))), 1, evalSafe2)
 __attribute__((target("avx2"))) static void steadyAvx2(const cmTireMF52Lanes* L, MFPts* P,
                                                        MFRes* R) {
   steadyOnly(L, P, R);
@@ -602,19 +684,20 @@ static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireM
   lanesFillBase(L, c, g);
 }
 
+/* the kernel for isa (0-3, cm_tireMF52BatchEvalIsa), paired or four-lane */
 static void kernelEval(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
-                       const cmTireIn in[], cmTireOut out[], int isa) {
+                       const cmTireIn in[], cmTireOut out[], int isa, int pr) {
   if (isa == 3) {   /* tests: the range checked at each call */
-    evalSafe(L, t, active, in, out);
+    (pr ? evalSafe2 : evalSafe)(L, t, active, in, out);
     return;
   }
 #if CM_MF52_AVX2
   if (useAvx2(isa)) {
-    evalAvx2(L, t, active, in, out);
+    (pr ? evalAvx2_2 : evalAvx2)(L, t, active, in, out);
     return;
   }
 #endif
-  evalBase(L, t, active, in, out);
+  (pr ? evalBase2 : evalBase)(L, t, active, in, out);
 }
 
 static void kernelSteady(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
@@ -674,19 +757,21 @@ void cm_tireMF52Init(cmTireMF52* t, const cmTireMF52Coef* c, const cmTireMF52Cfg
 
 /* the lanes of active (bit k: tire t[k], in[k], out[k]) through the kernel with block L;
  * the other lanes evaluate an unloaded tire at rest and are dropped (in[k], out[k] and t[k]
- * of an inactive lane are not accessed) */
+ * of an inactive lane are not accessed). pr: the paired kernel (active < 4, lanes 2, 3 of
+ * L repeat lanes 0, 1) */
 static void evalLanes(cmTireMF52* const t[], const cmTireMF52Lanes* L, unsigned active,
-                      const cmTireIn in[], cmTireOut out[], int isa) {
-  active &= 0xfu;
+                      const cmTireIn in[], cmTireOut out[], int isa, int pr) {
+  active &= pr ? 0x3u : 0xfu;
   if (!active) return;
-  kernelEval(L, t, active, in, out, isa);
+  kernelEval(L, t, active, in, out, isa, pr);
 }
 
+/* one tire: the block holds it in all four lanes, so the paired kernel */
 void cm_tireMF52Eval(cmTireMF52* t, const cmTireIn* in, cmTireOut* out) {
   cmTireMF52Lanes L;
   lanesFill(&L, t->c, &t->cfg);
   cmTireMF52* const one[4] = {t, t, t, t};
-  evalLanes(one, &L, 1u, in, out, 0);
+  evalLanes(one, &L, 1u, in, out, 0, 1);
 }
 
 void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n) {
@@ -694,20 +779,24 @@ void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n) {
   if (n < 0) n = 0;
   if (n > 4) n = 4;
   b->n = n;
+  /* at most two tires: the paired kernel (lanes 2, 3 repeat lanes 0, 1) */
+  int pr = n <= 2;
 #if CM_MF52_AVX2
-  b->kern = useAvx2(0) ? evalAvx2 : evalBase;
+  if (useAvx2(0)) b->kern = pr ? evalAvx2_2 : evalAvx2;
+  else b->kern = pr ? evalBase2 : evalBase;
 #else
-  b->kern = evalBase;
+  b->kern = pr ? evalBase2 : evalBase;
 #endif
   for (int k = 0; k < 4; k++) {
-    b->t[k] = n > 0 ? t[k < n ? k : 0] : NULL;
-    if (n > 0) lanesSet(&b->L, k, b->t[k]->c, &b->t[k]->cfg);   /* beyond n: copies of lane 0 */
+    b->t[k] = n > 0 ? t[k % n] : NULL;
+    if (n > 0) lanesSet(&b->L, k, b->t[k]->c, &b->t[k]->cfg);   /* beyond n: lane k mod n */
   }
 }
 
 void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
                              cmTireOut out[], int isa) {
-  evalLanes(b->t, &b->L, active & ((1u << b->n) - 1u), in, out, isa);
+  int pr = b->n <= 2 && !(isa & CM_MF52_ISA_FOUR);
+  evalLanes(b->t, &b->L, active & ((1u << b->n) - 1u), in, out, isa & 3, pr);
 }
 
 void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],

@@ -225,7 +225,10 @@ void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in
  * 2 AVX2 (the baseline where there is no AVX2 clone or processor support), 3 the baseline
  * kernel with the range check of sin, cos, tan, exp at each call (the others test the lanes
  * out of range once and evaluate again with this one where there was any);
- * cm_tireMF52HaveAvx2() says whether isa 2 runs the AVX2 clone */
+ * cm_tireMF52HaveAvx2() says whether isa 2 runs the AVX2 clone. A batch of at most two
+ * tires runs the paired kernel (each elementary function called once for two, the same
+ * bits); isa | CM_MF52_ISA_FOUR runs the four-lane kernel instead (tests) */
+#define CM_MF52_ISA_FOUR 4
 void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
                              cmTireOut out[], int isa);
 int cm_tireMF52HaveAvx2(void);

@@ -153,6 +153,29 @@ CMV_INLINE void cmv_transpose(cmv4d* a, cmv4d* b, cmv4d* c, cmv4d* d) {
   *d = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
+/* Two half-filled calls as one (the paired tire kernel): lanes 0, 1 of a and of b packed
+ * into one vector [a0 a1 b0 b1], and a result's halves repeated, [r0 r1 r0 r1] and
+ * [r2 r3 r2 r3] (data moves only: one vinsertf128 / vperm2f128 with AVX2, register
+ * moves with SSE2). Every lane function of this header is lane-wise - a lane's result is
+ * the same whatever the other lanes hold or which lane it sits in - so f(cmv_lo2(a, b))
+ * split back gives the bits of f(a) and f(b) in lanes 0, 1. */
+CMV_INLINE cmv4d cmv_lo2_(const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  return __builtin_shufflevector(a, b, 0, 1, 4, 5);
+}
+#define cmv_lo2(a, b) cmv_lo2_((const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
+CMV_INLINE cmv4d cmv_dupLo_(const cmv4d* r_p) {
+  cmv4d r = *r_p;
+  return __builtin_shufflevector(r, r, 0, 1, 0, 1);
+}
+#define cmv_dupLo(r) cmv_dupLo_((const cmv4d[1]){(r)})
+CMV_INLINE cmv4d cmv_dupHi_(const cmv4d* r_p) {
+  cmv4d r = *r_p;
+  return __builtin_shufflevector(r, r, 2, 3, 2, 3);
+}
+#define cmv_dupHi(r) cmv_dupHi_((const cmv4d[1]){(r)})
+
 #define CMV_SIGN 0x8000000000000000ull
 CMV_INLINE cmv4d cmv_abs_(const cmv4d* x_p) {
   cmv4d x = *x_p;
