@@ -319,32 +319,37 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
   PAIR(cmv_atan, pT0, pG0, &iT0, &iG0);
   PAIR(cmv_atan, pG1, pK0, &iG1, &iK0);
   PAIR(cmv_atan, pK1, bt * ct * at, &iK1, &iEt);
+  cmv4d iV;
+  if (!pr) iV = cmv_atan(LC(RVY6) * kappa);   /* the four-lane kernel: here, as before */
   PAIR(TAN, at, ar, &ta, &tr);
   cmv4d et = vCapE((LC(QEZ1) + LC(QEZ2) * dfz + LC(QEZ3) * dfz * dfz) *
                    (1.0 + (LC(QEZ4) + LC(QEZ5) * gz) * (2 / MF_PI) * iEt)); /* EQ 146 */
 
   /* wave 2: C atan{Bx - E(Bx - atan Bx)} of each curve, alpha_t,eq and alpha_r,eq, the
    * atan of EQ 172 */
-  cmv4d wX, wY, wT0, wG0, wG1, wK0, wK1, wTeq, wReq, iV;
-  PAIR(cmv_atan, pX - ex * (pX - iX), pY - ey * (pY - iY), &wX, &wY);
-  PAIR(cmv_atan, pT0 - et * (pT0 - iT0), pG0 - exa * (pG0 - iG0), &wT0, &wG0);
-  PAIR(cmv_atan, pG1 - exa * (pG1 - iG1), pK0 - eyk * (pK0 - iK0), &wG1, &wK0);
-  PAIR(cmv_atan, pK1 - eyk * (pK1 - iK1), cmv_sqrt(ta * ta + kr * kr * kappa * kappa), &wK1,
-       &wTeq);
-  PAIR(cmv_atan, cmv_sqrt(tr * tr + kr * kr * kappa * kappa), LC(RVY6) * kappa, &wReq, &iV);
-  cmv4d aX = cx * wX, aY = cy * wY, aT0 = ct * wT0;
-  cmv4d aG0 = cxa * wG0, aG1 = cxa * wG1, aK0 = cyk * wK0, aK1 = cyk * wK1;
-  cmv4d ateq = wTeq * vSgn(at);                                           /* EQ 182 */
-  cmv4d areq = wReq * vSgn(ar);                                           /* EQ 183 */
+  cmv4d aX, aY, aT0, aG0, aG1, aK0, aK1, ateq, areq;
+  PAIR(cmv_atan, pX - ex * (pX - iX), pY - ey * (pY - iY), &aX, &aY);
+  aX = cx * aX, aY = cy * aY;
+  PAIR(cmv_atan, pT0 - et * (pT0 - iT0), pG0 - exa * (pG0 - iG0), &aT0, &aG0);
+  aT0 = ct * aT0, aG0 = cxa * aG0;
+  PAIR(cmv_atan, pG1 - exa * (pG1 - iG1), pK0 - eyk * (pK0 - iK0), &aG1, &aK0);
+  aG1 = cxa * aG1, aK0 = cyk * aK0;
+  PAIR(cmv_atan, pK1 - eyk * (pK1 - iK1), cmv_sqrt(ta * ta + kr * kr * kappa * kappa), &aK1,
+       &ateq);
+  aK1 = cyk * aK1;
+  ateq = ateq * vSgn(at);                                                 /* EQ 182 */
+  if (pr) PAIR(cmv_atan, cmv_sqrt(tr * tr + kr * kr * kappa * kappa), LC(RVY6) * kappa, &areq, &iV);
+  else areq = cmv_atan(cmv_sqrt(tr * tr + kr * kr * kappa * kappa));
+  areq = areq * vSgn(ar);                                                 /* EQ 183 */
 
   /* wave 3: the sines and cosines, and the inner atan of EQ 175 */
   cmv4d sX, sY, cT0, gxa0, cG1, gyk0, cK1, sV;
   PAIRSC(aX, 0, aY, 0, &sX, &sY);
+  cmv4d fx0 = dx * sX + svx;                                              /* EQ 107 */
+  cmv4d fy0 = dy * sY + svy;                                              /* EQ 119 */
   PAIRSC(aT0, 1, aG0, 1, &cT0, &gxa0);                                    /* EQ 135, 156 */
   PAIRSC(aG1, 1, aK0, 1, &cG1, &gyk0);                                    /* EQ 155, 164 */
   PAIRSC(aK1, 1, LC(RVY5) * iV, 0, &cK1, &sV);                            /* EQ 163, 172 */
-  cmv4d fx0 = dx * sX + svx;                                              /* EQ 107 */
-  cmv4d fy0 = dy * sY + svy;                                              /* EQ 119 */
   cmv4d pT = bt * ateq, iT = cmv_atan(pT);                                /* EQ 175 */
 
   cmv4d t0 = dtt * cT0 * calpha;                                          /* EQ 135 */
