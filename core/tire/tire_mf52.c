@@ -111,9 +111,10 @@ CMV_INLINE void lanesFillBody(cmTireMF52Lanes* L, const cmTireMF52Coef* c,
 static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireMF52Cfg* g);
 
 /* the steady-state operating points of the lanes (already in the coefficients' side
- * convention); calpha = cos(alpha), ekx = exp(PKX3 dfz) of EQ 113 */
+ * convention); calpha = cos(alpha), ekx = exp(PKX3 dfz) of EQ 113; for the paired kernel
+ * (pr 1) iV = atan(RVY6 kappa) of EQ 172 (evalBody pairs it with the atan of alpha') */
 typedef struct MFPts {
-  double kappa[4], alpha[4], gamma[4], fz[4], mu[4], vcx[4], vr[4], calpha[4], ekx[4];
+  double kappa[4], alpha[4], gamma[4], fz[4], mu[4], vcx[4], vr[4], calpha[4], ekx[4], iV[4];
 } MFPts;
 
 /* what the steady state gives: F, T, fx0, fy0, mz0 and cos[atan(Br alpha_r,eq)] for EQ 198 */
@@ -319,15 +320,15 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
   PAIR(cmv_atan, pT0, pG0, &iT0, &iG0);
   PAIR(cmv_atan, pG1, pK0, &iG1, &iK0);
   PAIR(cmv_atan, pK1, bt * ct * at, &iK1, &iEt);
-  cmv4d iV;
-  if (!pr) iV = cmv_atan(LC(RVY6) * kappa);   /* the four-lane kernel: here, as before */
+  /* the atan of EQ 172: the paired kernel has it from evalBody / steadyOnly */
+  cmv4d iV = pr ? cmv_load(P->iV) : cmv_atan(LC(RVY6) * kappa);
   PAIR(TAN, at, ar, &ta, &tr);
   cmv4d et = vCapE((LC(QEZ1) + LC(QEZ2) * dfz + LC(QEZ3) * dfz * dfz) *
                    (1.0 + (LC(QEZ4) + LC(QEZ5) * gz) * (2 / MF_PI) * iEt)); /* EQ 146 */
 
   /* wave 2: C atan{Bx - E(Bx - atan Bx)} of each curve, alpha_t,eq and alpha_r,eq, the
    * atan of EQ 172 */
-  cmv4d aX, aY, aT0, aG0, aG1, aK0, aK1, ateq, areq;
+  cmv4d aX, aY, aT0, aG0, aG1, aK0, aK1, ateq;
   PAIR(cmv_atan, pX - ex * (pX - iX), pY - ey * (pY - iY), &aX, &aY);
   aX = cx * aX, aY = cy * aY;
   PAIR(cmv_atan, pT0 - et * (pT0 - iT0), pG0 - exa * (pG0 - iG0), &aT0, &aG0);
@@ -338,9 +339,8 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
        &ateq);
   aK1 = cyk * aK1;
   ateq = ateq * vSgn(at);                                                 /* EQ 182 */
-  if (pr) PAIR(cmv_atan, cmv_sqrt(tr * tr + kr * kr * kappa * kappa), LC(RVY6) * kappa, &areq, &iV);
-  else areq = cmv_atan(cmv_sqrt(tr * tr + kr * kr * kappa * kappa));
-  areq = areq * vSgn(ar);                                                 /* EQ 183 */
+  cmv4d wReq = cmv_sqrt(tr * tr + kr * kr * kappa * kappa);
+  if (!pr) wReq = cmv_atan(wReq);   /* the paired kernel: with the atan of EQ 175 below */
 
   /* wave 3: the sines and cosines, and the inner atan of EQ 175 */
   cmv4d sX, sY, cT0, gxa0, cG1, gyk0, cK1, sV;
@@ -350,7 +350,10 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
   PAIRSC(aT0, 1, aG0, 1, &cT0, &gxa0);                                    /* EQ 135, 156 */
   PAIRSC(aG1, 1, aK0, 1, &cG1, &gyk0);                                    /* EQ 155, 164 */
   PAIRSC(aK1, 1, LC(RVY5) * iV, 0, &cK1, &sV);                            /* EQ 163, 172 */
-  cmv4d pT = bt * ateq, iT = cmv_atan(pT);                                /* EQ 175 */
+  cmv4d pT = bt * ateq, iT;                                               /* EQ 175 */
+  if (pr) PAIR(cmv_atan, pT, wReq, &iT, &wReq);
+  else iT = cmv_atan(pT);
+  cmv4d areq = wReq * vSgn(ar);                                           /* EQ 183 */
 
   cmv4d t0 = dtt * cT0 * calpha;                                          /* EQ 135 */
   cmv4d mz0p = -t0 * fy0;                                                 /* EQ 134 */
@@ -405,6 +408,7 @@ CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
   cmv4u* chk = NULL;   /* the range checks at each call */
   cmv4d fz0 = LC(fz0);
   cmv_store(P->ekx, EXP(LC(PKX3) * ((cmv_load(P->fz) - fz0) / fz0)));  /* EQ 95, EQ 113 */
+  cmv_store(P->iV, cmv_atan(LC(RVY6) * cmv_load(P->kappa)));              /* EQ 172 */
   steadyLanes(L, P, R, chk, 1);
 }
 
@@ -543,7 +547,12 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   cmv4d vN = vClampAbs((v0 + h * vsy) / (1.0 + h * ax / sa), CM_TIRE_MAXSLIP * sa);
   cmv4d v = cmv_sel(tra, vN, v0);
   cmv4d tanAlphaT = cmv_sel(tra, vN / sa, tanAlpha);
-  cmv4d alphaT = cmv_sel(tra, cmv_atan(tanAlphaT), alpha);               /* EQ 195 */
+  /* the paired kernel: the atan of alpha' and that of EQ 172 (the steady state's, at
+   * kappa') as a pair */
+  cmv4d atT, iV = zero;
+  if (pr) PAIR(cmv_atan, tanAlphaT, LC(RVY6) * kappaT, &atT, &iV);
+  else atT = cmv_atan(tanAlphaT);
+  cmv4d alphaT = cmv_sel(tra, atT, alpha);                                /* EQ 195 */
   cmv4d dvdt = cmv_and(tra, (vN - v0) / h);
 
   /* the steady state at the relaxed slips; cos(alpha') = 1/sqrt(1 + tan^2 alpha') */
@@ -558,6 +567,7 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   cmv_store(P.vr, vr);
   cmv_store(P.calpha, vCosAtan(tanAlphaT));                               /* EQ 135/149/175/181 */
   cmv_store(P.ekx, ekx);
+  cmv_store(P.iV, iV);   /* read by the paired kernel only */
   steadyLanes(L, &P, &R, chk, pr);
 
   cmv4d fx = cmv_load(R.fx);
@@ -585,7 +595,7 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
                    {vr, re, u, m * v},
                    {cmv_load(R.fx0), cmv_load(R.fy0) * m, cmv_load(R.mz0) * m, mzg * m}};
   for (int g = 0; g < 5; g++) cmv_transpose(&o[g][0], &o[g][1], &o[g][2], &o[g][3]);
-  for (int k = 0; k < 4; k++) {
+  for (int k = 0; k < (pr ? 2 : 4); k++) {   /* paired: lanes 2, 3 repeat 0, 1 */
     if (active != 0xfu && !(active >> k & 1u)) continue;
     double* row = (double*)(void*)&out[k];
     for (int g = 0; g < 5; g++) cmv_store(row + 4 * g, o[g][k]);
