@@ -198,7 +198,7 @@ static void benchTire(void) {
     in[i] = (cmTireIn){{20, 20 * tan(alpha), 0}, 20 * (1 + kappa) / re, 4000 + 1500 * sin(2 * ph),
                        0.017 * cos(ph), 1, 0.001};
   }
-  double t[MREP], tss[MREP], tb[MREP], tb1[MREP];
+  double t[MREP], tss[MREP], tb[MREP], tb1[MREP], tb2[MREP];
   for (int r = 0; r < MREP; r++) {
     cmTireMF52 tire;
     cm_tireMF52Init(&tire, &c, &cfg);
@@ -229,6 +229,15 @@ static void benchTire(void) {
       acc += o4[0].F[0] + o4[3].F[0];
     }
     tb1[r] = (wall() - t0) / NCALL;
+    /* two tires (the trailer's axle): the paired kernel */
+    cmTireMF52Batch batch2;
+    cm_tireMF52BatchInit(&batch2, tp, 2);
+    t0 = wall();
+    for (int k = 0; k < NCALL / 2; k++) {
+      cm_tireMF52BatchEval(&batch2, 0x3u, &in[(2 * k) & (NP - 2)], o4);
+      acc += o4[0].F[0] + o4[1].F[0];
+    }
+    tb2[r] = (wall() - t0) / NCALL;   /* per tire */
     cmTireMF52Point pt = {0.03, 0.05, 0.0, 4000, 1, 20, 20.6};
     t0 = wall();
     for (int k = 0; k < NCALL; k++) {
@@ -246,6 +255,8 @@ static void benchTire(void) {
          cm_tireMF52HaveAvx2() ? "in use" : "not available");
   printf("%-34s %8.1f ns per tire (median of %d x %d)\n", "MF 5.2 batch of 4, SSE2 kernel",
          1e9 * median(tb1, MREP), MREP, NCALL);
+  printf("%-34s %8.1f ns per tire (median of %d x %d)\n", "MF 5.2 batch of 2 (paired kernel)",
+         1e9 * median(tb2, MREP), MREP, NCALL);
   printf("%-34s %8.1f ns per call (median of %d x %d)\n", "MF 5.2 steady state only",
          1e9 * median(tss, MREP), MREP, NCALL);
 }

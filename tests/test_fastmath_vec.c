@@ -215,6 +215,38 @@ static void lanes_independent(void) {
   }
 }
 
+/* the packing of the paired tire kernel: cmv_lo2 takes lanes 0, 1 of each argument, dupLo /
+ * dupHi repeat a half; a function of the packed pair split back gives, in lanes 0, 1, the
+ * bits of the function of each argument (what lets two half-filled calls be one) */
+static void pack_pairs(void) {
+  cmv4d a = {1.0, 2.0, 3.0, 4.0}, b = {5.0, 6.0, 7.0, 8.0};
+  cmv4d p = cmv_lo2(a, b), lo = cmv_dupLo(p), hi = cmv_dupHi(p);
+  ENSURE(p[0] == 1 && p[1] == 2 && p[2] == 5 && p[3] == 6);
+  ENSURE(lo[0] == 1 && lo[1] == 2 && lo[2] == 1 && lo[3] == 2);
+  ENSURE(hi[0] == 5 && hi[1] == 6 && hi[2] == 5 && hi[3] == 6);
+  /* lanes 2, 3 of a and b (dropped by the packing) hold other values, some out of range */
+  const double xs[] = {0.3, -2.5, 1e-9, 7.0, 40.0, -0.0, 1e6, NAN, INFINITY, 0.4375, -650.0,
+                       3e5, 2.4375, -1e-300};
+  const int n = (int)(sizeof xs / sizeof xs[0]);
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      cmv4d x = {xs[i], xs[j], xs[(i + 3) % n], xs[(j + 5) % n]};
+      cmv4d y = {xs[j], xs[(i + 1) % n], xs[(i + 7) % n], xs[(j + 2) % n]};
+      cmv4d q = cmv_lo2(x, y);
+      cmv4d fa[4] = {cmv_atan(x), cmv_tan(x), cmv_exp(x), cmv_sin(x)};
+      cmv4d fb[4] = {cmv_atan(y), cmv_tan(y), cmv_exp(y), cmv_cos(y)};
+      cmv4d s, c;
+      cmv_sincos(q, &s, &c);
+      cmv4d fq[4] = {cmv_atan(q), cmv_tan(q), cmv_exp(q), s};
+      cmv4d fqc = c;
+      for (int f = 0; f < 4; f++) {
+        cmv4d ra = cmv_dupLo(fq[f]), rb = cmv_dupHi(f == 3 ? fqc : fq[f]);
+        for (int k = 0; k < 4; k++)
+          ENSURE(sameBits(ra[k], fa[f][k & 1]) && sameBits(rb[k], fb[f][k & 1]));
+      }
+    }
+}
+
 /* the helpers: blends, NaN through compares, min/max operand order, sqrt, exp's lanes */
 static void helpers(void) {
   cmv4d x = {-1.5, NAN, 2.0, -0.0}, z = cmv_set1(0);
@@ -278,6 +310,7 @@ const cmtTest test_fastmath_vec[] = {
     {"fastmath_vec.trig_range", trig_range},
     {"fastmath_vec.exp_range", exp_range},
     {"fastmath_vec.lanes_independent", lanes_independent},
+    {"fastmath_vec.pack_pairs", pack_pairs},
     {"fastmath_vec.chk_forms", chk_forms},
     {NULL, NULL},
 };

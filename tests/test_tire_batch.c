@@ -330,6 +330,86 @@ static void relax_clamp(void) {
   }
 }
 
+/* batches of one and two tires run the paired kernel (two lane calls packed into one):
+ * its outputs and states, bit for bit, against the four-lane kernel on the same batch
+ * (CM_MF52_ISA_FOUR) and against cm_tireMF52Eval, for the baseline and the AVX2 copy, and
+ * for the paired kernel that checks the range at each call (isa 3) where a lane's
+ * arguments leave the polynomials (a huge camber or load: the paired rerun). Tires of
+ * every coefficient set, in every pairing (mirrored, EQ 189, lambda_mu 0, the G ~ 0
+ * fallbacks, capped curvature factors), transient on and off, random active lanes. */
+static void paired_equals_four(void) {
+  cmTireMF52Coef c[4];
+  cmTireMF52Cfg g[4];
+  if (coefSets(c) != 0) return;
+  cfgs(g);
+  const int sets[6][2] = {{0, 1}, {2, 3}, {1, 2}, {3, 0}, {2, 2}, {1, 3}};
+  double re = cm_tireMF52Re(&c[0], 4000);
+  int lanes = 0, zeroLoad = 0, noGrip = 0, moved = 0, outLanes = 0;
+  for (int n = 1; n <= 2; n++)
+    for (int si = 0; si < 6; si++)
+      for (int isa = 1; isa <= 3; isa++) {
+        /* p: the paired batch, f: the four-lane kernel on an identical batch, s: one tire
+         * at a time; three identical copies of each tire */
+        cmTireMF52 p[2], f[2], s1[2];
+        for (int k = 0; k < n; k++) {
+          int j = sets[si][k];
+          cm_tireMF52Init(&p[k], &c[j], &g[j]);
+          cm_tireMF52Init(&f[k], &c[j], &g[j]);
+          cm_tireMF52Init(&s1[k], &c[j], &g[j]);
+        }
+        cmTireMF52* const tp[2] = {&p[0], &p[1]};
+        cmTireMF52* const tf[2] = {&f[0], &f[1]};
+        cmTireMF52Batch bp, bf;
+        cm_tireMF52BatchInit(&bp, tp, n);
+        cm_tireMF52BatchInit(&bf, tf, n);
+        for (int step = 0; step < 3000; step++) {
+          cmTireIn in[2];
+          cmTireOut op[2], of[2], os, keep;
+          memset(&keep, 0xa5, sizeof keep);
+          for (int k = 0; k < 2; k++) {
+            in[k] = randIn(re);
+            if (isa == 3 && urand() < 0.1) {   /* out of the polynomials' range */
+              if (urand() < 0.5) in[k].camber = uni(1e6, 1e18) * (urand() < 0.5 ? -1 : 1);
+              else in[k].fz = uni(1e6, 1e9);
+              outLanes++;
+            }
+            op[k] = of[k] = keep;
+          }
+          unsigned active = (unsigned)(urand() * 4) & ((1u << n) - 1u);
+          /* isa 3: the paired kernel of the AVX2 / baseline choice (recheck on a lane out
+           * of range) against the four-lane one checking at each call */
+          cm_tireMF52BatchEvalIsa(&bp, active, in, op, isa == 3 ? 0 : isa);
+          cm_tireMF52BatchEvalIsa(&bf, active, in, of, isa | CM_MF52_ISA_FOUR);
+          for (int k = 0; k < n; k++) {
+            if (!(active >> k & 1u)) {
+              ENSURE(sameBits(&op[k], &keep, sizeof keep));
+              continue;
+            }
+            cm_tireMF52Eval(&s1[k], &in[k], &os);
+            if (!sameBits(&op[k], &of[k], sizeof of[k]) || !sameBits(&op[k], &os, sizeof os) ||
+                !sameBits(&p[k].u, &f[k].u, sizeof p[k].u) ||
+                !sameBits(&p[k].v, &f[k].v, sizeof p[k].v) ||
+                !sameBits(&p[k].u, &s1[k].u, sizeof p[k].u) ||
+                !sameBits(&p[k].v, &s1[k].v, sizeof p[k].v)) {
+              cmt_fail(__FILE__, __LINE__,
+                       "n %d set %d isa %d step %d lane %d: paired Fx %.17g Fy %.17g Mz %.17g "
+                       "u %.17g, four-lane %.17g %.17g %.17g %.17g, single %.17g %.17g %.17g",
+                       n, si, isa, step, k, op[k].F[0], op[k].F[1], op[k].T[2], p[k].u,
+                       of[k].F[0], of[k].F[1], of[k].T[2], f[k].u, os.F[0], os.F[1], os.T[2]);
+              return;
+            }
+            lanes++;
+            if (!(in[k].fz > 0)) zeroLoad++;
+            if (!(in[k].mu > 0)) noGrip++;
+            if (p[k].u != 0 || p[k].v != 0) moved++;
+          }
+          if (n == 1) ENSURE(sameBits(&op[1], &keep, sizeof keep));   /* beyond n */
+        }
+      }
+  /* the random stream reached the branches: unloaded, mu = 0, the relaxation, the rerun */
+  ENSURE(lanes > 40000 && zeroLoad > 3000 && noGrip > 3000 && moved > 10000 && outLanes > 500);
+}
+
 /* finite inputs give finite outputs on every lane, also where a branch of the scalar model
  * would have skipped the computation (the blended-away lanes may hold inf or NaN inside) */
 static void finite_outputs(void) {
@@ -367,5 +447,6 @@ const cmtTest test_tire_batch[] = {
     {"tire_batch.finite_outputs", finite_outputs},
     {"tire_batch.range_recheck", range_recheck},
     {"tire_batch.relax_clamp", relax_clamp},
+    {"tire_batch.paired_equals_four", paired_equals_four},
     {NULL, NULL},
 };
