@@ -261,6 +261,16 @@ static void helpers(void) {
   r = cmv_sqrt(((cmv4d){2.0, 0.25, 0.0, 1e300}));
   ENSURE(r[0] == sqrt(2.0) && r[1] == 0.5 && r[2] == 0 && r[3] == 1e150);
   ENSURE(cmv_any(cmv_gt(x, cmv_set1(1.9))) && !cmv_any(cmv_gt(x, cmv_set1(2.0))));
+  /* the sign-bit blend of the AVX2 kernels: cmv_sel's bits for every mask of lanes all
+   * set or all clear, NaN, -0 and inf kept as they are */
+  cmv4d a = {NAN, -0.0, INFINITY, 1e-310}, b = {-2.0, 0.0, -INFINITY, NAN};
+  for (unsigned pat = 0; pat < 16; pat++) {
+    cmv4u m;
+    for (int k = 0; k < 4; k++) m[k] = pat >> k & 1u ? ~0ull : 0ull;
+    cmv4d r1 = cmv_sel(m, a, b), r2 = cmv_blend(m, a, b), r3 = cmv_selB(1, m, a, b);
+    ENSURE(memcmp(&r1, &r2, sizeof r1) == 0 && memcmp(&r1, &r3, sizeof r1) == 0);
+    for (int k = 0; k < 4; k++) ENSURE(memcmp(&r2[k], pat >> k & 1u ? &a[k] : &b[k], 8) == 0);
+  }
 }
 
 /* the Chk forms: in range the bits of the plain forms, and exactly the lanes out of range

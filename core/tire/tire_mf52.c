@@ -148,10 +148,13 @@ _Static_assert(MF_AT(cmTireOut, F, 0) && MF_AT(cmTireOut, T, 3) && MF_AT(cmTireO
 #define LM(name) ((cmv4u)cmv_load(L->name))   /* a mask of the lane block */
 /* sin, cos, tan, exp with the range check of util/vec4.h: chk NULL checks each call, else
  * the lanes out of range are collected in *chk (the kernel evaluates again where any was) */
-#define SIN(x) cmv_sinChk((x), chk)
-#define COS(x) cmv_cosChk((x), chk)
-#define TAN(x) cmv_tanChk((x), chk)
+#define SIN(x) cmv_sinChkB((x), chk, bl)
+#define COS(x) cmv_cosChkB((x), chk, bl)
+#define TAN(x) cmv_tanChkB((x), chk, bl)
 #define EXP(x) cmv_expChk((x), chk)
+/* m ? a : b; bl is the kernel's constant: 1 in the AVX2 copies (one vblendvpd), else 0
+ * (the bitwise blend; the same bits for masks) */
+#define SEL(m, a, b) cmv_selB(bl, (m), (a), (b))
 
 /* Two independent calls of one lane function F (cmv_atan, TAN, EXP) on a and b, results
  * in *ra and *rb. pr is the kernel's constant: 0 (the four-lane kernel) two four-lane
@@ -178,13 +181,13 @@ _Static_assert(MF_AT(cmTireOut, F, 0) && MF_AT(cmTireOut, T, 3) && MF_AT(cmTireO
     const cmv4d pa_ = (a), pb_ = (b);                       \
     cmv4d ps_, pc_;                                         \
     if (pr) {                                               \
-      cmv_sincosChk(cmv_lo2(pa_, pb_), &ps_, &pc_, chk);    \
+      cmv_sincosChkB(cmv_lo2(pa_, pb_), &ps_, &pc_, chk, bl); \
       *(ra) = cmv_dupLo((ca) ? pc_ : ps_);                  \
       *(rb) = cmv_dupHi((cb) ? pc_ : ps_);                  \
     } else {                                                \
-      cmv_sincosChk(pa_, &ps_, &pc_, chk);                  \
+      cmv_sincosChkB(pa_, &ps_, &pc_, chk, bl);             \
       *(ra) = (ca) ? pc_ : ps_;                             \
-      cmv_sincosChk(pb_, &ps_, &pc_, chk);                  \
+      cmv_sincosChkB(pb_, &ps_, &pc_, chk, bl);             \
       *(rb) = (cb) ? pc_ : ps_;                             \
     }                                                       \
   } while (0)
@@ -197,11 +200,11 @@ CMV_INLINE cmv4d vSgn_(const cmv4d* x_p) {
 }
 #define vSgn(x) vSgn_((const cmv4d[1]){(x)})
 /* epsilon added away from zero, so the sum never vanishes (x >= 0: x + eps, else x - eps) */
-CMV_INLINE cmv4d vPlusEps_(const cmv4d* x_p) {
+CMV_INLINE cmv4d vPlusEps_(const cmv4d* x_p, const int bl) {
   cmv4d x = *x_p;
-  return x + cmv_sel(cmv_ge(x, V1(0)), V1(MF_EPS), V1(-MF_EPS));
+  return x + SEL(cmv_ge(x, V1(0)), V1(MF_EPS), V1(-MF_EPS));
 }
-#define vPlusEps(x) vPlusEps_((const cmv4d[1]){(x)})
+#define vPlusEps(x) vPlusEps_((const cmv4d[1]){(x)}, bl)
 /* the spec marks curvature factors (<= 1) */
 CMV_INLINE cmv4d vCapE_(const cmv4d* e_p) {
   cmv4d e = *e_p;
@@ -230,7 +233,7 @@ CMV_INLINE cmv4d vSin2Atan_(const cmv4d* u_p) {
  * says how the flattened equations were read. pr (a constant): 1 where lanes 2, 3 repeat
  * lanes 0, 1 (block and points), the independent calls then in pairs (PAIR) */
 CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, cmv4u* chk,
-                            const int pr) {
+                            const int pr, const int bl) {
   const cmv4d zero = V1(0), one = V1(1);
   cmv4d fz = cmv_load(P->fz), kappa = cmv_load(P->kappa), alpha = cmv_load(P->alpha);
   cmv4d gamma = cmv_load(P->gamma), calpha = cmv_load(P->calpha);
@@ -359,9 +362,9 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
   cmv4d mz0p = -t0 * fy0;                                                 /* EQ 134 */
   cmv4d mzr0 = dr * vCosAtan(br * ar) * calpha;                           /* EQ 149 */
   cmv4d mz0 = mz0p + mzr0;                                                /* EQ 133 */
-  cmv4d gxa = vPos(cmv_sel(cmv_gt(cmv_abs(gxa0), V1(MF_EPS)), cG1 / gxa0, one)); /* EQ 155, (> 0) */
+  cmv4d gxa = vPos(SEL(cmv_gt(cmv_abs(gxa0), V1(MF_EPS)), cG1 / gxa0, one)); /* EQ 155, (> 0) */
   cmv4d fx = gxa * fx0;                                                   /* EQ 154 */
-  cmv4d gyk = vPos(cmv_sel(cmv_gt(cmv_abs(gyk0), V1(MF_EPS)), cK1 / gyk0, one)); /* EQ 163 */
+  cmv4d gyk = vPos(SEL(cmv_gt(cmv_abs(gyk0), V1(MF_EPS)), cK1 / gyk0, one)); /* EQ 163 */
   cmv4d svyk = dvyk * sV * LC(LVYKA);                                     /* EQ 172 */
   cmv4d fy = gyk * fy0 + svyk;                                            /* EQ 162 */
 
@@ -382,7 +385,7 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
   /* rolling resistance, 10.4.13; it opposes the rolling direction and fades
    * out below VXLOW so that a wheel at rest is not driven backwards */
   cmv4d vq = cmv_load(P->vcx) / LC(vref);
-  cmv4d my = cmv_sel(LM(qsy0), r0 * (svx + kxk * shx),                        /* EQ 189 */
+  cmv4d my = SEL(LM(qsy0), r0 * (svx + kxk * shx),                        /* EQ 189 */
                      -fz * r0 * (LC(QSY1) + LC(QSY2) * fx / fz0 + LC(QSY3) * cmv_abs(vq) +
                                  LC(QSY4) * vq * vq * vq * vq) * LC(LMY)); /* EQ 188 */
   cmv4d ramp = cmv_load(P->vr) / LC(vlow);
@@ -398,18 +401,18 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
   cmv_store(R->fx0, cmv_and(valid, fx0));
   cmv_store(R->fy0, cmv_and(valid, fy0));
   cmv_store(R->mz0, cmv_and(valid, mz0));
-  cmv_store(R->cosBr, cmv_sel(valid, cosBr, one));
+  cmv_store(R->cosBr, SEL(valid, cosBr, one));
 }
 
 
 /* the steady state alone (cm_tireMF52Steady): the point's exponential first; one point in
  * all four lanes, so the paired form */
-CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
+CMV_INLINE void steadyOnly(const cmTireMF52Lanes* L, MFPts* P, MFRes* R, const int bl) {
   cmv4u* chk = NULL;   /* the range checks at each call */
   cmv4d fz0 = LC(fz0);
   cmv_store(P->ekx, EXP(LC(PKX3) * ((cmv_load(P->fz) - fz0) / fz0)));  /* EQ 95, EQ 113 */
   cmv_store(P->iV, cmv_atan(LC(RVY6) * cmv_load(P->kappa)));              /* EQ 172 */
-  steadyLanes(L, P, R, chk, 1);
+  steadyLanes(L, P, R, chk, 1, bl);
 }
 
 /* |x| <= lim, the sign kept (relaxation states, tire_slip.c) */
@@ -432,14 +435,16 @@ CMV_INLINE cmv4d vRhod_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
   return rho / LC(rhofz0);                                                /* EQ 99, 100 */
 }
 #define vRhod(L, fz) vRhod_((L), (const cmv4d[1]){(fz)})
-CMV_INLINE cmv4d vReOf_(const cmTireMF52Lanes* L, const cmv4d* rhod_p, const cmv4d* at_p) {
+CMV_INLINE cmv4d vReOf_(const cmTireMF52Lanes* L, const cmv4d* rhod_p, const cmv4d* at_p,
+                        const int bl) {
   cmv4d rhod = *rhod_p;
   cmv4d r0 = LC(UNLOADED_RADIUS);
-  return cmv_sel(LM(reOk), r0 - LC(rhofz0) * (LC(FREFF) * rhod + LC(DREFF) * *at_p),
+  return SEL(LM(reOk), r0 - LC(rhofz0) * (LC(FREFF) * rhod + LC(DREFF) * *at_p),
                  r0);                                                     /* EQ 98 */
 }
-#define vReOf(L, rhod, at) vReOf_((L), (const cmv4d[1]){(rhod)}, (const cmv4d[1]){(at)})
+#define vReOf(L, rhod, at) vReOf_((L), (const cmv4d[1]){(rhod)}, (const cmv4d[1]){(at)}, bl)
 CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
+  const int bl = 0;
   cmv4d rhod = vRhod(L, *fz_p);
   return vReOf(L, rhod, cmv_atan(LC(BREFF) * rhod));
 }
@@ -455,7 +460,8 @@ CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
  * (active < 4, a block whose lanes 2, 3 repeat lanes 0, 1): tires 0, 1 in lanes 0, 1 and
  * again in 2, 3, every lane function called once for two (PAIR). */
 CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active,
-                        const cmTireIn in[], cmTireOut out[], cmv4u* chk, const int pr) {
+                        const cmTireIn in[], cmTireOut out[], cmv4u* chk, const int pr,
+                        const int bl) {
   const cmv4d zero = V1(0);
   /* the inputs of the active lanes (the others: an unloaded tire at rest), two rows a tire
    * transposed into lanes: vx, vy, (vz), omega and fz, camber, mu, dt */
@@ -534,9 +540,9 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   cmv4d vlowT = LC(vlowT);
   cmv4u low = cmv_lt(ax, vlowT);
   cmv4d kL = uN / sk;
-  kL = cmv_sel(low, kL + CM_TIRE_TAULOW * (1.0 - ax / vlowT) * (uN - u0) / h / sk, kL);
-  cmv4d kappaT = cmv_sel(trk, kL, kappa);
-  cmv4d u = cmv_sel(trk, uN, u0);
+  kL = SEL(low, kL + CM_TIRE_TAULOW * (1.0 - ax / vlowT) * (uN - u0) / h / sk, kL);
+  cmv4d kappaT = SEL(trk, kL, kappa);
+  cmv4d u = SEL(trk, uN, u0);
   /* for the implicit spin step: dkappa'/domega and the force slope below */
   cmv4u lowk = trk & low;
   cmv4d kxkLow = cmv_and(lowk, fz * (LC(PKX1) + LC(PKX2) * dfz) * ekx * LC(LKX)); /* EQ 113 */
@@ -545,14 +551,14 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   /* EQ 191 sigma dv/dt + |Vcx| v = sigma Vsy */
   cmv4u tra = tr & cmv_gt(sa, V1(MF_EPS));
   cmv4d vN = vClampAbs((v0 + h * vsy) / (1.0 + h * ax / sa), CM_TIRE_MAXSLIP * sa);
-  cmv4d v = cmv_sel(tra, vN, v0);
-  cmv4d tanAlphaT = cmv_sel(tra, vN / sa, tanAlpha);
+  cmv4d v = SEL(tra, vN, v0);
+  cmv4d tanAlphaT = SEL(tra, vN / sa, tanAlpha);
   /* the paired kernel: the atan of alpha' and that of EQ 172 (the steady state's, at
    * kappa') as a pair */
   cmv4d atT, iV = zero;
   if (pr) PAIR(cmv_atan, tanAlphaT, LC(RVY6) * kappaT, &atT, &iV);
   else atT = cmv_atan(tanAlphaT);
-  cmv4d alphaT = cmv_sel(tra, atT, alpha);                                /* EQ 195 */
+  cmv4d alphaT = SEL(tra, atT, alpha);                                /* EQ 195 */
   cmv4d dvdt = cmv_and(tra, (vN - v0) / h);
 
   /* the steady state at the relaxed slips; cos(alpha') = 1/sqrt(1 + tan^2 alpha') */
@@ -568,21 +574,21 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   cmv_store(P.calpha, vCosAtan(tanAlphaT));                               /* EQ 135/149/175/181 */
   cmv_store(P.ekx, ekx);
   cmv_store(P.iV, iV);   /* read by the paired kernel only */
-  steadyLanes(L, &P, &R, chk, pr);
+  steadyLanes(L, &P, &R, chk, pr, bl);
 
   cmv4d fx = cmv_load(R.fx);
   /* cm_tireSlopeLow: Kxk in the linear range, max(|Fx|, mu Fz) / |kappa'| once sliding */
   cmv4d ka = cmv_abs(kappaT), afx = cmv_abs(fx);
   cmv4d fpeak = cmv_max(inMu, zero) * fz;
   cmv4d f = cmv_max(afx, fpeak);
-  cmv4d slope = cmv_sel(cmv_gt(ka * kxkLow, f), f / ka, kxkLow);
-  dFxdOm = cmv_sel(cmv_gt(dFxdOm, zero), dFxdOm * slope, dFxdOm);
+  cmv4d slope = SEL(cmv_gt(ka * kxkLow, f), f / ka, kxkLow);
+  dFxdOm = SEL(cmv_gt(dFxdOm, zero), dFxdOm * slope, dFxdOm);
   /* gyroscopic couple, EQ 198-201 */
   cmv4u gyr = trOpt & cmv_gt(fz, zero);
   cmv4d mzg = cmv_and(gyr, LC(gyrc) * vr * dvdt *
                                cmv_load(R.cosBr));                        /* EQ 198, EQ 199 */
   cmv4d mz = cmv_load(R.mz);
-  mz = cmv_sel(gyr, mz + mzg, mz);                                        /* EQ 201 */
+  mz = SEL(gyr, mz + mzg, mz);                                        /* EQ 201 */
 
   /* the outputs, lateral ones mirrored back (cm_tireSlipOut) */
   /* lanes out of range for the polynomials: nothing written, the caller evaluates again */
@@ -609,6 +615,7 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
 #undef LC
 #undef LM
 #undef SIN
+#undef SEL
 #undef COS
 #undef TAN
 #undef EXP
@@ -631,31 +638,31 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
 __attribute__((noinline)) static void evalSafe(const cmTireMF52Lanes* L, cmTireMF52* const t[],
                                                unsigned active, const cmTireIn in[],
                                                cmTireOut out[]) {
-  (void)evalBody(L, t, active, in, out, NULL, 0);
+  (void)evalBody(L, t, active, in, out, NULL, 0, 0);
 }
 __attribute__((noinline)) static void evalSafe2(const cmTireMF52Lanes* L,
                                                 cmTireMF52* const t[], unsigned active,
                                                 const cmTireIn in[], cmTireOut out[]) {
-  (void)evalBody(L, t, active, in, out, NULL, 1);
+  (void)evalBody(L, t, active, in, out, NULL, 1, 0);
 }
 /* a kernel: evalBody with the range collected (0: a lane out of range, nothing written
  * yet: again with the check at each call), four-lane (pr 0) or paired (pr 1) */
-#define CM_MF52_KERNEL(name, attr, pr, safe)                                          \
+#define CM_MF52_KERNEL(name, attr, pr, bl, safe)                                      \
   attr static void name(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigned active, \
                         const cmTireIn in[], cmTireOut out[]) {                        \
     cmv4u chk = {0, 0, 0, 0};                                                         \
-    if (!evalBody(L, t, active, in, out, &chk, pr)) safe(L, t, active, in, out);      \
+    if (!evalBody(L, t, active, in, out, &chk, pr, bl)) safe(L, t, active, in, out);  \
   }
-CM_MF52_KERNEL(evalBase, , 0, evalSafe)
-CM_MF52_KERNEL(evalBase2, , 1, evalSafe2)
-static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) { steadyOnly(L, P, R); }
+CM_MF52_KERNEL(evalBase, , 0, 0, evalSafe)
+CM_MF52_KERNEL(evalBase2, , 1, 0, evalSafe2)
+static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) { steadyOnly(L, P, R, 0); }
 
 #if CM_MF52_AVX2
-CM_MF52_KERNEL(evalAvx2, __attribute__((target("avx2"))), 0, evalSafe)
-CM_MF52_KERNEL(evalAvx2_2, __attribute__((target("avx2"))), 1, evalSafe2)
+CM_MF52_KERNEL(evalAvx2, __attribute__((target("avx2"))), 0, 1, evalSafe)
+CM_MF52_KERNEL(evalAvx2_2, __attribute__((target("avx2"))), 1, 1, evalSafe2)
 __attribute__((target("avx2"))) static void steadyAvx2(const cmTireMF52Lanes* L, MFPts* P,
                                                        MFRes* R) {
-  steadyOnly(L, P, R);
+  steadyOnly(L, P, R, 1);
 }
 #endif
 

@@ -47,6 +47,7 @@
 
 typedef double cmv4d __attribute__((vector_size(32)));
 typedef unsigned long long cmv4u __attribute__((vector_size(32)));   /* masks, bit patterns */
+typedef long long cmv4i __attribute__((vector_size(32)));            /* the same, signed */
 
 #define CMV_INLINE static inline __attribute__((always_inline))
 
@@ -121,6 +122,22 @@ CMV_INLINE cmv4d cmv_sel_(const cmv4u* m_p, const cmv4d* a_p, const cmv4d* b_p) 
 }
 #define cmv_sel(m, a, b) \
   cmv_sel_((const cmv4u[1]){(m)}, (const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
+/* m ? a : b per lane by the sign bit of m: the value of cmv_sel for a mask (each lane all
+ * bits or none). For AVX2 code only: there one vblendvpd where cmv_sel takes three
+ * operations (where m is a compare in view; else one more to make the sign a mask); without
+ * SSE4.1 GCC lowers it lane by lane. cmv_selB(bl, ...): cmv_blend if the constant bl, else
+ * cmv_sel (a kernel compiled twice passes bl 1 in its AVX2 copy). */
+CMV_INLINE cmv4d cmv_blend_(const cmv4u* m_p, const cmv4d* a_p, const cmv4d* b_p) {
+  cmv4i m = (cmv4i)*m_p;
+  cmv4d a = *a_p;
+  cmv4d b = *b_p;
+  cmv4d r;
+  for (int k = 0; k < 4; k++) r[k] = m[k] < 0 ? a[k] : b[k];
+  return r;
+}
+#define cmv_blend(m, a, b) \
+  cmv_blend_((const cmv4u[1]){(m)}, (const cmv4d[1]){(a)}, (const cmv4d[1]){(b)})
+#define cmv_selB(bl, m, a, b) ((bl) ? cmv_blend((m), (a), (b)) : cmv_sel((m), (a), (b)))
 /* m ? a : +0 per lane, and m ? +0 : a */
 CMV_INLINE cmv4d cmv_and_(const cmv4u* m_p, const cmv4d* a_p) {
   cmv4u m = *m_p;
@@ -362,14 +379,15 @@ CMV_INLINE cmv4u cmv_fmOut_(const cmv4d* x_p) {
 
 /* sin and cos: quadrant n mod 4 picks (sin r, cos r), (cos r, -sin r), (-sin r, -cos r),
  * (-cos r, sin r); sin r as r (1 + z g), so -0 stays -0 */
-CMV_INLINE void cmv_sincosChk_(const cmv4d* x_p, cmv4d* s, cmv4d* c, cmv4u* chk) {
+CMV_INLINE void cmv_sincosChkB_(const cmv4d* x_p, cmv4d* s, cmv4d* c, cmv4u* chk,
+                                const int bl) {
   cmv4d x = *x_p;
   cmv4u q;
   cmv4d r = cmv_fmReduce(x, &q), z = r * r;
   cmv4d sr = r * (1.0 + z * cmv_fmSinG(z)), cr = cmv_fmCosPoly(z);
   cmv4u odd = -(q & 1);
-  *s = cmv_xorsign(cmv_sel(odd, cr, sr), q << 62);
-  *c = cmv_xorsign(cmv_sel(odd, sr, cr), (q + 1) << 62);
+  *s = cmv_xorsign(cmv_selB(bl, odd, cr, sr), q << 62);
+  *c = cmv_xorsign(cmv_selB(bl, odd, sr, cr), (q + 1) << 62);
   cmv4u out = cmv_fmOut(x);
   if (chk) *chk |= out;
   else if (cmv_any(out))
@@ -379,18 +397,20 @@ CMV_INLINE void cmv_sincosChk_(const cmv4d* x_p, cmv4d* s, cmv4d* c, cmv4u* chk)
         (*c)[k] = cos(x[k]);
       }
 }
-#define cmv_sincosChk(x, s, c, chk) cmv_sincosChk_((const cmv4d[1]){(x)}, (s), (c), (chk))
+#define cmv_sincosChkB(x, s, c, chk, bl) \
+  cmv_sincosChkB_((const cmv4d[1]){(x)}, (s), (c), (chk), (bl))
+#define cmv_sincosChk(x, s, c, chk) cmv_sincosChkB((x), (s), (c), (chk), 0)
 
 /* tan: sin r / cos r, or -cos r / sin r in the odd quadrants; sin r as r + r z g (half an
  * ulp better for the quotient, as cmu_tan); 0 and -0 returned as they are */
-CMV_INLINE cmv4d cmv_tanChk_(const cmv4d* x_p, cmv4u* chk) {
+CMV_INLINE cmv4d cmv_tanChkB_(const cmv4d* x_p, cmv4u* chk, const int bl) {
   cmv4d x = *x_p;
   cmv4u q;
   cmv4d r = cmv_fmReduce(x, &q), z = r * r;
   cmv4d sr = r + r * z * cmv_fmSinG(z), cr = cmv_fmCosPoly(z);
   cmv4u odd = -(q & 1);
-  cmv4d t = cmv_sel(odd, -cr, sr) / cmv_sel(odd, sr, cr);
-  t = cmv_sel(cmv_eq(x, cmv_set1(0)), x, t);
+  cmv4d t = cmv_selB(bl, odd, -cr, sr) / cmv_selB(bl, odd, sr, cr);
+  t = cmv_selB(bl, cmv_eq(x, cmv_set1(0)), x, t);
   cmv4u out = cmv_fmOut(x);
   if (chk) *chk |= out;
   else if (cmv_any(out))
@@ -398,7 +418,8 @@ CMV_INLINE cmv4d cmv_tanChk_(const cmv4d* x_p, cmv4u* chk) {
       if (out[k]) t[k] = tan(x[k]);
   return t;
 }
-#define cmv_tanChk(x, chk) cmv_tanChk_((const cmv4d[1]){(x)}, (chk))
+#define cmv_tanChkB(x, chk, bl) cmv_tanChkB_((const cmv4d[1]){(x)}, (chk), (bl))
+#define cmv_tanChk(x, chk) cmv_tanChkB((x), (chk), 0)
 
 /* exp r = 1 + r + r^2/2 + r^3 g(r) on |r| <= ln2/2, g = E0 + r E1 + ... + r^10 E10 */
 #define CMV_E0 0x1.5555555555555p-3
@@ -449,7 +470,9 @@ CMV_INLINE cmv4d cmv_expChk_(const cmv4d* x_p, cmv4u* chk) {
  * evaluates again with the plain forms (in range both give the same bits). */
 #ifdef CMU_FASTMATH_LIBM
 #define cmv_sincosChk(x, s, c, chk) ((void)(chk), cmv_sincos((x), (s), (c)))
+#define cmv_sincosChkB(x, s, c, chk, bl) ((void)(bl), cmv_sincosChk((x), (s), (c), (chk)))
 #define cmv_tanChk(x, chk) ((void)(chk), cmv_tan(x))
+#define cmv_tanChkB(x, chk, bl) ((void)(bl), cmv_tanChk((x), (chk)))
 #define cmv_expChk(x, chk) ((void)(chk), cmv_exp(x))
 #else
 #define cmv_sincos(x, s, c) cmv_sincosChk((x), (s), (c), NULL)
@@ -457,22 +480,24 @@ CMV_INLINE cmv4d cmv_expChk_(const cmv4d* x_p, cmv4u* chk) {
 #define cmv_exp(x) cmv_expChk((x), NULL)
 #endif
 
-CMV_INLINE cmv4d cmv_sinChk_(const cmv4d* x_p, cmv4u* chk) {
+CMV_INLINE cmv4d cmv_sinChkB_(const cmv4d* x_p, cmv4u* chk, const int bl) {
   cmv4d x = *x_p;
   cmv4d s, c;
-  cmv_sincosChk(x, &s, &c, chk);
+  cmv_sincosChkB(x, &s, &c, chk, bl);
   return s;
 }
-#define cmv_sinChk(x, chk) cmv_sinChk_((const cmv4d[1]){(x)}, (chk))
+#define cmv_sinChkB(x, chk, bl) cmv_sinChkB_((const cmv4d[1]){(x)}, (chk), (bl))
+#define cmv_sinChk(x, chk) cmv_sinChkB((x), (chk), 0)
 #define cmv_sin(x) cmv_sinChk((x), NULL)
 
-CMV_INLINE cmv4d cmv_cosChk_(const cmv4d* x_p, cmv4u* chk) {
+CMV_INLINE cmv4d cmv_cosChkB_(const cmv4d* x_p, cmv4u* chk, const int bl) {
   cmv4d x = *x_p;
   cmv4d s, c;
-  cmv_sincosChk(x, &s, &c, chk);
+  cmv_sincosChkB(x, &s, &c, chk, bl);
   return c;
 }
-#define cmv_cosChk(x, chk) cmv_cosChk_((const cmv4d[1]){(x)}, (chk))
+#define cmv_cosChkB(x, chk, bl) cmv_cosChkB_((const cmv4d[1]){(x)}, (chk), (bl))
+#define cmv_cosChk(x, chk) cmv_cosChkB((x), (chk), 0)
 #define cmv_cos(x) cmv_cosChk((x), NULL)
 
 #endif
