@@ -269,7 +269,7 @@ static void helpers(void) {
     for (int k = 0; k < 4; k++) m[k] = pat >> k & 1u ? ~0ull : 0ull;
     cmv4d r1 = cmv_sel(m, a, b), r2 = cmv_blend(m, a, b), r3 = cmv_selB(1, m, a, b);
     ENSURE(memcmp(&r1, &r2, sizeof r1) == 0 && memcmp(&r1, &r3, sizeof r1) == 0);
-    for (int k = 0; k < 4; k++) ENSURE(memcmp(&r2[k], pat >> k & 1u ? &a[k] : &b[k], 8) == 0);
+    for (int k = 0; k < 4; k++) ENSURE(sameBits(r2[k], pat >> k & 1u ? a[k] : b[k]));
   }
 }
 

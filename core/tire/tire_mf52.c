@@ -329,8 +329,10 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
   cmv4d et = vCapE((LC(QEZ1) + LC(QEZ2) * dfz + LC(QEZ3) * dfz * dfz) *
                    (1.0 + (LC(QEZ4) + LC(QEZ5) * gz) * (2 / MF_PI) * iEt)); /* EQ 146 */
 
-  /* wave 2: C atan{Bx - E(Bx - atan Bx)} of each curve, alpha_t,eq and alpha_r,eq, the
-   * atan of EQ 172 */
+  /* wave 2: C atan{Bx - E(Bx - atan Bx)} of each curve, alpha_t,eq and (the four-lane
+   * kernel) alpha_r,eq. The results multiplied by C beside their pair, and the three calls
+   * that sit elsewhere in the paired kernel (`if (pr)`), keep the four-lane kernel in the
+   * source order it had: x86 GCC allocates registers in that order (docs/MODELS.md) */
   cmv4d aX, aY, aT0, aG0, aG1, aK0, aK1, ateq;
   PAIR(cmv_atan, pX - ex * (pX - iX), pY - ey * (pY - iY), &aX, &aY);
   aX = cx * aX, aY = cy * aY;
@@ -345,7 +347,8 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
   cmv4d wReq = cmv_sqrt(tr * tr + kr * kr * kappa * kappa);
   if (!pr) wReq = cmv_atan(wReq);   /* the paired kernel: with the atan of EQ 175 below */
 
-  /* wave 3: the sines and cosines, and the inner atan of EQ 175 */
+  /* wave 3: the sines and cosines, and the inner atan of EQ 175 (paired kernel: with
+   * alpha_r,eq) */
   cmv4d sX, sY, cT0, gxa0, cG1, gyk0, cK1, sV;
   PAIRSC(aX, 0, aY, 0, &sX, &sY);
   cmv4d fx0 = dx * sX + svx;                                              /* EQ 107 */
@@ -385,9 +388,9 @@ CMV_INLINE void steadyLanes(const cmTireMF52Lanes* L, const MFPts* P, MFRes* R, 
   /* rolling resistance, 10.4.13; it opposes the rolling direction and fades
    * out below VXLOW so that a wheel at rest is not driven backwards */
   cmv4d vq = cmv_load(P->vcx) / LC(vref);
-  cmv4d my = SEL(LM(qsy0), r0 * (svx + kxk * shx),                        /* EQ 189 */
-                     -fz * r0 * (LC(QSY1) + LC(QSY2) * fx / fz0 + LC(QSY3) * cmv_abs(vq) +
-                                 LC(QSY4) * vq * vq * vq * vq) * LC(LMY)); /* EQ 188 */
+  cmv4d my = SEL(LM(qsy0), r0 * (svx + kxk * shx),                            /* EQ 189 */
+                 -fz * r0 * (LC(QSY1) + LC(QSY2) * fx / fz0 + LC(QSY3) * cmv_abs(vq) +
+                             LC(QSY4) * vq * vq * vq * vq) * LC(LMY));     /* EQ 188 */
   cmv4d ramp = cmv_load(P->vr) / LC(vlow);
   my *= cmv_min(one, cmv_max(-one, ramp));   /* ramp clamped to [-1, 1], NaN stays */
 
@@ -440,7 +443,7 @@ CMV_INLINE cmv4d vReOf_(const cmTireMF52Lanes* L, const cmv4d* rhod_p, const cmv
   cmv4d rhod = *rhod_p;
   cmv4d r0 = LC(UNLOADED_RADIUS);
   return SEL(LM(reOk), r0 - LC(rhofz0) * (LC(FREFF) * rhod + LC(DREFF) * *at_p),
-                 r0);                                                     /* EQ 98 */
+             r0);                                                         /* EQ 98 */
 }
 #define vReOf(L, rhod, at) vReOf_((L), (const cmv4d[1]){(rhod)}, (const cmv4d[1]){(at)}, bl)
 CMV_INLINE cmv4d vRe_(const cmTireMF52Lanes* L, const cmv4d* fz_p) {
@@ -558,7 +561,7 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   cmv4d atT, iV = zero;
   if (pr) PAIR(cmv_atan, tanAlphaT, LC(RVY6) * kappaT, &atT, &iV);
   else atT = cmv_atan(tanAlphaT);
-  cmv4d alphaT = SEL(tra, atT, alpha);                                /* EQ 195 */
+  cmv4d alphaT = SEL(tra, atT, alpha);                                    /* EQ 195 */
   cmv4d dvdt = cmv_and(tra, (vN - v0) / h);
 
   /* the steady state at the relaxed slips; cos(alpha') = 1/sqrt(1 + tan^2 alpha') */
@@ -588,7 +591,7 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   cmv4d mzg = cmv_and(gyr, LC(gyrc) * vr * dvdt *
                                cmv_load(R.cosBr));                        /* EQ 198, EQ 199 */
   cmv4d mz = cmv_load(R.mz);
-  mz = SEL(gyr, mz + mzg, mz);                                        /* EQ 201 */
+  mz = SEL(gyr, mz + mzg, mz);                                            /* EQ 201 */
 
   /* the outputs, lateral ones mirrored back (cm_tireSlipOut) */
   /* lanes out of range for the polynomials: nothing written, the caller evaluates again */
@@ -625,7 +628,9 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
  * instruction per four-lane operation instead of two). Both are lane-wise IEEE arithmetic
  * without FMA (-ffp-contract=off of ISO C, STDC FP_CONTRACT OFF for clang in util/vec4.h;
  * target "avx2" does not enable FMA), so they give the same bits (tests/test_tire_batch.c
- * checks). Chosen per call by the processor's feature bits (one load and test). */
+ * checks; the AVX2 copies select by vblendvpd, bl 1, the same bits for masks). Chosen by
+ * the processor's feature bits. Each of the four-lane kernel (pr 0) and the paired one
+ * (pr 1) has the two copies. */
 #if defined(__x86_64__) && !defined(__AVX2__) && !defined(CM_MF52_NO_AVX2)
 #define CM_MF52_AVX2 1
 #else
