@@ -469,7 +469,19 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
   /* the inputs of the active lanes (the others: an unloaded tire at rest), two rows a tire
    * transposed into lanes: vx, vy, (vz), omega and fz, camber, mu, dt */
   cmv4d iA[4], iB[4], u0 = zero, v0 = zero;
-  if (pr) {   /* lanes 0, 1, and the same in 2, 3 */
+  /* every tire active (the car's four wheels, the paired kernel's two): no lane tests;
+   * the paired kernel reads tires 0, 1 into lanes 0, 1 and again into 2, 3 */
+  const unsigned all = pr ? 0x3u : 0xfu;
+  if (active == all) {
+    for (int k = 0; k < 4; k++) {
+      const double* row = (const double*)(const void*)&in[pr ? k & 1 : k];
+      iA[k] = cmv_load(row);
+      iB[k] = cmv_load(row + 4);
+    }
+    const int k2 = pr ? 0 : 2, k3 = pr ? 1 : 3;
+    u0 = (cmv4d){t[0]->u, t[1]->u, t[k2]->u, t[k3]->u};
+    v0 = (cmv4d){t[0]->v, t[1]->v, t[k2]->v, t[k3]->v};
+  } else if (pr) {   /* the same for the active one */
     for (int k = 0; k < 2; k++) {
       iA[k] = iB[k] = zero;
       if (active >> k & 1u) {
@@ -484,14 +496,6 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
     }
     u0 = cmv_dupLo(u0);
     v0 = cmv_dupLo(v0);
-  } else if (active == 0xfu) {   /* the car's four wheels: no lane tests */
-    for (int k = 0; k < 4; k++) {
-      const double* row = (const double*)(const void*)&in[k];
-      iA[k] = cmv_load(row);
-      iB[k] = cmv_load(row + 4);
-    }
-    u0 = (cmv4d){t[0]->u, t[1]->u, t[2]->u, t[3]->u};
-    v0 = (cmv4d){t[0]->v, t[1]->v, t[2]->v, t[3]->v};
   } else {
     for (int k = 0; k < 4; k++) {
       iA[k] = iB[k] = zero;
@@ -605,7 +609,7 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
                    {cmv_load(R.fx0), cmv_load(R.fy0) * m, cmv_load(R.mz0) * m, mzg * m}};
   for (int g = 0; g < 5; g++) cmv_transpose(&o[g][0], &o[g][1], &o[g][2], &o[g][3]);
   for (int k = 0; k < (pr ? 2 : 4); k++) {   /* paired: lanes 2, 3 repeat 0, 1 */
-    if (active != 0xfu && !(active >> k & 1u)) continue;
+    if (active != all && !(active >> k & 1u)) continue;
     double* row = (double*)(void*)&out[k];
     for (int g = 0; g < 5; g++) cmv_store(row + 4 * g, o[g][k]);
     row[20] = dFxdOm[k];
