@@ -210,8 +210,10 @@ typedef struct cmTireMF52Batch {
 } cmTireMF52Batch;
 
 /* lanes 0..n-1 are tires t[0..n-1] (n <= 4; the tires keep their own cfg and relaxation
- * states u, v). Call after the tires are initialised and again whenever a tire's
- * coefficients or cfg change. */
+ * states u, v; lane k >= n holds tire k mod n). n <= 2 picks the paired kernel (lanes 2, 3
+ * repeat 0, 1; each elementary function called once for two arguments, the same bits).
+ * Call after the tires are initialised and again whenever a tire's coefficients or cfg
+ * change. */
 void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n);
 
 /* evaluates lane k for every bit k set in active (active < 1u << n): exactly what
