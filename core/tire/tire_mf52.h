@@ -210,8 +210,10 @@ typedef struct cmTireMF52Batch {
 } cmTireMF52Batch;
 
 /* lanes 0..n-1 are tires t[0..n-1] (n <= 4; the tires keep their own cfg and relaxation
- * states u, v). Call after the tires are initialised and again whenever a tire's
- * coefficients or cfg change. */
+ * states u, v; lane k >= n holds tire k mod n). n <= 2 picks the paired kernel (lanes 2, 3
+ * repeat 0, 1; each elementary function called once for two arguments, the same bits).
+ * Call after the tires are initialised and again whenever a tire's coefficients or cfg
+ * change. */
 void cm_tireMF52BatchInit(cmTireMF52Batch* b, cmTireMF52* const t[], int n);
 
 /* evaluates lane k for every bit k set in active (active < 1u << n): exactly what
@@ -225,7 +227,10 @@ void cm_tireMF52BatchEval(cmTireMF52Batch* b, unsigned active, const cmTireIn in
  * 2 AVX2 (the baseline where there is no AVX2 clone or processor support), 3 the baseline
  * kernel with the range check of sin, cos, tan, exp at each call (the others test the lanes
  * out of range once and evaluate again with this one where there was any);
- * cm_tireMF52HaveAvx2() says whether isa 2 runs the AVX2 clone */
+ * cm_tireMF52HaveAvx2() says whether isa 2 runs the AVX2 clone. A batch of at most two
+ * tires runs the paired kernel (each elementary function called once for two, the same
+ * bits); isa | CM_MF52_ISA_FOUR runs the four-lane kernel instead (tests) */
+#define CM_MF52_ISA_FOUR 4
 void cm_tireMF52BatchEvalIsa(cmTireMF52Batch* b, unsigned active, const cmTireIn in[],
                              cmTireOut out[], int isa);
 int cm_tireMF52HaveAvx2(void);
