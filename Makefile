@@ -19,10 +19,19 @@ OPT     ?= -O3 -g -fno-math-errno
 # fat objects so that libcmsim.a also links without it. The clang and sanitizer builds
 # leave it out (LTO= ).
 LTO     ?= -flto=auto -ffat-lto-objects
+# the host's vector unit: where this CPU has AVX2 (x86-64), everything is compiled for it
+# (three-operand VEX code, four doubles per instruction: -3 % instructions per step beyond
+# the AVX2 clones of the hot loops). Bit-identical results: -mavx2 does not enable FMA and
+# ISO C mode does not contract. The binary then needs an AVX2 CPU: ARCH= builds for the
+# x86-64 baseline (the clones still pick AVX2 at run time). make sanitize builds without,
+# so that the tests compare the tire kernel's baseline and AVX2 copies.
+ifeq ($(origin ARCH),undefined)
+ARCH    := $(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && echo -mavx2)
+endif
 CPPFLAGS += -Icore -Iparser -D_DEFAULT_SOURCE -DCMSIM_VERSION='"$(VERSION)"' \
             -DCMSIM_DATADIR='"$(CURDIR)/data"' -D_POSIX_C_SOURCE=200809L
 CFLAGS  ?=
-CFLAGS  += -std=c11 $(WARN) $(OPT) $(LTO)
+CFLAGS  += -std=c11 $(WARN) $(OPT) $(ARCH) $(LTO)
 LDFLAGS += $(LTO)
 LDLIBS  += -lz -lm
 
@@ -92,7 +101,7 @@ test-slurm: $(BIN)/cmsim
 
 # the same tests under ASan+UBSan, in a separate build tree
 sanitize:
-	$(MAKE) --no-print-directory B=build-san BIN=build-san/bin LTO= \
+	$(MAKE) --no-print-directory B=build-san BIN=build-san/bin LTO= ARCH= \
 	  OPT='-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all' \
 	  LDFLAGS='-fsanitize=address,undefined' test
 

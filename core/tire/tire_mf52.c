@@ -640,6 +640,12 @@ CMV_INLINE int evalBody(const cmTireMF52Lanes* L, cmTireMF52* const t[], unsigne
 #else
 #define CM_MF52_AVX2 0
 #endif
+/* a build for AVX2 as a whole (the Makefile's ARCH = -mavx2): the one copy blends too */
+#if defined(__AVX2__)
+#define CM_MF52_BASE_BL 1
+#else
+#define CM_MF52_BASE_BL 0
+#endif
 
 /* the kernels with the range check at each call of sin, cos, tan, exp (four-lane and
  * paired): the rare path of the kernels below, which collect the lanes out of range and
@@ -662,9 +668,11 @@ __attribute__((noinline)) static void evalSafe2(const cmTireMF52Lanes* L,
     cmv4u chk = {0, 0, 0, 0};                                                         \
     if (!evalBody(L, t, active, in, out, &chk, pr, bl)) safe(L, t, active, in, out);  \
   }
-CM_MF52_KERNEL(evalBase, , 0, 0, evalSafe)
-CM_MF52_KERNEL(evalBase2, , 1, 0, evalSafe2)
-static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) { steadyOnly(L, P, R, 0); }
+CM_MF52_KERNEL(evalBase, , 0, CM_MF52_BASE_BL, evalSafe)
+CM_MF52_KERNEL(evalBase2, , 1, CM_MF52_BASE_BL, evalSafe2)
+static void steadyBase(const cmTireMF52Lanes* L, MFPts* P, MFRes* R) {
+  steadyOnly(L, P, R, CM_MF52_BASE_BL);
+}
 
 #if CM_MF52_AVX2
 CM_MF52_KERNEL(evalAvx2, __attribute__((target("avx2"))), 0, 1, evalSafe)
@@ -695,15 +703,10 @@ int cm_tireMF52HaveAvx2(void) {
 #endif
 }
 
-/* isa 1: the baseline; else AVX2 where there is a clone and the processor has it */
-static int useAvx2(int isa) {
 #if CM_MF52_AVX2
-  return isa != 1 && __builtin_cpu_supports("avx2");
-#else
-  (void)isa;
-  return 0;
+/* isa 1: the baseline; else AVX2 where the processor has it */
+static int useAvx2(int isa) { return isa != 1 && __builtin_cpu_supports("avx2"); }
 #endif
-}
 
 static void lanesFill(cmTireMF52Lanes* L, const cmTireMF52Coef* c, const cmTireMF52Cfg* g) {
 #if CM_MF52_AVX2
