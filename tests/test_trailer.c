@@ -544,6 +544,35 @@ static void tKinYCrank(void) {
   ENSURE(k.yCrank == 0);
 }
 
+/* the short hooks of a y-crank trailer without compliance (hookKinY, hookSuspY: fields
+ * that do not change written once, lengths from tz) against the general ones, which the same
+ * trailer takes with the compliance switched on and every compliance zero (it adds zeros):
+ * the two pairs run a steered, braked stretch to the same bits, with and without a
+ * stabilizer (the short hook leaves a zero rate out) */
+static void tFastHooks(void) {
+  for (int st = 0; st < 2; st++) {
+    const char* const fast[] = {"SuspF.cSt", st ? "20000" : "0", NULL};
+    const char* const gen[] = {"SuspF.cSt", st ? "20000" : "0", "Susp.ElastoActive", "1", NULL};
+    TRig a, b;
+    ENSURE(trig(&a, 0, 12, fast) == 0);
+    ENSURE(trig(&b, 0, 12, gen) == 0);
+    ENSURE(a.t->v.h.kin != b.t->v.h.kin && a.t->v.h.susp != b.t->v.h.susp);
+    ENSURE(drive(&a, 12, 1.5, 1.0, 0) == 0 && drive(&b, 12, 1.5, 1.0, 0) == 0);
+    ENSURE(drive(&a, 12, 0, 0.5, 0.3) == 0 && drive(&b, 12, 0, 0.5, 0.3) == 0);
+    ENSURE(fabs(a.t->v.s.q0[0] - a.t->v.s.q0[1]) > 1e-4);     /* rolled: the stabilizer works */
+    ENSURE(memcmp(&a.t->v.s, &b.t->v.s, sizeof a.t->v.s) == 0);
+    ENSURE(memcmp(a.t->v.o.udot, b.t->v.o.udot, sizeof a.t->v.o.udot) == 0);
+    for (int k = 0; k < 2; k++) {
+      const cmKcOut *x = &a.t->v.o.kc[k], *y = &b.t->v.o.kc[k];
+      ENSURE(memcmp(x->t, y->t, sizeof x->t) == 0 && memcmp(x->r, y->r, sizeof x->r) == 0);
+      ENSURE(memcmp(x->dt, y->dt, sizeof x->dt) == 0 && memcmp(x->dr, y->dr, sizeof x->dr) == 0);
+      ENSURE(a.t->v.o.Qsusp[k] == b.t->v.o.Qsusp[k]);
+    }
+    trigFree(&a);
+    trigFree(&b);
+  }
+}
+
 /* the hitch reuses the rotation matrix of the last outputs only while the quaternion is the
  * one it was computed from: after a step, the trailer turned by 0.02 rad about its vertical
  * (as a restored snapshot would), the next step's coupling point Tr.Hitch.t is r + R(q) p
@@ -766,6 +795,7 @@ static void tStaticStart(void) {
 const cmtTest test_trailer[] = {
     {"kinematics", tKinematics},
     {"kin_ycrank_exact", tKinYCrank},
+    {"fast_hooks_same", tFastHooks},
     {"hitch_torques", tHitchTorque},
     {"hitch_rotation_reuse", tHitchRotation},
     {"static_hitch_load", tStatic},

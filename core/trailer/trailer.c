@@ -37,6 +37,21 @@ static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, 
   return 0;
 }
 
+/* every wheel a y-axis crank (cmTrKin.yCrank) and no compliance: only the fields that
+ * depend on q0 and that the EOM reads (t, r, dt[0][0], dt[0][2]); the others the EOM reads
+ * (dt[0][1], dr[0], dt[1], dr[1]: cm_trKinConstY) were written by cm_trailerBindHooks into
+ * its storage v.o.kc, which this hook is always called with and nothing else writes. The
+ * lengths l = -tz and their slopes dl[0] = -dtz/dq0 are not stored: hookSuspY takes them
+ * from tz and dtz/dq0 (Tr.C*.rx, rz, registered as that storage, are among the fields
+ * written here, so a DVA write on them moves nothing) */
+static int hookKinY(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
+  cmTrailer* t = ud;
+  (void)q1;
+  (void)load;
+  cm_trKinEvalY(&t->kin[k], q0, out);
+  return 0;
+}
+
 /* the wheel loads for the compliance: the tire force on the wheel and its moment about
  * the wheel centre, in the carrier frame Fr2 (A = Rz Rx Ry of the carrier angles) */
 static void wheelLoads(cmTrailer* t) {
@@ -84,6 +99,33 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
   }
 }
 
+/* hookSusp with hookKinY: every length is l = -tz with dl/dq0 = -dtz/dq0, the rates
+ * multiplied out at the start (cmTrailer.sc; the same products, so the same values), the
+ * stabilizer left out when its rate is zero (its generalized forces are then zeros, which
+ * the EOM adds to its zero-initialized sums: the same values) */
+static void hookSuspY(void* ud, const cmKcOut kc[4], const double q0[4], const double qd0[4],
+                      double Q[4]) {
+  cmTrailer* t = ud;
+  (void)q0;
+  int nw = 2 * t->nAxle;
+  Q[2] = Q[3] = 0;                   /* a single axle's (else overwritten) */
+  for (int k = 0; k < nw; k++) {
+    const double* a = t->sc[k / 2];
+    double l = -kc[k].t[2], dl = -kc[k].dt[0][2];
+    double fs = t->F0[k] + a[0] * (0.0 - l);                         /* EQ 5 */
+    double ld = dl * qd0[k];
+    double fd = (ld <= 0 ? a[1] : a[2]) * ld;                        /* EQ 6 */
+    Q[k] = fs * dl + fd * dl;
+  }
+  for (int ax = 0; ax < t->nAxle; ax++) {
+    if (t->sc[ax][3] == 0) continue;
+    int l = 2 * ax, r = l + 1;
+    double fl = t->sc[ax][3] * (-kc[r].t[2] - -kc[l].t[2]);          /* EQ 11 */
+    Q[l] += fl * -kc[l].dt[0][2];
+    Q[r] += -fl * -kc[r].dt[0][2];
+  }
+}
+
 static void hookTires(void* ud, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
   cmTrailer* t = ud;
   cm_tireSetEval(&t->tires, active, in, out);
@@ -102,8 +144,18 @@ static void hookSurface(void* ud, int k, double x, double y, double* z, double n
 
 void cm_trailerBindHooks(cmTrailer* t) {
   t->v.h.ud = t;
-  t->v.h.kin = hookKin;
-  t->v.h.susp = hookSusp;
+  int nw = 2 * t->nAxle, y = !t->elasto;
+  for (int k = 0; k < nw; k++) y &= t->kin[k].yCrank;
+  t->v.h.kin = y ? hookKinY : hookKin;
+  t->v.h.susp = y ? hookSuspY : hookSusp;
+  for (int k = 0; k < nw && y; k++) cm_trKinConstY(&t->kin[k], &t->v.o.kc[k]);
+  for (int ax = 0; ax < t->nAxle; ax++) {
+    /* hookSuspY's rates, multiplied as hookSusp multiplies them */
+    t->sc[ax][0] = t->cAmp[ax] * t->c[ax];
+    t->sc[ax][1] = -t->kAmp[ax] * t->kPush[ax];
+    t->sc[ax][2] = -t->kAmp[ax] * t->kPull[ax];
+    t->sc[ax][3] = t->cStAmp[ax] * t->cSt[ax];
+  }
   t->v.h.tires = hookTires;
   t->v.h.aero = t->hasAero ? hookAero : NULL;
   t->v.h.spin = NULL;

@@ -51,6 +51,11 @@ int cm_trKinInit(cmTrKin* k, int kind, const double wc[3], const double p1[3], c
                  double rx, double rz, char* err, size_t nerr);
 /* pose relative to the design position and its derivatives; l[] = -tz for all elements */
 void cm_trKinEval(const cmTrKin* k, double q0, cmKcOut* out);
+/* parts of a yCrank's cm_trKinEval: the fields that depend on q0 (t, r, dt[0][0], dt[0][2])
+ * and those that do not (dt[0][1], dr[0], dt[1], dr[1], dl[1]); cm_trKinEval is both and
+ * the lengths l[] = -tz, dl[0][] = -dtz/dq0 */
+void cm_trKinEvalY(const cmTrKin* k, double q0, cmKcOut* out);
+void cm_trKinConstY(const cmTrKin* k, cmKcOut* out);
 
 /* ------------------------------------------------------------------ hitch 11.6 */
 
@@ -114,6 +119,8 @@ typedef struct cmTrailer {
   double kPush[2], kPull[2], kAmp[2];/* dampers [Ns/m] */
   double cSt[2], cStAmp[2];          /* stabilizers [N/m] */
   double F0[4];                      /* spring preload: static load at design [N] */
+  double sc[2][4];                   /* per axle cAmp c, -kAmp kPush, -kAmp kPull, cStAmp cSt
+                                      * (cm_trailerBindHooks, for hookSuspY) */
   cmTireSet tires;                   /* the wheels' tires */
   int hasAero;
   cmAero aero;
