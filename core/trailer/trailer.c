@@ -38,12 +38,11 @@ static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, 
 }
 
 /* every wheel a y-axis crank (cmTrKin.yCrank) and no compliance: only the fields that
- * depend on q0 and that the EOM reads (t, r, dt[0][0], dt[0][2]); the others the EOM reads
- * (dt[0][1], dr[0], dt[1], dr[1]: cm_trKinConstY) were written by cm_trailerBindHooks into
+ * depend on q0 and that the EOM reads (t, ry, dt[0][0], dt[0][2]); the others the EOM reads
+ * (rx, rz, dt[0][1], dr[0], dt[1], dr[1]: cm_trKinConstY) were written by cm_trailerBindHooks into
  * its storage v.o.kc, which this hook is always called with and nothing else writes. The
  * lengths l = -tz and their slopes dl[0] = -dtz/dq0 are not stored: hookSuspY takes them
- * from tz and dtz/dq0 (Tr.C*.rx, rz, registered as that storage, are among the fields
- * written here, so a DVA write on them moves nothing) */
+ * from tz and dtz/dq0 */
 static int hookKinY(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
   cmTrailer* t = ud;
   (void)q1;
@@ -301,6 +300,8 @@ static void hitch(cmTrailer* t, double back) {
   }
   ti->extOn = ci->extOn = 1;
   for (int i = 0; i < 3; i++) {
+    t->hitchF0[i] = F[i];
+    t->hitchTq0[i] = T[i];
     t->carHitchF0[i] = -F[i];
     ci->extF[i] = -F[i];
     ci->extT[i] = Tc[i];
@@ -314,17 +315,16 @@ static void hitch(cmTrailer* t, double back) {
   t->fpush = -t->hitchF1[0];
 }
 
-/* into the EOM's input (Tr.TrqBrake* is that storage); a missing axle's stay zero */
+/* into the EOM's input and Tr.TrqBrake*; a missing axle's stay zero */
 static void brakeTorques(cmTrailer* t) {
   int nw = 2 * t->nAxle;
   for (int k = 0; k < nw; k++)
-    t->v.in.Tbrake[k] = cm_trBrakeTorque(&t->brk, t->fbrake, nw, t->v.p.wheel[k].R0, t->v.s.om[k]);
+    t->w[k].tb = t->v.in.Tbrake[k] = cm_trBrakeTorque(&t->brk, t->fbrake, nw, t->v.p.wheel[k].R0, t->v.s.om[k]);
 }
 
-/* the Tr.* quantities after the step. Those that are the model's own values are
- * registered as their storage (trReg: Tr.ax = v.o.a1, Tr.Fz = v.o.fz, Tr.C* = v.o.kc, ...),
- * nothing to copy; the state is copied (a DVA write of Tr.vx changes the quantity, not the
- * trailer's state). */
+/* the Tr.* quantities after the step: the state and the EOM's values copied into the
+ * quantities' block (cmTrailer; a DVA write of Tr.vx changes the quantity, not the
+ * trailer's state) */
 static void outputs(cmTrailer* t) {
   const cmVhclState* s = &t->v.s;
   const cmVhclOut* o = &t->v.o;
@@ -352,7 +352,17 @@ static void outputs(cmTrailer* t) {
     t->w[k].spd = s->om[k];
     t->w[k].rot = s->rot[k];
     t->w[k].v = s->om[k] * t->v.p.wheel[k].R0;
+    t->w[k].F[0] = o->tout[k].F[0];
+    t->w[k].F[1] = o->tout[k].F[1];
+    t->w[k].fz = o->fz[k];
+    t->w[k].slip = o->tout[k].slip;
+    memcpy(t->w[k].tr, o->kc[k].t, sizeof t->w[k].tr);      /* t[3], r[3] side by side */
+    memcpy(t->w[k].wc, o->wc0[k], sizeof t->w[k].wc);
+    memcpy(t->w[k].P, o->P0[k], sizeof t->w[k].P);
   }
+  memcpy(t->a1, o->a1, sizeof t->a1);
+  memcpy(t->aeroF, o->Faero, sizeof t->aeroF);
+  memcpy(t->aeroM, o->Maero, sizeof t->aeroM);
   /* the body's centre of mass: a = a1 + wdot x c + w x (w x c) (Fr1) */
   const double* c = t->v.p.com;
   const double* w = s->u + 3;
@@ -625,11 +635,11 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
   (void)prefix;
   cmTrailer* t = self;
   struct { const char* n; const char* u; double* p; } q[] = {
-      /* the same storage as Tr.Fr1.t, Tr.Fr1.r and the acceleration of the EOM (v.o.a1) */
+      /* the same storage as Tr.Fr1.t, Tr.Fr1.r */
       {"Tr.Active", "", &t->active},   {"Tr.tx", "m", &t->fr1t[0]},  {"Tr.ty", "m", &t->fr1t[1]},
       {"Tr.tz", "m", &t->fr1t[2]},     {"Tr.vx", "m/s", &t->vx},     {"Tr.vy", "m/s", &t->vy},
-      {"Tr.vz", "m/s", &t->vz},        {"Tr.ax", "m/s^2", &t->v.o.a1[0]}, {"Tr.ay", "m/s^2", &t->v.o.a1[1]},
-      {"Tr.az", "m/s^2", &t->v.o.a1[2]}, {"Tr.Roll", "rad", &t->fr1r[0]}, {"Tr.Pitch", "rad", &t->fr1r[1]},
+      {"Tr.vz", "m/s", &t->vz},        {"Tr.ax", "m/s^2", &t->a1[0]}, {"Tr.ay", "m/s^2", &t->a1[1]},
+      {"Tr.az", "m/s^2", &t->a1[2]}, {"Tr.Roll", "rad", &t->fr1r[0]}, {"Tr.Pitch", "rad", &t->fr1r[1]},
       {"Tr.Yaw", "rad", &t->fr1r[2]},  {"Tr.YawVel", "rad/s", &t->yawrate},
       {"Tr.SideSlipAngle", "rad", &t->sideslip},
       {"Tr.dr_z_0", "rad", &t->dyaw},  {"Tr.drv_z_0", "rad/s", &t->dyawrate},
@@ -640,15 +650,14 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
     if (add(d, q[i].n, q[i].u, q[i].p, err, nerr) < 0) return -1;
   if (addVec(d, "Tr.Fr1.t", "", "m", t->fr1t, err, nerr) < 0 ||
       addVec(d, "Tr.Fr1.v", "", "m/s", t->fr1v, err, nerr) < 0 ||
-      /* the force and torque on the trailer are its EOM input (hitch() writes them there) */
-      addVec(d, "Tr.Hitch.Frc2Tr.", "", "N", t->v.in.extF, err, nerr) < 0 ||
+      addVec(d, "Tr.Hitch.Frc2Tr.", "", "N", t->hitchF0, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.Frc2Tr.", "_1", "N", t->hitchF1, err, nerr) < 0 ||
-      addVec(d, "Tr.Hitch.Trq2Tr.", "", "Nm", t->v.in.extT, err, nerr) < 0 ||
+      addVec(d, "Tr.Hitch.Trq2Tr.", "", "Nm", t->hitchTq0, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.Trq2Tr.", "_1", "Nm", t->hitchT1, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.t", "", "m", t->hitchT, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.v", "", "m/s", t->hitchV, err, nerr) < 0 ||
-      addVec(d, "Tr.Aero.Frc_1.", "", "N", t->v.o.Faero, err, nerr) < 0 ||
-      addVec(d, "Tr.Aero.Trq_1.", "", "Nm", t->v.o.Maero, err, nerr) < 0 ||
+      addVec(d, "Tr.Aero.Frc_1.", "", "N", t->aeroF, err, nerr) < 0 ||
+      addVec(d, "Tr.Aero.Trq_1.", "", "Nm", t->aeroM, err, nerr) < 0 ||
       addVec(d, "Car.Hitch.Frc2Car.", "", "N", t->carHitchF0, err, nerr) < 0 ||
       addVec(d, "Car.Hitch.Trq2Car.", "", "Nm", t->carHitchT0, err, nerr) < 0 ||
       addVec(d, "Car.Hitch.t", "", "m", t->carHitchT, err, nerr) < 0 ||
@@ -689,20 +698,19 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
   }
   for (int k = 0; k < 2 * t->nAxle; k++) {
     char n[64];
-    /* the tire forces, the carrier's pose, wheel centre and contact point are the EOM's
-     * results of the step (v.o), registered as that storage */
-    cmVhclOut* o = &t->v.o;
+    /* the tire forces, the carrier's pose, wheel centre and contact point: the EOM's
+     * results of the step (v.o), copied by outputs() */
     struct { const char* pre; const char* post; const char* u; double* p; } w[] = {
-        {"Tr.Fx", "", "N", &o->tout[k].F[0]},   {"Tr.Fy", "", "N", &o->tout[k].F[1]},
-        {"Tr.Fz", "", "N", &o->fz[k]},          {"Tr.LongSlip", "", "", &o->tout[k].slip},
+        {"Tr.Fx", "", "N", &t->w[k].F[0]},       {"Tr.Fy", "", "N", &t->w[k].F[1]},
+        {"Tr.Fz", "", "N", &t->w[k].fz},         {"Tr.LongSlip", "", "", &t->w[k].slip},
         {"Tr.WheelSpd_", "", "rad/s", &t->w[k].spd}, {"Tr.W", ".rot", "rad", &t->w[k].rot},
-        {"Tr.TrqBrake", "", "Nm", &t->v.in.Tbrake[k]},  {"Tr.v", "", "m/s", &t->w[k].v},
-        {"Tr.C", ".tx", "m", &o->kc[k].t[0]},     {"Tr.C", ".ty", "m", &o->kc[k].t[1]},
-        {"Tr.C", ".tz", "m", &o->kc[k].t[2]},     {"Tr.C", ".rx", "rad", &o->kc[k].r[0]},
-        {"Tr.C", ".ry", "rad", &o->kc[k].r[1]},   {"Tr.C", ".rz", "rad", &o->kc[k].r[2]},
-        {"Tr.C", ".C.t_0.x", "m", &o->wc0[k][0]}, {"Tr.C", ".C.t_0.y", "m", &o->wc0[k][1]},
-        {"Tr.C", ".C.t_0.z", "m", &o->wc0[k][2]}, {"Tr.C", ".P.t_0.x", "m", &o->P0[k][0]},
-        {"Tr.C", ".P.t_0.y", "m", &o->P0[k][1]},  {"Tr.C", ".P.t_0.z", "m", &o->P0[k][2]},
+        {"Tr.TrqBrake", "", "Nm", &t->w[k].tb},  {"Tr.v", "", "m/s", &t->w[k].v},
+        {"Tr.C", ".tx", "m", &t->w[k].tr[0]},    {"Tr.C", ".ty", "m", &t->w[k].tr[1]},
+        {"Tr.C", ".tz", "m", &t->w[k].tr[2]},    {"Tr.C", ".rx", "rad", &t->w[k].tr[3]},
+        {"Tr.C", ".ry", "rad", &t->w[k].tr[4]},  {"Tr.C", ".rz", "rad", &t->w[k].tr[5]},
+        {"Tr.C", ".C.t_0.x", "m", &t->w[k].wc[0]}, {"Tr.C", ".C.t_0.y", "m", &t->w[k].wc[1]},
+        {"Tr.C", ".C.t_0.z", "m", &t->w[k].wc[2]}, {"Tr.C", ".P.t_0.x", "m", &t->w[k].P[0]},
+        {"Tr.C", ".P.t_0.y", "m", &t->w[k].P[1]},  {"Tr.C", ".P.t_0.z", "m", &t->w[k].P[2]},
     };
     for (size_t i = 0; i < sizeof w / sizeof w[0]; i++) {
       snprintf(n, sizeof n, "%s%s%s", w[i].pre, POS[k], w[i].post);

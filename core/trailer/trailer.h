@@ -51,9 +51,9 @@ int cm_trKinInit(cmTrKin* k, int kind, const double wc[3], const double p1[3], c
                  double rx, double rz, char* err, size_t nerr);
 /* pose relative to the design position and its derivatives; l[] = -tz for all elements */
 void cm_trKinEval(const cmTrKin* k, double q0, cmKcOut* out);
-/* parts of a yCrank's cm_trKinEval: the fields that depend on q0 (t, r, dt[0][0], dt[0][2])
- * and those that do not (dt[0][1], dr[0], dt[1], dr[1], dl[1]); cm_trKinEval is both and
- * the lengths l[] = -tz, dl[0][] = -dtz/dq0 */
+/* parts of a yCrank's cm_trKinEval: the fields that depend on q0 (t, r[1], dt[0][0],
+ * dt[0][2]) and those that do not (r[0], r[2], dt[0][1], dr[0], dt[1], dr[1], dl[1]);
+ * cm_trKinEval is both and the lengths l[] = -tz, dl[0][] = -dtz/dq0 */
 void cm_trKinEvalY(const cmTrKin* k, double q0, cmKcOut* out);
 void cm_trKinConstY(const cmTrKin* k, cmKcOut* out);
 
@@ -140,11 +140,12 @@ typedef struct cmTrailer {
   int roadHint[4];
   double tRoad;                      /* the t road coordinate (not a quantity) */
   int sHint;
-  /* quantities, side by side (the run's NaN check reads adjacent doubles as one array); those that are values of the EOM are registered as their storage instead
-   * (Tr.ax.. = v.o.a1, Tr.Fx, Fy, LongSlip = v.o.tout, Tr.Fz = v.o.fz, Tr.C* = v.o.kc, wc0,
-   * P0, Tr.Aero.* = v.o.Faero, Maero, Tr.Hitch.Frc2Tr / Trq2Tr = v.in.extF / extT,
-   * Tr.TrqBrake = v.in.Tbrake) and
-   * Tr.tx, ty, tz = fr1t, Tr.Roll, Pitch, Yaw = fr1r */
+  /* quantities, side by side: the run's NaN check reads adjacent doubles as one array and
+   * checks a double outside a run of 8 and more by itself, at several times the cost of a
+   * copy into the run (docs/MODELS.md "Trailer, Cost per step"). So the values of the EOM
+   * that lie scattered in its storage are copied here after the step (a1, kc, wc0, P0,
+   * tout, fz, Faero, Maero; extF, extT and Tbrake where they are set); Tr.tx, ty, tz are
+   * fr1t, Tr.Roll, Pitch, Yaw fr1r */
   double loadMass[3], loadPos[3][3];
   double active;
   double vx, vy, vz, yawrate, sideslip;
@@ -159,7 +160,13 @@ typedef struct cmTrailer {
   double sideslip2, sideslipVel, alHori, atHori, simPhase;
   double zero3[3];                   /* Tr.Virtual.*: no virtual forces act in cmsim */
   double dist;                        /* |dp|: hitch relative travel [m] */
-  struct { double spd, rot, v; } w[4]; /* Tr.WheelSpd_*, Tr.W*.rot, Tr.v* (wheels 0..2 nAxle) */
+  double a1[3];                       /* Tr.ax, ay, az: v.o.a1 */
+  double hitchF0[3], hitchTq0[3];     /* Tr.Hitch.Frc2Tr, Trq2Tr: v.in.extF, extT */
+  double aeroF[3], aeroM[3];          /* Tr.Aero.Frc_1, Trq_1: v.o.Faero, Maero */
+  /* per wheel (0..2 nAxle - 1): Tr.WheelSpd_*, Tr.W*.rot, Tr.v*, Tr.TrqBrake* (v.in.Tbrake),
+   * Tr.Fx, Fy (v.o.tout F), Tr.Fz (v.o.fz), Tr.LongSlip (tout slip), Tr.C*.tx..rz (v.o.kc t,
+   * r), Tr.C*.C.t_0 (v.o.wc0), Tr.C*.P.t_0 (v.o.P0) */
+  struct { double spd, rot, v, tb, F[2], fz, slip, tr[6], wc[3], P[3]; } w[4];
 } cmTrailer;
 
 void cm_trailerBindHooks(cmTrailer* t);

@@ -53,9 +53,9 @@ int cm_trKinInit(cmTrKin* k, int kind, const double wc[3], const double p1[3], c
 /* the y-axis crank (cmTrKin.yCrank): Re = [c 0 es; 0 1 0; -es 0 c] with es = e1 s; every
  * product and sum below is the one the general branch computes once its terms of a zero
  * factor (e0, e2, the zeros of Ad) are dropped, which leaves a non-zero value unchanged.
- * In parts: what depends on q0 (cm_trKinEvalY: t, r, dt[0][0], dt[0][2]), what does not
- * (cm_trKinConstY: dt[0][1], dr[0], dt[1], dr[1], dl[1]), and the lengths l = -tz, dl[0] =
- * -dtz/dq0 (cm_trKinEval) */
+ * In parts: what depends on q0 (cm_trKinEvalY: t, ry, dt[0][0], dt[0][2]), what does not
+ * (cm_trKinConstY: rx, rz, dt[0][1], dr[0], dt[1], dr[1], dl[1]), and the lengths l = -tz,
+ * dl[0] = -dtz/dq0 (cm_trKinEval) */
 void cm_trKinEvalY(const cmTrKin* k, double q0, cmKcOut* o) {
   const double* d = k->d;
   double e1 = k->e[1], th = q0 / k->rho, c, s;
@@ -67,12 +67,11 @@ void cm_trKinEvalY(const cmTrKin* k, double q0, cmKcOut* o) {
   o->t[2] = Rd2 - d[2];
   o->dt[0][0] = e1 * Rd2 / k->rho;
   o->dt[0][2] = -(e1 * Rd0) / k->rho;
-  o->r[0] = 0.0;
   o->r[1] = cmu_atan2(es, c);         /* atan2(-A[2][0], A[2][2]) */
-  o->r[2] = 0.0;
 }
 
 void cm_trKinConstY(const cmTrKin* k, cmKcOut* o) {
+  o->r[0] = o->r[2] = 0.0;
   o->dt[0][1] = 0.0;
   o->dr[0][0] = 0.0;
   o->dr[0][1] = k->om1;
