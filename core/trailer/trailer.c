@@ -10,8 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/clones.h"
 #include "util/fastatan2.h"
 #include "util/fastmath.h"
+#include "util/vec4.h"
 
 static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
 
@@ -177,6 +179,22 @@ static void matTVec(double r[3], const double M[3][3], const double a[3]) {
   for (int i = 0; i < 3; i++) r[i] = M[0][i] * a[0] + M[1][i] * a[1] + M[2][i] * a[2];
 }
 
+/* R x with the columns of R in four lanes (the fourth zero): lane i of c0 x0 + c1 x1 + c2 x2
+ * is R[i][0] x0 + R[i][1] x1 + R[i][2] x2, matVec's operations in its order (no contraction,
+ * util/vec4.h), so the same bits; one AVX2 instruction an operation where the x86-64
+ * baseline takes two (CMU_CLONES). add: a vector added after, as "matVec, then += add". */
+typedef struct { cmv4d c[3]; } trCols;
+CMV_INLINE void trColsOf(trCols* m, const double R[3][3]) {
+  for (int j = 0; j < 3; j++) m->c[j] = (cmv4d){R[0][j], R[1][j], R[2][j], 0.0};
+}
+CMV_INLINE void trRot(const trCols* m, const double x[3], const double* add, double y[3]) {
+  cmv4d r = m->c[0] * x[0] + m->c[1] * x[1] + m->c[2] * x[2];
+  if (add) r += (cmv4d){add[0], add[1], add[2], 0.0};
+  y[0] = r[0];
+  y[1] = r[1];
+  y[2] = r[2];
+}
+
 /* position and velocity (Fr0) of a point p (Fr1) of a body with the rotation R (Fr1 -> Fr0,
  * of s->quat) */
 static void pointXV(const cmVhclState* s, const double R[3][3], const double p[3], double x[3], double v[3]) {
@@ -195,6 +213,38 @@ static void pointState(const cmVhclState* s, const double R[3][3], const double 
                        double w[3]) {
   pointXV(s, R, p, x, v);
   matVec(w, R, s->u + 3);
+}
+
+/* pointXV of the car's point pc and the trailer's pt, in lanes (trRot) */
+CMU_CLONES static void pointXV2(const cmVhclState* sc, const double Rc[3][3], const double pc[3],
+                                const cmVhclState* st, const double Rt[3][3], const double pt[3],
+                                double xc[3], double vc[3], double xt[3], double vt[3]) {
+  const cmVhclState* b[2] = {sc, st};
+  const double (*Rb[2])[3] = {Rc, Rt};
+  const double* pb[2] = {pc, pt};
+  double* xb[2] = {xc, xt};
+  double* vb[2] = {vc, vt};
+  for (int k = 0; k < 2; k++) {
+    const double* u = b[k]->u;
+    const double* p = pb[k];
+    double w[3] = {u[0] + u[4] * p[2] - u[5] * p[1], u[1] + u[5] * p[0] - u[3] * p[2],
+                   u[2] + u[3] * p[1] - u[4] * p[0]};
+    trCols m;
+    trColsOf(&m, Rb[k]);
+    trRot(&m, p, b[k]->r, xb[k]);
+    trRot(&m, w, NULL, vb[k]);
+  }
+}
+
+/* outputs()'s rotations to Fr0 (trRot): Tr.Fr1.v, Tr.CoM.t, v, a, Tr.Fr1.a */
+CMU_CLONES static void outputsRot(cmTrailer* t, const double R[3][3], const double v1[3], const double a1[3]) {
+  trCols m;
+  trColsOf(&m, R);
+  trRot(&m, t->v.s.u, NULL, t->fr1v);
+  trRot(&m, t->v.p.com, t->v.s.r, t->comT);
+  trRot(&m, v1, NULL, t->comV);
+  trRot(&m, a1, NULL, t->comA);
+  trRot(&m, t->v.o.a1, NULL, t->fr1a);
 }
 
 static double yawOf(const double q[4]) {
@@ -278,9 +328,8 @@ static void hitch(cmTrailer* t, double back) {
   double* T = ti->extT;
   const double (*Rc)[3] = cm_vhclRot(&t->car->v);   /* the car's new orientation */
   const double (*R)[3] = cm_vhclRot(&t->v);
-  pointXV(&t->car->v.s, Rc, t->carHitch, xc, vc);
+  pointXV2(&t->car->v.s, Rc, t->carHitch, &t->v.s, R, t->hitchPos, xc, vc, xt, vt);
   for (int i = 0; i < 3; i++) xc[i] -= back * vc[i];
-  pointXV(&t->v.s, R, t->hitchPos, xt, vt);
   for (int i = 0; i < 3; i++) {
     dp[i] = xc[i] - xt[i];
     dv[i] = vc[i] - vt[i];
@@ -330,7 +379,6 @@ static void outputs(cmTrailer* t) {
   const cmVhclOut* o = &t->v.o;
   const double (*R)[3] = cm_vhclRot(&t->v);
   for (int i = 0; i < 3; i++) t->fr1t[i] = s->r[i];
-  matVec(t->fr1v, R, s->u);
   t->vx = s->u[0];
   t->vy = s->u[1];
   t->vz = s->u[2];
@@ -374,11 +422,7 @@ static void outputs(cmTrailer* t) {
   a1[0] = o->a1[0] + wd[1] * c[2] - wd[2] * c[1] + w[1] * wc[2] - w[2] * wc[1];
   a1[1] = o->a1[1] + wd[2] * c[0] - wd[0] * c[2] + w[2] * wc[0] - w[0] * wc[2];
   a1[2] = o->a1[2] + wd[0] * c[1] - wd[1] * c[0] + w[0] * wc[1] - w[1] * wc[0];
-  matVec(t->comT, R, c);
-  for (int i = 0; i < 3; i++) t->comT[i] += s->r[i];
-  matVec(t->comV, R, v1);
-  matVec(t->comA, R, a1);
-  matVec(t->fr1a, R, o->a1);
+  outputsRot(t, R, v1, a1);
   double cy, sy;
   cmu_sincos(yaw, &sy, &cy);
   t->atHori = t->comA[0] * cy + t->comA[1] * sy;
