@@ -315,7 +315,8 @@ static void trapez(cmTrailer* t, const double Rc[3][3], const double Rt[3][3], d
  * both points are compared at the same time - else the car runs dt v ahead (2 cm at
  * 72 km/h) and the trailer's coupling sits that far inside the car's ball. The force and
  * torque on the trailer go straight into its input (Tr.Hitch.Frc2Tr, Trq2Tr are that
- * storage), the points' states into their quantities. */
+ * storage), the points' states into their quantities. The points of application
+ * (v.in.extP) and extOn are set by cm_trailerCouple. */
 static void hitch(cmTrailer* t, double back) {
   double* xc = t->carHitchT;
   double* vc = t->carHitchV;
@@ -347,7 +348,6 @@ static void hitch(cmTrailer* t, double back) {
     cm_hitchForce(&t->hitch, dp, dv, dw, t->v.dt, F, T, &t->stick);
     for (int i = 0; i < 3; i++) Tc[i] = -T[i];
   }
-  ti->extOn = ci->extOn = 1;
   for (int i = 0; i < 3; i++) {
     t->hitchF0[i] = F[i];
     t->hitchTq0[i] = T[i];
@@ -355,8 +355,6 @@ static void hitch(cmTrailer* t, double back) {
     ci->extF[i] = -F[i];
     ci->extT[i] = Tc[i];
   }
-  memcpy(ti->extP, t->hitchPos, sizeof ti->extP);
-  memcpy(ci->extP, t->carHitch, sizeof ci->extP);
   matTVec(t->hitchF1, R, F);
   if (t->hitch.kind != CM_HITCH_BALL) matTVec(t->hitchT1, R, T);   /* Ball: T = 0 */
   t->dist = sqrt(dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2]);
@@ -386,7 +384,8 @@ static void outputs(cmTrailer* t) {
   /* Tr.Fr1.r = roll, pitch, yaw (Tr.Roll, Tr.Pitch, Tr.Yaw) */
   double yaw = cmu_atan2(R[1][0], R[0][0]);
   t->fr1r[2] = yaw;
-  t->fr1r[1] = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
+  double r20 = R[2][0];                /* fmax(-1, fmin(1, r20)), NaN to 1 as there */
+  t->fr1r[1] = -asin(!(r20 <= 1.0) ? 1.0 : r20 < -1.0 ? -1.0 : r20);
   t->fr1r[0] = cmu_atan2(R[2][1], R[2][2]);
   if (t->hasAero) {
     t->aeroTau = t->aout.tau;
@@ -562,6 +561,10 @@ static int holdPass(void* ud) {
 int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
   cmCar* car = t->car;
   cmVhcl* cv = &car->v;
+  /* the hitch force's points of application, for every hitch() from here on */
+  t->v.in.extOn = cv->in.extOn = 1;
+  memcpy(t->v.in.extP, t->hitchPos, sizeof t->v.in.extP);
+  memcpy(cv->in.extP, t->carHitch, sizeof cv->in.extP);
   cm_tireSetPrepare(&t->tires, 2 * t->nAxle);   /* the parameters are final now */
   double ukeep[CM_VHCL_NU], omkeep[4];
   memcpy(ukeep, cv->s.u, sizeof ukeep);
