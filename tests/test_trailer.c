@@ -544,6 +544,45 @@ static void tKinYCrank(void) {
   ENSURE(k.yCrank == 0);
 }
 
+/* the y-cranks in lanes (cm_trKinEvalYN) give cm_trKinEvalY's bits, field by field, for
+ * two and four wheels of different levers and axis directions: travels within +-0.05 m and
+ * +-0.3 m (both atan polynomials; the table range beyond 1/4 and |th| > pi/4 taken by the
+ * scalar code),
+ * the boundaries of the polynomials, zero and -0 (libm's atan2), and pairs mixing them */
+static void tKinYLanes(void) {
+  double wc[4][3] = {{-3.6, 0.95, 0.3}, {-3.6, -0.95, 0.3}, {-4.4, 0.95, 0.28}, {-4.4, -0.95, 0.28}};
+  double piv[4][3] = {{-3.3, 0.95, 0.3}, {-3.9, -0.95, 0.25}, {-4.1, 0.95, 0.3}, {-4.0, -0.95, 0.35}};
+  cmTrKin k[4];
+  char err[200];
+  for (int w = 0; w < 4; w++) {
+    double p2[3] = {piv[w][0], piv[w][1] + (w == 3 ? -1.0 : 1.0), piv[w][2]};
+    ENSURE(cm_trKinInit(&k[w], CM_TRSUSP_CRANK, wc[w], piv[w], p2, 0, 0, err, sizeof err) == 0);
+    ENSURE(k[w].yCrank == 1);
+  }
+  double special[] = {0.0, -0.0, 1e-300, -1e-12, 0.3 * 0x1p-6, -0.3 * 0x1p-6, 0.3 * 0.25, 0.3 * 0.2499,
+                      0.3 * 0.7853981633974483, 0.31, -0.29, 0.004, -0.0047, 0.0046875};
+  int ns = (int)(sizeof special / sizeof special[0]), nfast = 0;
+  for (int n = 2; n <= 4; n += 2)
+    for (int i = 0; i < 400 + ns * ns; i++) {
+      double q[4];
+      for (int l = 0; l < 4; l++) {
+        int j = i - 400;
+        q[l] = j >= 0 ? special[(l & 1 ? j / ns : j % ns)] * (l < 2 ? 1 : 1.3)
+                      : (i % 4 ? 0.05 : 0.3) * (-1 + 2 * ((i * 37 + l * 101) % 400) / 400.0) + 1e-4 * l;
+      }
+      cmTrKinLanes L;
+      cm_trKinLanesInit(&L, k, n);
+      cmKcOut a[4], b[4];
+      memset(a, 0x5a, sizeof a);
+      memcpy(b, a, sizeof b);
+      cm_trKinEvalYN(&L, k, q, a);
+      for (int l = 0; l < n; l++) cm_trKinEvalY(&k[l], q[l], &b[l]);
+      ENSURE(memcmp(a, b, sizeof a) == 0);
+      nfast += fabs(q[0] / k[0].rho) < 0.2 && fabs(q[1] / k[1].rho) < 0.2 && q[0] != 0 && q[1] != 0;
+    }
+  ENSURE(nfast > 100);                /* the lanes' own path is taken */
+}
+
 /* the short hooks of a y-crank trailer without compliance (hookKinY, hookSuspY: fields
  * that do not change written once, lengths from tz) against the general ones, which the same
  * trailer takes with the compliance switched on and every compliance zero (it adds zeros):
@@ -796,6 +835,7 @@ const cmtTest test_trailer[] = {
     {"kinematics", tKinematics},
     {"kin_ycrank_exact", tKinYCrank},
     {"fast_hooks_same", tFastHooks},
+    {"kin_ycrank_lanes", tKinYLanes},
     {"hitch_torques", tHitchTorque},
     {"hitch_rotation_reuse", tHitchRotation},
     {"static_hitch_load", tStatic},

@@ -49,6 +49,13 @@ static int hookKinY(void* ud, int k, double q0, double q1, const cmKcLoad* load,
   cmTrailer* t = ud;
   (void)q1;
   (void)load;
+  /* the EOM asks for wheel 0, 1, ... in turn, each with its state's q0 and storage: at the
+   * first, all wheels in one pass (cm_trKinEvalYN, the same values); any other call as
+   * asked */
+  if (out == &t->v.o.kc[k] && q0 == t->v.s.q0[k]) {
+    if (k == 0) cm_trKinEvalYN(&t->kinL, t->kin, t->v.s.q0, t->v.o.kc);
+    return 0;
+  }
   cm_trKinEvalY(&t->kin[k], q0, out);
   return 0;
 }
@@ -150,6 +157,7 @@ void cm_trailerBindHooks(cmTrailer* t) {
   t->v.h.kin = y ? hookKinY : hookKin;
   t->v.h.susp = y ? hookSuspY : hookSusp;
   for (int k = 0; k < nw && y; k++) cm_trKinConstY(&t->kin[k], &t->v.o.kc[k]);
+  if (y) cm_trKinLanesInit(&t->kinL, t->kin, nw);
   for (int ax = 0; ax < t->nAxle; ax++) {
     /* hookSuspY's rates, multiplied as hookSusp multiplies them */
     t->sc[ax][0] = t->cAmp[ax] * t->c[ax];

@@ -56,6 +56,15 @@ void cm_trKinEval(const cmTrKin* k, double q0, cmKcOut* out);
  * cm_trKinEval is both and the lengths l[] = -tz, dl[0][] = -dtz/dq0 */
 void cm_trKinEvalY(const cmTrKin* k, double q0, cmKcOut* out);
 void cm_trKinConstY(const cmTrKin* k, cmKcOut* out);
+/* cm_trKinEvalY of the n = 2 or 4 y-cranks k[0..n-1] at q0[0..n-1] into out[0..n-1], two
+ * wheels in the lanes of one vector: the same bits (trailer_kin.c). Their constants in
+ * lanes, from cm_trKinLanesInit. */
+typedef struct cmTrKinLanes {
+  int n;
+  double rho[4], e1[4], d0[4], d1[4], d2[4];
+} cmTrKinLanes;
+void cm_trKinLanesInit(cmTrKinLanes* L, const cmTrKin* k, int n);
+void cm_trKinEvalYN(const cmTrKinLanes* L, const cmTrKin* k, const double q0[4], cmKcOut out[]);
 
 /* ------------------------------------------------------------------ hitch 11.6 */
 
@@ -109,6 +118,7 @@ double cm_trBrakeTorque(const cmTrBrakePrm* b, double fb, int nw, double R0, dou
 typedef struct cmTrailer {
   cmVhcl v;                          /* equations of motion (nwheel 2 or 4) */
   cmTrKin kin[4];
+  cmTrKinLanes kinL;                 /* hookKinY: the y-cranks' constants in lanes */
   int nAxle;
   /* compliance 11.5.9 (Susp.ElastoActive): ty, rx, rz = el[k][0..2] . (F, T) of the wheel
    * load in the carrier frame Fr2, taken from the previous step */

@@ -80,6 +80,103 @@ void cm_trKinConstY(const cmTrKin* k, cmKcOut* o) {
   for (int i = 0; i < CM_KC_NLEN; i++) o->dl[1][i] = 0.0;
 }
 
+void cm_trKinLanesInit(cmTrKinLanes* L, const cmTrKin* k, int n) {
+  L->n = n;
+  for (int l = 0; l < 4; l++) {
+    const cmTrKin* x = &k[l < n ? l : 0];
+    L->rho[l] = x->rho;
+    L->e1[l] = x->e[1];
+    L->d0[l] = x->d[0];
+    L->d1[l] = x->d[1];
+    L->d2[l] = x->d[2];
+  }
+}
+
+/* cm_trKinEvalY in lanes, two wheels at a time (SSE2 vectors, the x86-64 baseline). Each
+ * lane takes the operations of the scalar code in its order: cmu_sincos's branch for
+ * |th| <= pi/4 (no reduction), cmu_atan2's for finite non-zero arguments with |y| <= x, there
+ * cmu_atan's two polynomials (argument <= 2^-6, <= 1/4; the second only where a lane needs
+ * it, the one of each lane chosen by a blend). A pair with a lane outside these branches (a table argument of the
+ * atan, th = 0, NaN, ...) takes the scalar cm_trKinEvalY. */
+typedef double tr2d __attribute__((vector_size(16)));
+typedef long long tr2m __attribute__((vector_size(16)));
+#define TR2(x) ((tr2d){(x), (x)})
+
+static void evalY2(const cmTrKinLanes* L, const cmTrKin* k, int l0, const double q0[], cmKcOut o[]) {
+  tr2d q, rho, e1, d0, d1, d2;
+  memcpy(&q, q0 + l0, sizeof q);
+  memcpy(&rho, L->rho + l0, sizeof q);
+  memcpy(&e1, L->e1 + l0, sizeof q);
+  memcpy(&d0, L->d0 + l0, sizeof q);
+  memcpy(&d1, L->d1 + l0, sizeof q);
+  memcpy(&d2, L->d2 + l0, sizeof q);
+  const tr2m sign = {(long long)0x8000000000000000ull, (long long)0x8000000000000000ull};
+  tr2d th = q / rho;
+  /* cmu_sincos, |th| <= pi/4 */
+  tr2d z = th * th, g = TR2(CMU_FM_S5), h = TR2(CMU_FM_C5);
+  g = CMU_FM_S4 + z * g;
+  g = CMU_FM_S3 + z * g;
+  g = CMU_FM_S2 + z * g;
+  g = CMU_FM_S1 + z * g;
+  g = CMU_FM_S0 + z * g;
+  tr2d s = th * (1 + z * g);
+  h = CMU_FM_C4 + z * h;
+  h = CMU_FM_C3 + z * h;
+  h = CMU_FM_C2 + z * h;
+  h = CMU_FM_C1 + z * h;
+  h = CMU_FM_C0 + z * h;
+  tr2d c = 1 - 0.5 * z + z * z * h;
+  /* the kinematics (cm_trKinEvalY) */
+  tr2d C = 1 - c, es = e1 * s;
+  tr2d Rd0 = c * d0 + es * d2, Rd1 = (c + C) * d1, Rd2 = -es * d0 + c * d2;
+  tr2d t0 = Rd0 - d0, t1 = Rd1 - d1, t2 = Rd2 - d2;
+  tr2d dt00 = e1 * Rd2 / rho, dt02 = -(e1 * Rd0) / rho;
+  /* cmu_atan2(es, c) for 0 < |es| <= c < inf: cmu_atan(|es| / c) with the sign of es */
+  tr2d ay = (tr2d)((tr2m)es & ~sign), a = ay / c;
+  tr2d x2 = a * a;
+  tr2d p1 = a * (1 + x2 * (CMU_FM_A0 + x2 * (CMU_FM_A1 + x2 * CMU_FM_A2))), r1 = p1;
+  tr2m small = a <= TR2(0x1p-6);
+  if (!(small[0] & small[1])) {
+    tr2d m = TR2(0x1.832cd1c0d67b8p-5);
+    m = -0x1.0c76e1ede1b78p-4 + x2 * m;
+    m = 0x1.3ad6b411934cap-4 + x2 * m;
+    m = -0x1.745b535dfbc67p-4 + x2 * m;
+    m = 0x1.c71c6aa40998ep-4 + x2 * m;
+    m = -0x1.2492491d772adp-3 + x2 * m;
+    m = 0x1.999999999432bp-3 + x2 * m;
+    m = -0x1.5555555555550p-2 + x2 * m;
+    tr2d p2 = a + a * x2 * m;
+    r1 = (tr2d)(((tr2m)p1 & small) | ((tr2m)p2 & ~small));
+  }
+  r1 = (tr2d)((tr2m)r1 | ((tr2m)es & sign));
+  /* both lanes on those branches (NaN fails every comparison) */
+  tr2d ath = (tr2d)((tr2m)th & ~sign);
+  tr2m ok = (ath <= TR2(0x1.921fb54442d18p-1)) & (ay > TR2(0.0)) & (ay <= c) & (c < TR2(INFINITY)) &
+            (a <= TR2(0.25));
+  if (!(ok[0] & ok[1])) {
+    for (int l = l0; l < l0 + 2; l++) cm_trKinEvalY(&k[l], q0[l], &o[l]);
+    return;
+  }
+  for (int l = 0; l < 2; l++) {
+    cmKcOut* x = &o[l0 + l];
+    x->t[0] = t0[l];
+    x->t[1] = t1[l];
+    x->t[2] = t2[l];
+    x->dt[0][0] = dt00[l];
+    x->dt[0][2] = dt02[l];
+    x->r[1] = r1[l];
+  }
+}
+
+/* not inlined into the kinematics hook, which the EOM calls for every wheel: the hook's
+ * other calls stay short */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+void cm_trKinEvalYN(const cmTrKinLanes* L, const cmTrKin* k, const double q0[4], cmKcOut o[]) {
+  for (int l0 = 0; l0 < L->n; l0 += 2) evalY2(L, k, l0, q0, o);
+}
+
 void cm_trKinEval(const cmTrKin* k, double q0, cmKcOut* o) {
   if (k->yCrank) {
     cm_trKinEvalY(k, q0, o);
