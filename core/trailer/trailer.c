@@ -49,10 +49,10 @@ static int hookKinY(void* ud, int k, double q0, double q1, const cmKcLoad* load,
   cmTrailer* t = ud;
   (void)q1;
   (void)load;
-  /* the EOM asks for wheel 0, 1, ... in turn, each with its state's q0 and storage: at the
-   * first, all wheels in one pass (cm_trKinEvalYN, the same values); any other call as
-   * asked */
-  if (out == &t->v.o.kc[k] && q0 == t->v.s.q0[k]) {
+  /* the EOM (cm_vhclEval, the only caller) asks for wheel 0, 1, ... in turn, each with its
+   * state's q0 (v.s.q0[k]) and its storage v.o.kc[k]: at the first, all wheels in one pass
+   * (cm_trKinEvalYN, the same values); a call with other storage as asked */
+  if (out == &t->v.o.kc[k]) {
     if (k == 0) cm_trKinEvalYN(&t->kinL, t->kin, t->v.s.q0, t->v.o.kc);
     return 0;
   }
