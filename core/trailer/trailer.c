@@ -10,8 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/clones.h"
 #include "util/fastatan2.h"
 #include "util/fastmath.h"
+#include "util/vec4.h"
 
 static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
 
@@ -34,6 +36,27 @@ static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, 
     out->r[0] += d[1];
     out->r[2] += d[2];
   }
+  return 0;
+}
+
+/* every wheel a y-axis crank (cmTrKin.yCrank) and no compliance: only the fields that
+ * depend on q0 and that the EOM reads (t, ry, dt[0][0], dt[0][2]); the others the EOM reads
+ * (rx, rz, dt[0][1], dr[0], dt[1], dr[1]: cm_trKinConstY) were written by cm_trailerBindHooks into
+ * its storage v.o.kc, which this hook is always called with and nothing else writes. The
+ * lengths l = -tz and their slopes dl[0] = -dtz/dq0 are not stored: hookSuspY takes them
+ * from tz and dtz/dq0 */
+static int hookKinY(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
+  cmTrailer* t = ud;
+  (void)q1;
+  (void)load;
+  /* the EOM (cm_vhclEval, the only caller) asks for wheel 0, 1, ... in turn, each with its
+   * state's q0 (v.s.q0[k]) and its storage v.o.kc[k]: at the first, all wheels in one pass
+   * (cm_trKinEvalYN, the same values); a call with other storage as asked */
+  if (out == &t->v.o.kc[k]) {
+    if (k == 0) cm_trKinEvalYN(&t->kinL, t->kin, t->v.s.q0, t->v.o.kc);
+    return 0;
+  }
+  cm_trKinEvalY(&t->kin[k], q0, out);
   return 0;
 }
 
@@ -84,6 +107,33 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
   }
 }
 
+/* hookSusp with hookKinY: every length is l = -tz with dl/dq0 = -dtz/dq0, the rates
+ * multiplied out at the start (cmTrailer.sc; the same products, so the same values), the
+ * stabilizer left out when its rate is zero (its generalized forces are then zeros, which
+ * the EOM adds to its zero-initialized sums: the same values) */
+static void hookSuspY(void* ud, const cmKcOut kc[4], const double q0[4], const double qd0[4],
+                      double Q[4]) {
+  cmTrailer* t = ud;
+  (void)q0;
+  int nw = 2 * t->nAxle;
+  Q[2] = Q[3] = 0;                   /* a single axle's (else overwritten) */
+  for (int k = 0; k < nw; k++) {
+    const double* a = t->sc[k / 2];
+    double l = -kc[k].t[2], dl = -kc[k].dt[0][2];
+    double fs = t->F0[k] + a[0] * (0.0 - l);                         /* EQ 5 */
+    double ld = dl * qd0[k];
+    double fd = (ld <= 0 ? a[1] : a[2]) * ld;                        /* EQ 6 */
+    Q[k] = fs * dl + fd * dl;
+  }
+  for (int ax = 0; ax < t->nAxle; ax++) {
+    if (t->sc[ax][3] == 0) continue;
+    int l = 2 * ax, r = l + 1;
+    double fl = t->sc[ax][3] * (-kc[r].t[2] - -kc[l].t[2]);          /* EQ 11 */
+    Q[l] += fl * -kc[l].dt[0][2];
+    Q[r] += -fl * -kc[r].dt[0][2];
+  }
+}
+
 static void hookTires(void* ud, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
   cmTrailer* t = ud;
   cm_tireSetEval(&t->tires, active, in, out);
@@ -102,8 +152,19 @@ static void hookSurface(void* ud, int k, double x, double y, double* z, double n
 
 void cm_trailerBindHooks(cmTrailer* t) {
   t->v.h.ud = t;
-  t->v.h.kin = hookKin;
-  t->v.h.susp = hookSusp;
+  int nw = 2 * t->nAxle, y = !t->elasto;
+  for (int k = 0; k < nw; k++) y &= t->kin[k].yCrank;
+  t->v.h.kin = y ? hookKinY : hookKin;
+  t->v.h.susp = y ? hookSuspY : hookSusp;
+  for (int k = 0; k < nw && y; k++) cm_trKinConstY(&t->kin[k], &t->v.o.kc[k]);
+  if (y) cm_trKinLanesInit(&t->kinL, t->kin, nw);
+  for (int ax = 0; ax < t->nAxle; ax++) {
+    /* hookSuspY's rates, multiplied as hookSusp multiplies them */
+    t->sc[ax][0] = t->cAmp[ax] * t->c[ax];
+    t->sc[ax][1] = -t->kAmp[ax] * t->kPush[ax];
+    t->sc[ax][2] = -t->kAmp[ax] * t->kPull[ax];
+    t->sc[ax][3] = t->cStAmp[ax] * t->cSt[ax];
+  }
   t->v.h.tires = hookTires;
   t->v.h.aero = t->hasAero ? hookAero : NULL;
   t->v.h.spin = NULL;
@@ -126,6 +187,22 @@ static void matTVec(double r[3], const double M[3][3], const double a[3]) {
   for (int i = 0; i < 3; i++) r[i] = M[0][i] * a[0] + M[1][i] * a[1] + M[2][i] * a[2];
 }
 
+/* R x with the columns of R in four lanes (the fourth zero): lane i of c0 x0 + c1 x1 + c2 x2
+ * is R[i][0] x0 + R[i][1] x1 + R[i][2] x2, matVec's operations in its order (no contraction,
+ * util/vec4.h), so the same bits; one AVX2 instruction an operation where the x86-64
+ * baseline takes two (CMU_CLONES). add: a vector added after, as "matVec, then += add". */
+typedef struct { cmv4d c[3]; } trCols;
+CMV_INLINE void trColsOf(trCols* m, const double R[3][3]) {
+  for (int j = 0; j < 3; j++) m->c[j] = (cmv4d){R[0][j], R[1][j], R[2][j], 0.0};
+}
+CMV_INLINE void trRot(const trCols* m, const double x[3], const double* add, double y[3]) {
+  cmv4d r = m->c[0] * x[0] + m->c[1] * x[1] + m->c[2] * x[2];
+  if (add) r += (cmv4d){add[0], add[1], add[2], 0.0};
+  y[0] = r[0];
+  y[1] = r[1];
+  y[2] = r[2];
+}
+
 /* position and velocity (Fr0) of a point p (Fr1) of a body with the rotation R (Fr1 -> Fr0,
  * of s->quat) */
 static void pointXV(const cmVhclState* s, const double R[3][3], const double p[3], double x[3], double v[3]) {
@@ -144,6 +221,38 @@ static void pointState(const cmVhclState* s, const double R[3][3], const double 
                        double w[3]) {
   pointXV(s, R, p, x, v);
   matVec(w, R, s->u + 3);
+}
+
+/* pointXV of the car's point pc and the trailer's pt, in lanes (trRot) */
+CMU_CLONES static void pointXV2(const cmVhclState* sc, const double Rc[3][3], const double pc[3],
+                                const cmVhclState* st, const double Rt[3][3], const double pt[3],
+                                double xc[3], double vc[3], double xt[3], double vt[3]) {
+  const cmVhclState* b[2] = {sc, st};
+  const double (*Rb[2])[3] = {Rc, Rt};
+  const double* pb[2] = {pc, pt};
+  double* xb[2] = {xc, xt};
+  double* vb[2] = {vc, vt};
+  for (int k = 0; k < 2; k++) {
+    const double* u = b[k]->u;
+    const double* p = pb[k];
+    double w[3] = {u[0] + u[4] * p[2] - u[5] * p[1], u[1] + u[5] * p[0] - u[3] * p[2],
+                   u[2] + u[3] * p[1] - u[4] * p[0]};
+    trCols m;
+    trColsOf(&m, Rb[k]);
+    trRot(&m, p, b[k]->r, xb[k]);
+    trRot(&m, w, NULL, vb[k]);
+  }
+}
+
+/* outputs()'s rotations to Fr0 (trRot): Tr.Fr1.v, Tr.CoM.t, v, a, Tr.Fr1.a */
+CMU_CLONES static void outputsRot(cmTrailer* t, const double R[3][3], const double v1[3], const double a1[3]) {
+  trCols m;
+  trColsOf(&m, R);
+  trRot(&m, t->v.s.u, NULL, t->fr1v);
+  trRot(&m, t->v.p.com, t->v.s.r, t->comT);
+  trRot(&m, v1, NULL, t->comV);
+  trRot(&m, a1, NULL, t->comA);
+  trRot(&m, t->v.o.a1, NULL, t->fr1a);
 }
 
 static double yawOf(const double q[4]) {
@@ -214,7 +323,8 @@ static void trapez(cmTrailer* t, const double Rc[3][3], const double Rt[3][3], d
  * both points are compared at the same time - else the car runs dt v ahead (2 cm at
  * 72 km/h) and the trailer's coupling sits that far inside the car's ball. The force and
  * torque on the trailer go straight into its input (Tr.Hitch.Frc2Tr, Trq2Tr are that
- * storage), the points' states into their quantities. */
+ * storage), the points' states into their quantities. The points of application
+ * (v.in.extP) and extOn are set by cm_trailerCouple. */
 static void hitch(cmTrailer* t, double back) {
   double* xc = t->carHitchT;
   double* vc = t->carHitchV;
@@ -227,9 +337,8 @@ static void hitch(cmTrailer* t, double back) {
   double* T = ti->extT;
   const double (*Rc)[3] = cm_vhclRot(&t->car->v);   /* the car's new orientation */
   const double (*R)[3] = cm_vhclRot(&t->v);
-  pointXV(&t->car->v.s, Rc, t->carHitch, xc, vc);
+  pointXV2(&t->car->v.s, Rc, t->carHitch, &t->v.s, R, t->hitchPos, xc, vc, xt, vt);
   for (int i = 0; i < 3; i++) xc[i] -= back * vc[i];
-  pointXV(&t->v.s, R, t->hitchPos, xt, vt);
   for (int i = 0; i < 3; i++) {
     dp[i] = xc[i] - xt[i];
     dv[i] = vc[i] - vt[i];
@@ -247,14 +356,13 @@ static void hitch(cmTrailer* t, double back) {
     cm_hitchForce(&t->hitch, dp, dv, dw, t->v.dt, F, T, &t->stick);
     for (int i = 0; i < 3; i++) Tc[i] = -T[i];
   }
-  ti->extOn = ci->extOn = 1;
   for (int i = 0; i < 3; i++) {
+    t->hitchF0[i] = F[i];
+    t->hitchTq0[i] = T[i];
     t->carHitchF0[i] = -F[i];
     ci->extF[i] = -F[i];
     ci->extT[i] = Tc[i];
   }
-  memcpy(ti->extP, t->hitchPos, sizeof ti->extP);
-  memcpy(ci->extP, t->carHitch, sizeof ci->extP);
   matTVec(t->hitchF1, R, F);
   if (t->hitch.kind != CM_HITCH_BALL) matTVec(t->hitchT1, R, T);   /* Ball: T = 0 */
   t->dist = sqrt(dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2]);
@@ -262,23 +370,21 @@ static void hitch(cmTrailer* t, double back) {
   t->fpush = -t->hitchF1[0];
 }
 
-/* into the EOM's input (Tr.TrqBrake* is that storage); a missing axle's stay zero */
+/* into the EOM's input and Tr.TrqBrake*; a missing axle's stay zero */
 static void brakeTorques(cmTrailer* t) {
   int nw = 2 * t->nAxle;
   for (int k = 0; k < nw; k++)
-    t->v.in.Tbrake[k] = cm_trBrakeTorque(&t->brk, t->fbrake, nw, t->v.p.wheel[k].R0, t->v.s.om[k]);
+    t->w[k].tb = t->v.in.Tbrake[k] = cm_trBrakeTorque(&t->brk, t->fbrake, nw, t->v.p.wheel[k].R0, t->v.s.om[k]);
 }
 
-/* the Tr.* quantities after the step. Those that are the model's own values are
- * registered as their storage (trReg: Tr.ax = v.o.a1, Tr.Fz = v.o.fz, Tr.C* = v.o.kc, ...),
- * nothing to copy; the state is copied (a DVA write of Tr.vx changes the quantity, not the
- * trailer's state). */
+/* the Tr.* quantities after the step: the state and the EOM's values copied into the
+ * quantities' block (cmTrailer; a DVA write of Tr.vx changes the quantity, not the
+ * trailer's state) */
 static void outputs(cmTrailer* t) {
   const cmVhclState* s = &t->v.s;
   const cmVhclOut* o = &t->v.o;
   const double (*R)[3] = cm_vhclRot(&t->v);
   for (int i = 0; i < 3; i++) t->fr1t[i] = s->r[i];
-  matVec(t->fr1v, R, s->u);
   t->vx = s->u[0];
   t->vy = s->u[1];
   t->vz = s->u[2];
@@ -286,7 +392,8 @@ static void outputs(cmTrailer* t) {
   /* Tr.Fr1.r = roll, pitch, yaw (Tr.Roll, Tr.Pitch, Tr.Yaw) */
   double yaw = cmu_atan2(R[1][0], R[0][0]);
   t->fr1r[2] = yaw;
-  t->fr1r[1] = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
+  double r20 = R[2][0];                /* fmax(-1, fmin(1, r20)), NaN to 1 as there */
+  t->fr1r[1] = -asin(!(r20 <= 1.0) ? 1.0 : r20 < -1.0 ? -1.0 : r20);
   t->fr1r[0] = cmu_atan2(R[2][1], R[2][2]);
   if (t->hasAero) {
     t->aeroTau = t->aout.tau;
@@ -300,7 +407,17 @@ static void outputs(cmTrailer* t) {
     t->w[k].spd = s->om[k];
     t->w[k].rot = s->rot[k];
     t->w[k].v = s->om[k] * t->v.p.wheel[k].R0;
+    t->w[k].F[0] = o->tout[k].F[0];
+    t->w[k].F[1] = o->tout[k].F[1];
+    t->w[k].fz = o->fz[k];
+    t->w[k].slip = o->tout[k].slip;
+    memcpy(t->w[k].tr, o->kc[k].t, sizeof t->w[k].tr);      /* t[3], r[3] side by side */
+    memcpy(t->w[k].wc, o->wc0[k], sizeof t->w[k].wc);
+    memcpy(t->w[k].P, o->P0[k], sizeof t->w[k].P);
   }
+  memcpy(t->a1, o->a1, sizeof t->a1);
+  memcpy(t->aeroF, o->Faero, sizeof t->aeroF);
+  memcpy(t->aeroM, o->Maero, sizeof t->aeroM);
   /* the body's centre of mass: a = a1 + wdot x c + w x (w x c) (Fr1) */
   const double* c = t->v.p.com;
   const double* w = s->u + 3;
@@ -312,11 +429,7 @@ static void outputs(cmTrailer* t) {
   a1[0] = o->a1[0] + wd[1] * c[2] - wd[2] * c[1] + w[1] * wc[2] - w[2] * wc[1];
   a1[1] = o->a1[1] + wd[2] * c[0] - wd[0] * c[2] + w[2] * wc[0] - w[0] * wc[2];
   a1[2] = o->a1[2] + wd[0] * c[1] - wd[1] * c[0] + w[0] * wc[1] - w[1] * wc[0];
-  matVec(t->comT, R, c);
-  for (int i = 0; i < 3; i++) t->comT[i] += s->r[i];
-  matVec(t->comV, R, v1);
-  matVec(t->comA, R, a1);
-  matVec(t->fr1a, R, o->a1);
+  outputsRot(t, R, v1, a1);
   double cy, sy;
   cmu_sincos(yaw, &sy, &cy);
   t->atHori = t->comA[0] * cy + t->comA[1] * sy;
@@ -456,6 +569,10 @@ static int holdPass(void* ud) {
 int cm_trailerCouple(cmTrailer* t, int maxsteps, char* err, size_t nerr) {
   cmCar* car = t->car;
   cmVhcl* cv = &car->v;
+  /* the hitch force's points of application, for every hitch() from here on */
+  t->v.in.extOn = cv->in.extOn = 1;
+  memcpy(t->v.in.extP, t->hitchPos, sizeof t->v.in.extP);
+  memcpy(cv->in.extP, t->carHitch, sizeof cv->in.extP);
   cm_tireSetPrepare(&t->tires, 2 * t->nAxle);   /* the parameters are final now */
   double ukeep[CM_VHCL_NU], omkeep[4];
   memcpy(ukeep, cv->s.u, sizeof ukeep);
@@ -573,11 +690,11 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
   (void)prefix;
   cmTrailer* t = self;
   struct { const char* n; const char* u; double* p; } q[] = {
-      /* the same storage as Tr.Fr1.t, Tr.Fr1.r and the acceleration of the EOM (v.o.a1) */
+      /* the same storage as Tr.Fr1.t, Tr.Fr1.r */
       {"Tr.Active", "", &t->active},   {"Tr.tx", "m", &t->fr1t[0]},  {"Tr.ty", "m", &t->fr1t[1]},
       {"Tr.tz", "m", &t->fr1t[2]},     {"Tr.vx", "m/s", &t->vx},     {"Tr.vy", "m/s", &t->vy},
-      {"Tr.vz", "m/s", &t->vz},        {"Tr.ax", "m/s^2", &t->v.o.a1[0]}, {"Tr.ay", "m/s^2", &t->v.o.a1[1]},
-      {"Tr.az", "m/s^2", &t->v.o.a1[2]}, {"Tr.Roll", "rad", &t->fr1r[0]}, {"Tr.Pitch", "rad", &t->fr1r[1]},
+      {"Tr.vz", "m/s", &t->vz},        {"Tr.ax", "m/s^2", &t->a1[0]}, {"Tr.ay", "m/s^2", &t->a1[1]},
+      {"Tr.az", "m/s^2", &t->a1[2]}, {"Tr.Roll", "rad", &t->fr1r[0]}, {"Tr.Pitch", "rad", &t->fr1r[1]},
       {"Tr.Yaw", "rad", &t->fr1r[2]},  {"Tr.YawVel", "rad/s", &t->yawrate},
       {"Tr.SideSlipAngle", "rad", &t->sideslip},
       {"Tr.dr_z_0", "rad", &t->dyaw},  {"Tr.drv_z_0", "rad/s", &t->dyawrate},
@@ -588,15 +705,14 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
     if (add(d, q[i].n, q[i].u, q[i].p, err, nerr) < 0) return -1;
   if (addVec(d, "Tr.Fr1.t", "", "m", t->fr1t, err, nerr) < 0 ||
       addVec(d, "Tr.Fr1.v", "", "m/s", t->fr1v, err, nerr) < 0 ||
-      /* the force and torque on the trailer are its EOM input (hitch() writes them there) */
-      addVec(d, "Tr.Hitch.Frc2Tr.", "", "N", t->v.in.extF, err, nerr) < 0 ||
+      addVec(d, "Tr.Hitch.Frc2Tr.", "", "N", t->hitchF0, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.Frc2Tr.", "_1", "N", t->hitchF1, err, nerr) < 0 ||
-      addVec(d, "Tr.Hitch.Trq2Tr.", "", "Nm", t->v.in.extT, err, nerr) < 0 ||
+      addVec(d, "Tr.Hitch.Trq2Tr.", "", "Nm", t->hitchTq0, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.Trq2Tr.", "_1", "Nm", t->hitchT1, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.t", "", "m", t->hitchT, err, nerr) < 0 ||
       addVec(d, "Tr.Hitch.v", "", "m/s", t->hitchV, err, nerr) < 0 ||
-      addVec(d, "Tr.Aero.Frc_1.", "", "N", t->v.o.Faero, err, nerr) < 0 ||
-      addVec(d, "Tr.Aero.Trq_1.", "", "Nm", t->v.o.Maero, err, nerr) < 0 ||
+      addVec(d, "Tr.Aero.Frc_1.", "", "N", t->aeroF, err, nerr) < 0 ||
+      addVec(d, "Tr.Aero.Trq_1.", "", "Nm", t->aeroM, err, nerr) < 0 ||
       addVec(d, "Car.Hitch.Frc2Car.", "", "N", t->carHitchF0, err, nerr) < 0 ||
       addVec(d, "Car.Hitch.Trq2Car.", "", "Nm", t->carHitchT0, err, nerr) < 0 ||
       addVec(d, "Car.Hitch.t", "", "m", t->carHitchT, err, nerr) < 0 ||
@@ -637,20 +753,19 @@ static int trReg(void* self, cmDict* d, const char* prefix, char* err, size_t ne
   }
   for (int k = 0; k < 2 * t->nAxle; k++) {
     char n[64];
-    /* the tire forces, the carrier's pose, wheel centre and contact point are the EOM's
-     * results of the step (v.o), registered as that storage */
-    cmVhclOut* o = &t->v.o;
+    /* the tire forces, the carrier's pose, wheel centre and contact point: the EOM's
+     * results of the step (v.o), copied by outputs() */
     struct { const char* pre; const char* post; const char* u; double* p; } w[] = {
-        {"Tr.Fx", "", "N", &o->tout[k].F[0]},   {"Tr.Fy", "", "N", &o->tout[k].F[1]},
-        {"Tr.Fz", "", "N", &o->fz[k]},          {"Tr.LongSlip", "", "", &o->tout[k].slip},
+        {"Tr.Fx", "", "N", &t->w[k].F[0]},       {"Tr.Fy", "", "N", &t->w[k].F[1]},
+        {"Tr.Fz", "", "N", &t->w[k].fz},         {"Tr.LongSlip", "", "", &t->w[k].slip},
         {"Tr.WheelSpd_", "", "rad/s", &t->w[k].spd}, {"Tr.W", ".rot", "rad", &t->w[k].rot},
-        {"Tr.TrqBrake", "", "Nm", &t->v.in.Tbrake[k]},  {"Tr.v", "", "m/s", &t->w[k].v},
-        {"Tr.C", ".tx", "m", &o->kc[k].t[0]},     {"Tr.C", ".ty", "m", &o->kc[k].t[1]},
-        {"Tr.C", ".tz", "m", &o->kc[k].t[2]},     {"Tr.C", ".rx", "rad", &o->kc[k].r[0]},
-        {"Tr.C", ".ry", "rad", &o->kc[k].r[1]},   {"Tr.C", ".rz", "rad", &o->kc[k].r[2]},
-        {"Tr.C", ".C.t_0.x", "m", &o->wc0[k][0]}, {"Tr.C", ".C.t_0.y", "m", &o->wc0[k][1]},
-        {"Tr.C", ".C.t_0.z", "m", &o->wc0[k][2]}, {"Tr.C", ".P.t_0.x", "m", &o->P0[k][0]},
-        {"Tr.C", ".P.t_0.y", "m", &o->P0[k][1]},  {"Tr.C", ".P.t_0.z", "m", &o->P0[k][2]},
+        {"Tr.TrqBrake", "", "Nm", &t->w[k].tb},  {"Tr.v", "", "m/s", &t->w[k].v},
+        {"Tr.C", ".tx", "m", &t->w[k].tr[0]},    {"Tr.C", ".ty", "m", &t->w[k].tr[1]},
+        {"Tr.C", ".tz", "m", &t->w[k].tr[2]},    {"Tr.C", ".rx", "rad", &t->w[k].tr[3]},
+        {"Tr.C", ".ry", "rad", &t->w[k].tr[4]},  {"Tr.C", ".rz", "rad", &t->w[k].tr[5]},
+        {"Tr.C", ".C.t_0.x", "m", &t->w[k].wc[0]}, {"Tr.C", ".C.t_0.y", "m", &t->w[k].wc[1]},
+        {"Tr.C", ".C.t_0.z", "m", &t->w[k].wc[2]}, {"Tr.C", ".P.t_0.x", "m", &t->w[k].P[0]},
+        {"Tr.C", ".P.t_0.y", "m", &t->w[k].P[1]},  {"Tr.C", ".P.t_0.z", "m", &t->w[k].P[2]},
     };
     for (size_t i = 0; i < sizeof w / sizeof w[0]; i++) {
       snprintf(n, sizeof n, "%s%s%s", w[i].pre, POS[k], w[i].post);

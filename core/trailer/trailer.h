@@ -51,6 +51,20 @@ int cm_trKinInit(cmTrKin* k, int kind, const double wc[3], const double p1[3], c
                  double rx, double rz, char* err, size_t nerr);
 /* pose relative to the design position and its derivatives; l[] = -tz for all elements */
 void cm_trKinEval(const cmTrKin* k, double q0, cmKcOut* out);
+/* parts of a yCrank's cm_trKinEval: the fields that depend on q0 (t, r[1], dt[0][0],
+ * dt[0][2]) and those that do not (r[0], r[2], dt[0][1], dr[0], dt[1], dr[1], dl[1]);
+ * cm_trKinEval is both and the lengths l[] = -tz, dl[0][] = -dtz/dq0 */
+void cm_trKinEvalY(const cmTrKin* k, double q0, cmKcOut* out);
+void cm_trKinConstY(const cmTrKin* k, cmKcOut* out);
+/* cm_trKinEvalY of the n = 2 or 4 y-cranks k[0..n-1] at q0[0..n-1] into out[0..n-1], two
+ * wheels in the lanes of one vector: the same bits (trailer_kin.c). Their constants in
+ * lanes, from cm_trKinLanesInit. */
+typedef struct cmTrKinLanes {
+  int n;
+  double rho[4], e1[4], d0[4], d1[4], d2[4];
+} cmTrKinLanes;
+void cm_trKinLanesInit(cmTrKinLanes* L, const cmTrKin* k, int n);
+void cm_trKinEvalYN(const cmTrKinLanes* L, const cmTrKin* k, const double q0[4], cmKcOut out[]);
 
 /* ------------------------------------------------------------------ hitch 11.6 */
 
@@ -104,6 +118,7 @@ double cm_trBrakeTorque(const cmTrBrakePrm* b, double fb, int nw, double R0, dou
 typedef struct cmTrailer {
   cmVhcl v;                          /* equations of motion (nwheel 2 or 4) */
   cmTrKin kin[4];
+  cmTrKinLanes kinL;                 /* hookKinY: the y-cranks' constants in lanes */
   int nAxle;
   /* compliance 11.5.9 (Susp.ElastoActive): ty, rx, rz = el[k][0..2] . (F, T) of the wheel
    * load in the carrier frame Fr2, taken from the previous step */
@@ -114,6 +129,8 @@ typedef struct cmTrailer {
   double kPush[2], kPull[2], kAmp[2];/* dampers [Ns/m] */
   double cSt[2], cStAmp[2];          /* stabilizers [N/m] */
   double F0[4];                      /* spring preload: static load at design [N] */
+  double sc[2][4];                   /* per axle cAmp c, -kAmp kPush, -kAmp kPull, cStAmp cSt
+                                      * (cm_trailerBindHooks, for hookSuspY) */
   cmTireSet tires;                   /* the wheels' tires */
   int hasAero;
   cmAero aero;
@@ -133,11 +150,12 @@ typedef struct cmTrailer {
   int roadHint[4];
   double tRoad;                      /* the t road coordinate (not a quantity) */
   int sHint;
-  /* quantities, side by side (the run's NaN check reads adjacent doubles as one array); those that are values of the EOM are registered as their storage instead
-   * (Tr.ax.. = v.o.a1, Tr.Fx, Fy, LongSlip = v.o.tout, Tr.Fz = v.o.fz, Tr.C* = v.o.kc, wc0,
-   * P0, Tr.Aero.* = v.o.Faero, Maero, Tr.Hitch.Frc2Tr / Trq2Tr = v.in.extF / extT,
-   * Tr.TrqBrake = v.in.Tbrake) and
-   * Tr.tx, ty, tz = fr1t, Tr.Roll, Pitch, Yaw = fr1r */
+  /* quantities, side by side: the run's NaN check reads adjacent doubles as one array and
+   * checks a double outside a run of 8 and more by itself, at several times the cost of a
+   * copy into the run (docs/MODELS.md "Trailer, Cost per step"). So the values of the EOM
+   * that lie scattered in its storage are copied here after the step (a1, kc, wc0, P0,
+   * tout, fz, Faero, Maero; extF, extT and Tbrake where they are set); Tr.tx, ty, tz are
+   * fr1t, Tr.Roll, Pitch, Yaw fr1r */
   double loadMass[3], loadPos[3][3];
   double active;
   double vx, vy, vz, yawrate, sideslip;
@@ -152,7 +170,13 @@ typedef struct cmTrailer {
   double sideslip2, sideslipVel, alHori, atHori, simPhase;
   double zero3[3];                   /* Tr.Virtual.*: no virtual forces act in cmsim */
   double dist;                        /* |dp|: hitch relative travel [m] */
-  struct { double spd, rot, v; } w[4]; /* Tr.WheelSpd_*, Tr.W*.rot, Tr.v* (wheels 0..2 nAxle) */
+  double a1[3];                       /* Tr.ax, ay, az: v.o.a1 */
+  double hitchF0[3], hitchTq0[3];     /* Tr.Hitch.Frc2Tr, Trq2Tr: v.in.extF, extT */
+  double aeroF[3], aeroM[3];          /* Tr.Aero.Frc_1, Trq_1: v.o.Faero, Maero */
+  /* per wheel (0..2 nAxle - 1): Tr.WheelSpd_*, Tr.W*.rot, Tr.v*, Tr.TrqBrake* (v.in.Tbrake),
+   * Tr.Fx, Fy (v.o.tout F), Tr.Fz (v.o.fz), Tr.LongSlip (tout slip), Tr.C*.tx..rz (v.o.kc t,
+   * r), Tr.C*.C.t_0 (v.o.wc0), Tr.C*.P.t_0 (v.o.P0) */
+  struct { double spd, rot, v, tb, F[2], fz, slip, tr[6], wc[3], P[3]; } w[4];
 } cmTrailer;
 
 void cm_trailerBindHooks(cmTrailer* t);
