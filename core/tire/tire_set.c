@@ -10,16 +10,20 @@ void cm_tireSetPrepare(cmTireSet* s, int n) {
   cm_tireMF52BatchInit(&s->batch, t, n);
 }
 
-void cm_tireSetEval(cmTireSet* s, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
-  if (s->batched) {
-    cm_tireMF52BatchEval(&s->batch, active, in, out);
-    return;
-  }
+/* the tires one by one (RT-Tire or a mix): out of line, so that the batch's path, inlined
+ * into the vehicles' tire hooks, saves no registers for this loop */
+__attribute__((noinline)) static void evalEach(cmTireSet* s, unsigned active, const cmTireIn in[4],
+                                               cmTireOut out[4]) {
   for (int k = 0; k < 4; k++) {
     if (!(active & 1u << k)) continue;
     if (s->kind[k] != CM_TIRESET_MF52) cm_tireRTEval(&s->rt[k], &in[k], &out[k]);
     else cm_tireMF52Eval(&s->mf[k], &in[k], &out[k]);
   }
+}
+
+void cm_tireSetEval(cmTireSet* s, unsigned active, const cmTireIn in[4], cmTireOut out[4]) {
+  if (s->batched) cm_tireMF52BatchEval(&s->batch, active, in, out);
+  else evalEach(s, active, in, out);
 }
 
 void cm_tireSetTread(cmTireSet* s, int k, double* st[2]) {
