@@ -1,7 +1,9 @@
 /* test_car.c - the demo car built from its files (data/), checked against statics and
  * a coast-down derived by hand from the vehicle and tire parameters */
 #include <stdlib.h>
+#include <string.h>
 
+#include "dva.h"
 #include "lib_car.h"
 #include "test.h"
 
@@ -30,11 +32,11 @@ static void static_loads(void) {
   }
   double g = 9.81, xf = rigNum(r.veh, "WheelCarrier.fl.pos", 0), xr = rigNum(r.veh, "WheelCarrier.rl.pos", 0);
   double ffront = m * g * (mx / m - xr) / (xf - xr);
-  double sum = c->Fz[0] + c->Fz[1] + c->Fz[2] + c->Fz[3];
+  double sum = c->v.o.fz[0] + c->v.o.fz[1] + c->v.o.fz[2] + c->v.o.fz[3];
   ENSURE_NEAR(sum, m * g, 1e-3 * m * g);
-  ENSURE_NEAR(c->Fz[0] + c->Fz[1], ffront, 5e-3 * ffront);
-  ENSURE_NEAR(c->Fz[0], c->Fz[1], 1e-4 * ffront);
-  ENSURE_NEAR(c->Fz[2], c->Fz[3], 1e-4 * ffront);
+  ENSURE_NEAR(c->v.o.fz[0] + c->v.o.fz[1], ffront, 5e-3 * ffront);
+  ENSURE_NEAR(c->v.o.fz[0], c->v.o.fz[1], 1e-4 * ffront);
+  ENSURE_NEAR(c->v.o.fz[2], c->v.o.fz[3], 1e-4 * ffront);
   /* parked (the park brake on the rear wheels) it stays put: one second later nothing has
    * moved (free wheels would let the MF force offsets SHx/SVx roll it slowly) */
   static double park = 1.0;
@@ -97,11 +99,11 @@ static void compliance_static(void) {
      * bump steer of the two cars differs a little, their wheel compressions do) */
     double dtoe = b->toe[k] - a->toe[k];
     ENSURE_NEAR(dtoe, -cz * b->kcLoad[k].f[2], 1e-4 * fabs(dtoe));
-    ENSURE_NEAR(b->kcLoad[k].f[2], b->Fz[k], 1e-3 * b->Fz[k]);
+    ENSURE_NEAR(b->kcLoad[k].f[2], b->v.o.fz[k], 1e-3 * b->v.o.fz[k]);
     ENSURE(fabs(dtoe) > 0.004);           /* ~2.7 kN: 5 mrad, well above noise */
   }
   /* the statics: both front loads together as the moment balance gives them */
-  double want = -cz * (a->Fz[0] + a->Fz[1]);
+  double want = -cz * (a->v.o.fz[0] + a->v.o.fz[1]);
   ENSURE_NEAR((b->toe[0] - a->toe[0]) + (b->toe[1] - a->toe[1]), want, -5e-3 * want);
   /* the rear has no compliance */
   ENSURE_NEAR(b->toe[2], a->toe[2], 1e-9);
@@ -112,9 +114,9 @@ static void compliance_static(void) {
   for (int k = 0; k < 4; k++) {
     double rzc = k < 2 ? ((k == 0 ? 1 : -1) * cz * b->kcLoad[k].f[2]) : 0;
     ENSURE_NEAR(b->ccom[k][5], rzc, 1e-4 * fabs(rzc) + 1e-12);
-    ENSURE_NEAR(b->cP[k][2], 0, 1e-9);
+    ENSURE_NEAR(b->v.o.P0[k][2], 0, 1e-9);
     const cmVhclWheelPrm* w = &b->v.p.wheel[k];
-    ENSURE_NEAR(b->cwc[k][2], (w->R0 - b->Fz[k] / w->cz) * cos(b->incl[k]), 1e-8);
+    ENSURE_NEAR(b->v.o.wc0[k][2], (w->R0 - b->v.o.fz[k] / w->cz) * cos(b->incl[k]), 1e-8);
   }
   /* stable at rest with the park brake: one second later the car has not moved and the
    * toe still follows its load (which moves by ~20 N as the treads find their states again
@@ -187,7 +189,7 @@ static void compliance_braking(void) {
   ENSURE(b->ax < -2.0);                        /* really braking */
   for (int k = 0; k < 2; k++) {
     const cmKcLoad* L = &b->kcLoad[k];
-    double rl = b->cwc[k][2] - b->cP[k][2];
+    double rl = b->v.o.wc0[k][2] - b->v.o.P0[k][2];
     ENSURE(L->f[0] < -500);
     /* the lever of the brake force, and the rolling resistance and tire Mx/Mz aside */
     ENSURE_NEAR(L->m[1], -rl * L->f[0], 0.03 * fabs(rl * L->f[0]));
@@ -216,9 +218,9 @@ static void coast_down(void) {
     for (int i = 0; i < n; i++) {
       ENSURE(cm_simStep(r.sim) == CM_SIM_RUNNING);
       for (int k = 0; k < 4; k++) {
-        double R0 = c->tires.coef[k].UNLOADED_RADIUS, rl = R0 - c->Fz[k] / c->tires.coef[k].VERTICAL_STIFFNESS;
+        double R0 = c->tires.coef[k].UNLOADED_RADIUS, rl = R0 - c->v.o.fz[k] / c->tires.coef[k].VERTICAL_STIFFNESS;
         double re = c->vx / c->wspd[k];
-        fsum += c->tires.coef[k].QSY1 * R0 * c->Fz[k] / rl / n;
+        fsum += c->tires.coef[k].QSY1 * R0 * c->v.o.fz[k] / rl / n;
         msum += c->v.p.wheel[k].Ispin / (rl * re) / n;
       }
     }
@@ -284,6 +286,45 @@ static void road_friction(void) {
   ENSURE_NEAR(a03 / a1, 0.3, 0.05 * 0.3);
 }
 
+/* quantities registered as the storage of the equations of motion (carReg: Car.Fz<pos>,
+ * Car.C<pos>.GenFrc0, .C.t_0.*, .P.t_0.*) behave under DVA as the copies did: a write at the
+ * DM access point (before the car's step) is overwritten by the step and moves nothing, a
+ * write at IO_Out (after it) shows until the next step and moves nothing either. Two rigs
+ * side by side, one with the writes: the states stay equal bit for bit, the quantities read
+ * the written value exactly while an IO_Out write lasts and the other rig's value otherwise */
+static void alias_dva(void) {
+  Rig a, b;
+  ENSURE(rig(&a, NULL, NULL) == 0);
+  ENSURE(rig(&b, NULL, NULL) == 0);
+  static const char* const name[] = {"Car.FzFL", "Car.CFR.GenFrc0", "Car.CRL.C.t_0.z",
+                                     "Car.CRR.P.t_0.x", "Car.FzRR", "Car.CFL.C.t_0.x"};
+  enum { NQ = sizeof name / sizeof name[0], NW = 50 };
+  int ia[NQ], ib[NQ];
+  for (int q = 0; q < NQ; q++) {
+    ia[q] = cm_dictFind(cm_simDict(a.sim), name[q]);
+    ib[q] = cm_dictFind(cm_simDict(b.sim), name[q]);
+    ENSURE(ia[q] >= 0 && ib[q] >= 0);
+    /* even: at DM, odd: at IO_Out; values no step produces */
+    ENSURE(cm_dvaWrite(cm_simDva(b.sim), ib[q], CM_DVA_ABS, 1234.5 + q, 0, NW, 0,
+                       q % 2 ? CM_DVA_IO_OUT : CM_DVA_DM) == CM_DVA_OK);
+  }
+  /* the storage is the equations' (a write to the quantity is a write to v.o) */
+  ENSURE(cm_qGet(cm_simDict(a.sim), ia[0]) == a.car->v.o.fz[0]);
+  for (int i = 0; i < 3 * NW; i++) {
+    ENSURE(cm_simStep(a.sim) == CM_SIM_RUNNING);
+    ENSURE(cm_simStep(b.sim) == CM_SIM_RUNNING);
+    ENSURE(memcmp(&a.car->v.s, &b.car->v.s, sizeof a.car->v.s) == 0);
+    ENSURE(memcmp(&a.car->pt.om, &b.car->pt.om, sizeof a.car->pt.om) == 0);
+    for (int q = 0; q < NQ; q++) {
+      double va = cm_qGet(cm_simDict(a.sim), ia[q]), vb = cm_qGet(cm_simDict(b.sim), ib[q]);
+      if (q % 2 && i < NW) ENSURE(vb == 1234.5 + q);
+      else ENSURE(memcmp(&va, &vb, sizeof va) == 0);
+    }
+  }
+  rigFree(&a);
+  rigFree(&b);
+}
+
 const cmtTest test_car[] = {
     {"car.road_friction", road_friction},
     {"car.static_loads", static_loads},
@@ -292,5 +333,6 @@ const cmtTest test_car[] = {
     {"car.compliance_cornering", compliance_cornering},
     {"car.compliance_braking", compliance_braking},
     {"car.coast_down", coast_down},
+    {"car.alias_dva", alias_dva},
     {NULL, NULL},
 };

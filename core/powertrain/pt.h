@@ -165,16 +165,18 @@ typedef struct cmPtOut {
   double rotv[4], rot[4];     /* PT.W<pos>.rotv [rad/s], .rot [rad] (rot in [0, 2 pi)) */
   double trqDrive[4];         /* PT.W<pos>.TrqDrive [Nm] */
   double trqB2W[4];           /* PT.W<pos>.Trq_B2W [Nm] (signed, the applied brake torque) */
+  /* the doubles registered for every powertrain side by side from rotv on (no other field
+   * between them): the run's NaN check reads them as one run (sim.c) */
   double engRotv, engRot, engTrq; /* PT.Engine.rotv / rot / Trq */
-  int engOn, engStarter;      /* PT.Engine.on, PT.Engine.Starter */
-  double engGas;              /* gas the engine gets: DM.Gas or the idle controller's */
   double clRotvIn, clRotvOut, clRotIn, clRotOut;
   double clTrqE2C, clTrqC2GB; /* PT.Clutch.Trq_E2C, Trq_C2GB [Nm] */
-  int clStick;                /* Manual: the spring part of EQ 46 holds (below its limit, or at
-                                 it without sliding): the clutch sticks */
   double gbRotvIn, gbRotvOut, gbRotIn, gbRotOut;
   double gbTrqC2GB, gbTrqGB2DL, gbI; /* PT.GearBox.Trq_C2GB, Trq_GB2DL, i */
   double gbTrqExt;            /* PT.GearBox.Trq_ext2GBout: 0 (no external torques yet) */
+  double engGas;              /* gas the engine gets: DM.Gas or the idle controller's */
+  int engOn, engStarter;      /* PT.Engine.on, PT.Engine.Starter */
+  int clStick;                /* Manual: the spring part of EQ 46 holds (below its limit, or at
+                                 it without sliding): the clutch sticks */
   int gbGearNo;               /* PT.GearBox.GearNo */
   double diffRotvIn[3], diffTrqIn[3]; /* PT.Gen.DL.<F|R|C>Diff.rotv_in, Trq_ext2in */
   double cplTrq2B[CM_PT_NDIFF]; /* PT.Gen.DL.<F|R|C>Diff|HangOn.Trq_Cpl2B: coupling torque on side B */

@@ -204,6 +204,8 @@ static int add(cmDict* d, const char* name, const char* unit, double* p, char* e
 static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t nerr) {
   (void)prefix;
   cmCar* c = self;
+  /* a run of values of the equations of motion registered as their storage (see outputs) */
+  cmVhclOut* o = &c->v.o;
   struct { const char* n; const char* u; double* p; } q[] = {
       {"Car.tx", "m", &c->tx},        {"Car.ty", "m", &c->ty},          {"Car.tz", "m", &c->tz},
       {"Car.vx", "m/s", &c->vx},      {"Car.vy", "m/s", &c->vy},        {"Car.vz", "m/s", &c->vz},
@@ -230,7 +232,7 @@ static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
     /* name = pre + position + post, e.g. Car.Fx + FL, Car.Spring + FL + .Frc */
     struct { const char* pre; const char* post; const char* u; double* p; } w[] = {
         {"Car.Fx", "", "N", &c->Fx[k]},            {"Car.Fy", "", "N", &c->Fy[k]},
-        {"Car.Fz", "", "N", &c->Fz[k]},            {"Car.LongSlip", "", "", &c->slip[k]},
+        {"Car.Fz", "", "N", &o->fz[k]},            {"Car.LongSlip", "", "", &c->slip[k]},
         {"Car.SlipAngle", "", "rad", &c->alpha[k]}, {"Car.WheelSpd_", "", "rad/s", &c->wspd[k]},
         {"Car.W", ".rot", "rad", &c->wrot[k]},     {"Car.Camber", "", "rad", &c->camber[k]},
         {"Car.Toe", "", "rad", &c->toe[k]},        {"Car.Spring", ".Frc", "N", &c->springF[k]},
@@ -242,10 +244,10 @@ static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
         {"Car.TrqAlign", "", "Nm", &c->trqAlign[k]}, {"Car.T", ".Trq.y", "Nm", &c->trqSpin[k]},
         {"Car.vx", "", "m/s", &c->vxP[k]},          {"Car.vy", "", "m/s", &c->vyP[k]},
         {"Car.W", ".Radius", "m", &c->wRadius[k]},
-        {"Car.C", ".GenFrc0", "N", &c->genFrc0[k]}, {"Car.C", ".GenInert0", "kg", &c->genInert0[k]},
-        {"Car.C", ".C.t_0.x", "m", &c->cwc[k][0]}, {"Car.C", ".C.t_0.y", "m", &c->cwc[k][1]},
-        {"Car.C", ".C.t_0.z", "m", &c->cwc[k][2]}, {"Car.C", ".P.t_0.x", "m", &c->cP[k][0]},
-        {"Car.C", ".P.t_0.y", "m", &c->cP[k][1]},  {"Car.C", ".P.t_0.z", "m", &c->cP[k][2]},
+        {"Car.C", ".GenFrc0", "N", &o->Qsusp[k]},  {"Car.C", ".GenInert0", "kg", &c->genInert0[k]},
+        {"Car.C", ".C.t_0.x", "m", &o->wc0[k][0]}, {"Car.C", ".C.t_0.y", "m", &o->wc0[k][1]},
+        {"Car.C", ".C.t_0.z", "m", &o->wc0[k][2]}, {"Car.C", ".P.t_0.x", "m", &o->P0[k][0]},
+        {"Car.C", ".P.t_0.y", "m", &o->P0[k][1]},  {"Car.C", ".P.t_0.z", "m", &o->P0[k][2]},
     };
     for (size_t i = 0; i < sizeof w / sizeof w[0]; i++) {
       snprintf(n, sizeof n, "%s%s%s", w[i].pre, POS[k], w[i].post);
@@ -281,8 +283,6 @@ static void carrierOutputs(cmCar* c, int k) {
   for (int j = 0; j < 3; j++) {
     c->cpose[k][j] = kc->t[j];
     c->cpose[k][3 + j] = kc->r[j];
-    c->cwc[k][j] = o->wc0[k][j];
-    c->cP[k][j] = o->P0[k][j];
   }
   /* the kinematic part alone (no loads); the rest is compliance */
   cmKcOut kin;
@@ -295,7 +295,6 @@ static void carrierOutputs(cmCar* c, int k) {
     memcpy(c->ckin[k], c->cpose[k], sizeof c->ckin[k]);
   }
   for (int j = 0; j < 6; j++) c->ccom[k][j] = c->cpose[k][j] - c->ckin[k][j];
-  c->genFrc0[k] = o->Qsusp[k];
   c->genInert0[k] = o->Mqq[k];
   c->dampL[k] = kc->l[CM_KC_LDAMP];
   c->bufL[k] = kc->l[CM_KC_LBUF];
@@ -332,7 +331,6 @@ static void outputs(cmCar* c) {
   for (int k = 0; k < 4; k++) {
     c->Fx[k] = o->tout[k].F[0];
     c->Fy[k] = o->tout[k].F[1];
-    c->Fz[k] = o->fz[k];
     c->slip[k] = o->tout[k].slip;
     c->alpha[k] = o->tout[k].alpha;
     c->wspd[k] = s->om[k];

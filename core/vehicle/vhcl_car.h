@@ -40,7 +40,6 @@ typedef struct cmCar {
   /* the road under the tires (NULL: flat ground, mu 1) */
   cmRoad* road;
   int roadHint[4];
-  double mu[4];                      /* Car.muRoad<pos> */
   /* powertrain (chapter 8): integrates the wheel spin when present */
   int hasPt;
   cmPt pt;
@@ -49,6 +48,7 @@ typedef struct cmCar {
   int hasBrake;
   cmBrake brake;
   tBrakeIF brakeIF;
+  double trqB[4];                    /* its torques, the powertrain's input */
   double v0;                         /* initial speed [m/s] */
   int staticIter, settleSteps;       /* start: Newton iterations and damped steps taken */
   /* inputs from DrivMan (bound at build; see dm_inputs.h) */
@@ -61,16 +61,18 @@ typedef struct cmCar {
   const int* dmIgnition;             /* Kl15 (1 on), Kl50 (1 cranking), autoStart (0: the */
   const int* dmStarter;              /* engine is off at t = 0 and the maneuver starts it); */
   const int* dmAutoStart;            /* NULL: ignition on, starter off, engine running */
-  /* quantities */
+  /* quantities: side by side without other fields between them, so that the run's NaN check
+   * reads them as one long run (sim.c) */
   double tx, ty, tz, vx, vy, vz, vabs, ax, ay, az, yawrate, rollvel, pitchvel;
   double roll, pitch, yaw, distance, sideslip;
-  double Fx[4], Fy[4], Fz[4], slip[4], alpha[4], wspd[4], wrot[4], camber[4], toe[4];
+  double Fx[4], Fy[4], slip[4], alpha[4], wspd[4], wrot[4], camber[4], toe[4];
   double springF[4], springL[4], dampF[4], dampV[4], bufF[4], stabiF[4];
-  double trqB[4];
+  double mu[4];                      /* Car.muRoad<pos> (hookSurface) */
   /* carrier quantities of 12.x (Car.C<pos>.*): pose in Fr1 (tx ty tz rx ry rz), its parts by
-   * kinematics and by compliance, wheel centre and contact point in Fr0, generalized force
-   * and inertia of the compression */
-  double cpose[4][6], ckin[4][6], ccom[4][6], cwc[4][3], cP[4][3], genFrc0[4], genInert0[4];
+   * kinematics and by compliance, generalized inertia of the compression (the wheel centre
+   * and contact point in Fr0, the generalized force and Car.Fz<pos> are v.o's wc0, P0, Qsusp
+   * and fz: carReg) */
+  double cpose[4][6], ckin[4][6], ccom[4][6], genInert0[4];
   double dampL[4], bufL[4], stabiL[4], incl[4], trqAlign[4], trqSpin[4], vxP[4], vyP[4];
   double wRadius[4], yawAcc;
   double steerAng, rack;
