@@ -20,19 +20,12 @@
 
 /* spec 9.2 Listing 9.1, field for field */
 typedef struct tBrakeIF {
+  /* the doubles registered as Brake.* side by side (inputs, outputs, then the valves, whose
+   * last four are not quantities): the run's NaN check reads them as one run (sim.c) */
   /* input quantities */
-  int Use_pMCInput;           /* use pressure input instead of force */
   double Pedal;               /* brake pedal actuation [0..1] */
   double Park;                /* park brake actuation [0..1] */
   double pMC_in;              /* optional input: master cylinder pressure [bar] */
-  double V[16];               /* relative valve signals [0..1]
-                               * 0-3: inlet FL/FR/RL/RR, opened if 0
-                               * 4-7: outlet FL/FR/RL/RR, closed if 0
-                               * 8: pilot valve circuit 0, opened if 0
-                               * 9: pilot valve circuit 1, opened if 0
-                               * 10: suction valve circuit 0, closed if 0
-                               * 11: suction valve circuit 1, closed if 0 */
-  int PumpIsOn;               /* hydraulic pump */
   double BooSignal;           /* booster input signal [0..1] */
   double T_env;               /* temperature of the environment [K] */
   /* output quantities */
@@ -42,12 +35,22 @@ typedef struct tBrakeIF {
   double Trq_PB[4];           /* parking brake torques [Nm] */
   double Trq_ext[4];          /* external (or additional) brake torques [Nm] (input) */
   double Trq_tot[4];          /* total brake torques (used for wheel rotation) [Nm] */
-  int Rel_SW;                 /* booster release switch */
   double PuRetVolt;           /* induced voltage of the hydraulic pump [V] */
   double PedFrc;              /* force on the brake pedal [N] */
   double PedTravel;           /* travel of the brake pedal [mm] */
   double PistTravel;          /* travel of the master cylinder [mm] */
   double DiaphTravel;         /* travel of the booster diaphragm [mm] */
+  /* input */
+  double V[16];               /* relative valve signals [0..1]
+                               * 0-3: inlet FL/FR/RL/RR, opened if 0
+                               * 4-7: outlet FL/FR/RL/RR, closed if 0
+                               * 8: pilot valve circuit 0, opened if 0
+                               * 9: pilot valve circuit 1, opened if 0
+                               * 10: suction valve circuit 0, closed if 0
+                               * 11: suction valve circuit 1, closed if 0 */
+  int Use_pMCInput;           /* input: use pressure input instead of force */
+  int PumpIsOn;               /* input: hydraulic pump */
+  int Rel_SW;                 /* output: booster release switch */
   /* optional input/output quantities */
   double OptDblIO[8];         /* HydESP: [0] := pump pwm control */
   long OptLngIO[4];

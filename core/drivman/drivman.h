@@ -124,11 +124,12 @@ typedef struct cmDmMan {
 typedef void (*cmDmLogFn)(void* user, double t, int level, const char* msg);
 
 typedef struct cmDrivMan {
-  cmDmInputs out;             /* DM.* (the car reads them through pointers) */
-  int manNo;                  /* DM.ManNo: index of the running maneuver */
-  int trapId;                 /* DM.SpeedTrap.*: no speed traps on cmsim roads: -1, 0, 0 */
-  double trapDist, trapTime;
+  double trapDist, trapTime;  /* DM.SpeedTrap.*: no speed traps on cmsim roads: -1, 0, 0 */
   double manTime, manDist;    /* DM.ManTime [s], DM.ManDist [m] */
+  cmDmInputs out;             /* DM.* (the car reads them through pointers); its doubles right
+                               * after the four above: one run for the NaN check (sim.c) */
+  int manNo;                  /* DM.ManNo: index of the running maneuver */
+  int trapId;
   double initSteer;           /* DrivMan.Init.SteerAng / Man.Start.SteerAng [rad] */
   int initGear;
   cmDmMan* man;               /* (nman) */
