@@ -734,6 +734,34 @@ static void prepared(void) {
         ENSURE(cm_kcEval(&c, q[i][0], q[i][1], NULL, &o1) == 0);
         ENSURE(cm_kcEval(&u, q[i][0], q[i][1], NULL, &o2) == 0);
         ENSURE(memcmp(&o1, &o2, sizeof o1) == 0);
+        /* the values alone over an output another point left (its derivatives stay): the
+         * same bytes; an unprepared chain is refused and its output untouched */
+        cmKcOut o3;
+        const size_t j = (i + 3) % (sizeof q / sizeof q[0]);
+        ENSURE(cm_kcEval(&c, q[j][0], q[j][1], NULL, &o3) == 0);
+        ENSURE(cm_kcEvalValues(&c, q[i][0], q[i][1], &o3) == 0);
+        ENSURE(memcmp(&o1, &o3, sizeof o1) == 0);
+        memcpy(&o3, &o2, sizeof o3);
+        ENSURE(cm_kcEvalValues(&u, 0.3, 0.2, &o3) == -1);
+        ENSURE(memcmp(&o3, &o2, sizeof o3) == 0);
+      }
+      if (t < 2) {
+        /* Linear2D at q1 = +-0 takes the Linear formula only for finite q1 coefficients:
+         * with an infinite one inf 0 = NaN, as on the direct path */
+        ENSURE(c.q1zero == 1);
+        cmKcModel* m = c.kin[0];
+        double keep = m->c[CM_KC_TZ][2];
+        m->c[CM_KC_TZ][2] = INFINITY;
+        cm_kcPrepare(&c);
+        ENSURE(c.prep == 2 && c.q1zero == 0);
+        u = c;
+        u.prep = 0;
+        cmKcOut o1, o2;
+        ENSURE(cm_kcEval(&c, 0.02, 0.0, NULL, &o1) == 0);
+        ENSURE(cm_kcEval(&u, 0.02, 0.0, NULL, &o2) == 0);
+        ENSURE(isnan(o1.t[2]) && memcmp(&o1, &o2, sizeof o1) == 0);
+        m->c[CM_KC_TZ][2] = keep;
+        cm_kcPrepare(&c);
       }
       /* a sign that is not +-1: not prepared, the direct path */
       c.kin[0]->s[3] = 0.5;

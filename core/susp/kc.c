@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "kc_impl.h"
+#include "util/clones.h"
 
 const char* const cm_kcQuantityName[CM_KC_NQ] = {
     "tx", "ty", "tz", "rx", "ry", "rz", "lSpring", "lDamp", "lBuf", "lStabi",
@@ -286,23 +287,41 @@ void cm_kcPrepare(cmKcChain* c) {
     c->pk[2][q] = m->s[q] * m->q1s * m->c[q][2];
   }
   c->prep = m->kind == CM_KC_LINEAR2D ? 2 : 1;
+  /* Linear2D at q1 = +-0 (a wheel without steering) takes the Linear path: there k2 q1 is a
+   * zero, and a + (+-0) is a except for a = -0, which the 0 + turns into +0 either way - for
+   * finite k2 only (inf 0 is NaN) */
+  c->q1zero = 1;
+  for (int q = 0; q < CM_KC_NQ; q++) c->q1zero &= isfinite(c->pk[2][q]) != 0;
+}
+
+/* the values of a prepared chain: 0 + s (k0 + k1 q0 + k2 q1m) (EQ 17-18) as (s k0 + (s k1)
+ * q0) + (s q1s k2) q1, the same bits for s, q1s = +-1 (the 0 + still turns -0 into +0), all
+ * ten in one loop over a local array (no store can alias the coefficients: it vectorizes) */
+static inline __attribute__((always_inline)) void prepValues(const cmKcChain* c, double q0, double q1,
+                                                             cmKcOut* out) {
+  const double *k0 = c->pk[0], *k1 = c->pk[1], *k2 = c->pk[2];
+  double v[CM_KC_NQ];
+  if (c->prep == 2 && !(q1 == 0.0 && c->q1zero))
+    for (int q = 0; q < CM_KC_NQ; q++) v[q] = 0.0 + ((k0[q] + k1[q] * q0) + k2[q] * q1);
+  else
+    for (int q = 0; q < CM_KC_NQ; q++) v[q] = 0.0 + (k0[q] + k1[q] * q0);
+  memcpy(out->t, v + CM_KC_TX, sizeof out->t);
+  memcpy(out->r, v + CM_KC_RX, sizeof out->r);
+  memcpy(out->l, v + CM_KC_QSPRING, sizeof out->l);
+}
+
+/* AVX2 clone: the ten values four to an instruction (the same operations, so the same
+ * bits: util/clones.h) */
+CMU_CLONES int cm_kcEvalValues(const cmKcChain* c, double q0, double q1, cmKcOut* out) {
+  if (!c->prep || c->ncom > 0) return -1;
+  prepValues(c, q0, q1, out);
+  return 0;
 }
 
 int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
   if (c->prep && c->nkin == 1 && !(load && c->ncom > 0)) {
-    /* the common chain, prepared: the derivatives copied; the values 0 + s (k0 + k1 q0 + k2
-     * q1m) (EQ 17-18) as (s k0 + (s k1) q0) + (s q1s k2) q1, the same bits for s, q1s = +-1
-     * (the 0 + still turns -0 into +0), all ten in one loop over a local array (no store can
-     * alias the coefficients: it vectorizes) */
-    const double *k0 = c->pk[0], *k1 = c->pk[1], *k2 = c->pk[2];
-    double v[CM_KC_NQ];
-    if (c->prep == 2)
-      for (int q = 0; q < CM_KC_NQ; q++) v[q] = 0.0 + ((k0[q] + k1[q] * q0) + k2[q] * q1);
-    else
-      for (int q = 0; q < CM_KC_NQ; q++) v[q] = 0.0 + (k0[q] + k1[q] * q0);
-    memcpy(out->t, v + CM_KC_TX, sizeof out->t);
-    memcpy(out->r, v + CM_KC_RX, sizeof out->r);
-    memcpy(out->l, v + CM_KC_QSPRING, sizeof out->l);
+    /* the common chain, prepared: the values, the derivatives copied */
+    prepValues(c, q0, q1, out);
     memcpy(out->dt, c->pre.dt, sizeof out->dt);
     memcpy(out->dr, c->pre.dr, sizeof out->dr);
     memcpy(out->dl, c->pre.dl, sizeof out->dl);

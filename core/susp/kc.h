@@ -49,6 +49,7 @@ typedef struct cmKcChain {
    * the signs applied (pk: s k0, s k1, s q1s k2 per quantity); cm_kcEval then forms only the
    * values. Zeroed by the reader; a chain changed after cm_kcPrepare must call it again */
   int prep;
+  int q1zero;                 /* Linear2D: at q1 = 0 the Linear path gives the same bits */
   double pk[3][10];
   cmKcOut pre;
 } cmKcChain;
@@ -56,6 +57,11 @@ typedef struct cmKcChain {
 /* q0, q1 -> out; load may be NULL (compliance models then add nothing).
  * 0, or -1 if a model failed (out then holds zeros) */
 int cm_kcEval(const cmKcChain* c, double q0, double q1, const cmKcLoad* load, cmKcOut* out);
+/* the values alone (t, r, l) of a prepared chain without compliance models (prep != 0,
+ * ncom == 0), the same bits as cm_kcEval's; the derivatives in out are left as they are:
+ * those a cm_kcEval of this chain wrote there before (constant for such a chain). 0, or -1
+ * (out untouched) for any other chain */
+int cm_kcEvalValues(const cmKcChain* c, double q0, double q1, cmKcOut* out);
 void cm_kcFree(cmKcChain* c);
 /* after the chain is complete (cmi_kcRead calls it): the constant parts of the common chain
  * computed once (see prep above); the same bits from cm_kcEval either way */

@@ -16,11 +16,18 @@ static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
 /* ------------------------------------------------------------------ hooks */
 
 /* kinematics, and compliance from the loads of the last evaluation (carLoads): one
- * evaluation late, so the loads need no iteration inside the equations of motion */
+ * evaluation late, so the loads need no iteration inside the equations of motion. A prepared
+ * chain without compliance has constant derivatives: once cm_kcEval has written them into
+ * the equations' v.o.kc[k] (kcDer[k]), only the values are formed (nothing else writes
+ * v.o.kc) */
 static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
   cmCar* c = ud;
+  const int own = out == &c->v.o.kc[k];
+  if (own && c->kcDer[k]) return cm_kcEvalValues(&c->kc[k], q0, q1, out);
   if (!load && c->hasCompliance) load = &c->kcLoad[k];
-  return cm_kcEval(&c->kc[k], q0, q1, load, out);
+  int rc = cm_kcEval(&c->kc[k], q0, q1, load, out);
+  if (own) c->kcDer[k] = rc == 0 && c->kc[k].prep && c->kc[k].ncom == 0;
+  return rc;
 }
 
 /* the loads the compliance models respond to (spec 5.4: forces and torques at the wheel
@@ -169,6 +176,7 @@ void cm_carBindHooks(cmCar* c) {
   c->v.h.surface = c->road ? hookSurface : NULL;
   c->hasCompliance = 0;
   for (int k = 0; k < 4; k++) {
+    c->kcDer[k] = 0;          /* v.o.kc[k]'s derivatives written by the next evaluation */
     c->mu[k] = 1.0;
     memset(&c->kcLoad[k], 0, sizeof c->kcLoad[k]);
     if (c->kc[k].ncom > 0) c->hasCompliance = 1;
@@ -325,7 +333,10 @@ static void outputs(cmCar* c) {
   c->pitchvel = s->u[4];
   c->yawrate = s->u[5];
   c->yaw = cmu_atan2(R[1][0], R[0][0]);
-  c->pitch = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
+  /* fmax(-1, fmin(1, x)) as comparisons (the same values, NaN included: it gives 1; the
+   * library calls cost more than the clamp) */
+  double sp = R[2][0] < 1.0 ? R[2][0] : 1.0;
+  c->pitch = -asin(sp > -1.0 ? sp : -1.0);
   c->roll = cmu_atan2(R[2][1], R[2][2]);
   c->sideslip = (c->vx == 0 && c->vy == 0) ? 0 : cmu_atan2(c->vy, fabs(c->vx));
   for (int k = 0; k < 4; k++) {

@@ -21,6 +21,7 @@
 typedef struct cmCar {
   cmVhcl v;                          /* equations of motion, parameters, state */
   cmKcChain kc[4];                   /* FL FR RL RR */
+  int kcDer[4];                      /* v.o.kc[k] holds the constant derivatives (hookKin) */
   cmSpring* spring[2];               /* front, rear (NULL: none) */
   cmDamper* damper[2];
   cmBuffer* buffer[2];
