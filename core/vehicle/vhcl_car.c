@@ -99,8 +99,7 @@ static void hookAero(void* ud, const double vair[3], double F[3], double M[3]) {
 /* the powertrain turns the wheels: tire torques and brakes in, spin rates out (8.1.3) */
 static int hookSpin(void* ud, const double tau[4], double dt, double om[4]) {
   cmCar* c = ud;
-  cmPtIn in;
-  memset(&in, 0, sizeof in);
+  cmPtIn in;                           /* every field set below */
   for (int k = 0; k < 4; k++) {
     in.tauTire[k] = tau[k];
     in.Tbrake[k] = c->trqB[k];
@@ -292,17 +291,19 @@ static void carrierOutputs(cmCar* c, int k) {
     c->cpose[k][j] = kc->t[j];
     c->cpose[k][3 + j] = kc->r[j];
   }
-  /* the kinematic part alone (no loads); the rest is compliance */
+  /* the kinematic part alone (no loads); the rest is compliance (outputs: both for all
+   * wheels at once without compliance) */
   cmKcOut kin;
-  if (c->hasCompliance && cm_kcEval(&c->kc[k], c->v.s.q0[k], c->v.in.q1[k], NULL, &kin) == 0) {
-    for (int j = 0; j < 3; j++) {
-      c->ckin[k][j] = kin.t[j];
-      c->ckin[k][3 + j] = kin.r[j];
-    }
-  } else {
-    memcpy(c->ckin[k], c->cpose[k], sizeof c->ckin[k]);
+  if (c->hasCompliance) {
+    if (cm_kcEval(&c->kc[k], c->v.s.q0[k], c->v.in.q1[k], NULL, &kin) == 0)
+      for (int j = 0; j < 3; j++) {
+        c->ckin[k][j] = kin.t[j];
+        c->ckin[k][3 + j] = kin.r[j];
+      }
+    else
+      memcpy(c->ckin[k], c->cpose[k], sizeof c->ckin[k]);
+    for (int j = 0; j < 6; j++) c->ccom[k][j] = c->cpose[k][j] - c->ckin[k][j];
   }
-  for (int j = 0; j < 6; j++) c->ccom[k][j] = c->cpose[k][j] - c->ckin[k][j];
   c->genInert0[k] = o->Mqq[k];
   c->dampL[k] = kc->l[CM_KC_LDAMP];
   c->bufL[k] = kc->l[CM_KC_LBUF];
@@ -352,6 +353,14 @@ static void outputs(cmCar* c) {
     c->camber[k] = out * o->tin[k].camber;
     c->toe[k] = out * o->kc[k].r[2];
     carrierOutputs(c, k);
+  }
+  if (!c->hasCompliance) {
+    /* all kinematics: the pose, and pose - pose (+0, or NaN for a pose that is not finite),
+     * as whole arrays */
+    memcpy(c->ckin, c->cpose, sizeof c->ckin);
+    const double* a = &c->cpose[0][0];
+    double* d = &c->ccom[0][0];
+    for (int j = 0; j < 24; j++) d[j] = a[j] - a[j];
   }
   c->yawAcc = o->udot[5];
   for (int i = 0; i < 3; i++) c->aeroF[i] = o->Faero[i];
