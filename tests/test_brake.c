@@ -56,6 +56,19 @@ static void pd_pedalpos_amplify_park(void) {
   ENSURE_NEAR(bif.pMC, 150.0, 1e-12);
   bif.Pedal = NAN;
   ENSURE(cm_brakeCalc(&b, &bif, 0.001) < 0);
+  /* so are the park lever, the pressure input and the booster signal */
+  bif.Pedal = 0.5;
+  double* in4[3] = {&bif.Park, &bif.pMC_in, &bif.BooSignal};
+  for (int k = 0; k < 3; k++) {
+    double keep = *in4[k];
+    const double bad[3] = {NAN, INFINITY, -INFINITY};
+    for (int j = 0; j < 3; j++) {
+      *in4[k] = bad[j];
+      ENSURE(cm_brakeCalc(&b, &bif, 0.001) < 0);
+    }
+    *in4[k] = keep;
+  }
+  ENSURE(cm_brakeCalc(&b, &bif, 0.001) == 0);
   /* every valve signal is checked: inf or NaN in any one of the 16 refuses the step, large
    * finite ones do not */
   bif.Pedal = 0.5;

@@ -1697,7 +1697,34 @@ static void pt_solve_pivot(void) {
   ENSURE(cm_ptSolveDense(2, (const double (*)[CM_PT_NA])Z, bz) == -1);  /* singular */
 }
 
+/* the step refuses tire torques or slopes that are not finite (each of the eight, each of
+ * NaN, +inf, -inf) and takes large finite ones whose sum overflows */
+static void pt_inputs_finite(void) {
+  cmPtPrm p;
+  basePrm(&p, kDrag, 6, kFull, 4);
+  cmPt pt;
+  cm_ptInit(&pt, &p);
+  cmPtIn in;
+  baseIn(&in);
+  char err[128];
+  const double bad[3] = {NAN, INFINITY, -INFINITY};
+  for (int k = 0; k < 8; k++)
+    for (int j = 0; j < 3; j++) {
+      cmPtIn b = in;
+      if (k < 4) b.tauTire[k] = bad[j];
+      else b.dTauTire[k - 4] = bad[j];
+      err[0] = '\0';
+      ENSURE(cm_ptStep(&pt, &b, err, sizeof err) == -1);
+      ENSURE(strstr(err, "not usable") != NULL);
+    }
+  cmPtIn b = in;
+  for (int k = 0; k < 4; k++) b.tauTire[k] = 1e308;
+  ENSURE(cm_ptStep(&pt, &b, err, sizeof err) == 0);
+  cm_ptFree(&pt);
+}
+
 const cmtTest test_pt[] = {
+    {"pt_inputs_finite", pt_inputs_finite},
     {"pt_solve_pivot", pt_solve_pivot},
     {"pt_engine_map", pt_engine_map},
     {"pt_engine_linear", pt_engine_linear},

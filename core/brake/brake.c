@@ -38,12 +38,12 @@ void cm_brakeIFInit(tBrakeIF* bif) {
 static double clip01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
 int cm_brakeCalc(cmBrake* b, tBrakeIF* bif, double dt) {
-  if (!isfinite(bif->Pedal) || !isfinite(bif->Park) || !isfinite(bif->pMC_in) ||
-      !isfinite(bif->BooSignal) || !(dt >= 0.0))
-    return -1;
-  /* the 16 valve signals at once: 0 x is 0 for finite x, NaN for inf and NaN; two sums
-   * (even and odd signals) that the compiler keeps in one vector register */
-  double z[2] = {0.0, 0.0};
+  if (!(dt >= 0.0)) return -1;
+  /* the four inputs and the 16 valve signals at once: 0 x is 0 for finite x, NaN for inf
+   * and NaN; two sums (even and odd) that the compiler keeps in one vector register */
+  double z[2] = {0.0 * bif->Pedal, 0.0 * bif->Park};
+  z[0] += 0.0 * bif->pMC_in;
+  z[1] += 0.0 * bif->BooSignal;
   for (int k = 0; k < 16; k += 2) {
     z[0] += 0.0 * bif->V[k];
     z[1] += 0.0 * bif->V[k + 1];

@@ -527,12 +527,12 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   if (!(dt > 0.0) || !isfinite(dt)) { snprintf(err, nerr, "step size must be > 0"); return -1; }
   /* all four wheels at once (0 x is 0 for finite x only), the message from the first bad one */
   int okIn = 1;
-  double finIn = 0.0;
-  for (int k = 0; k < 4; k++) {
-    okIn &= (in->Iwheel[k] > 0.0) & (in->Tbrake[k] >= 0.0);
-    finIn += 0.0 * in->tauTire[k] + 0.0 * in->dTauTire[k];
-  }
-  if (!okIn || !(finIn == 0.0))
+  for (int k = 0; k < 4; k++) okIn &= (in->Iwheel[k] > 0.0) & (in->Tbrake[k] >= 0.0);
+  /* the torques finite: their sum is (s - s is 0 for finite s; a sum of finite terms that
+   * overflows only sends the check to the loop below, which then finds nothing) */
+  double finIn = ((in->tauTire[0] + in->tauTire[1]) + (in->tauTire[2] + in->tauTire[3])) +
+                 ((in->dTauTire[0] + in->dTauTire[1]) + (in->dTauTire[2] + in->dTauTire[3]));
+  if (!okIn || !(finIn - finIn == 0.0))
     for (int k = 0; k < 4; k++) {
       if (!(in->Iwheel[k] > 0.0)) { snprintf(err, nerr, "wheel %d: spin inertia must be > 0", k); return -1; }
       if (!isfinite(in->tauTire[k]) || !isfinite(in->dTauTire[k]) || !(in->Tbrake[k] >= 0.0)) {
