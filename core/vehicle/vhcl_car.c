@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/clones.h"
 #include "util/fastatan2.h"
 
 static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
@@ -38,12 +39,14 @@ static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, 
 static void carLoads(cmCar* c) {
   if (!c->hasCompliance) return;
   const cmVhclOut* o = &c->v.o;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     cmKcLoad* L = &c->kcLoad[k];
     memcpy(L->f, o->Ftire1[k], sizeof L->f);
     memcpy(L->m, o->Mtire1[k], sizeof L->m);
     L->fDamp = c->dampF[k];
   }
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     const cmKcLoad* opp = &c->kcLoad[k ^ 1];
     memcpy(c->kcLoad[k].fo, opp->f, sizeof opp->f);
@@ -57,6 +60,7 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
                      double Q[4]) {
   cmCar* c = ud;
   (void)q0;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     int ax = k / 2;
     const cmKcOut* o = &kc[k];
@@ -115,6 +119,7 @@ static int hookSpin(void* ud, const double tau[4], double dt, double om[4]) {
   in.dt = dt;
   char err[200];
   if (cm_ptStep(&c->pt, &in, err, sizeof err) < 0) return -1;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) om[k] = c->pt.o.rotv[k];
   return 0;
 }
@@ -340,6 +345,7 @@ static void outputs(cmCar* c) {
   c->pitch = -asin(sp > -1.0 ? sp : -1.0);
   c->roll = cmu_atan2(R[2][1], R[2][2]);
   c->sideslip = (c->vx == 0 && c->vy == 0) ? 0 : cmu_atan2(c->vy, fabs(c->vx));
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     c->Fx[k] = o->tout[k].F[0];
     c->Fy[k] = o->tout[k].F[1];
@@ -396,6 +402,7 @@ static int brakes(cmCar* c) {
   c->brakeIF.Pedal = c->dmBrake ? *c->dmBrake : 0.0;
   c->brakeIF.Park = c->dmBrakePark ? *c->dmBrakePark : 0.0;
   if (c->hasBrake && cm_brakeCalc(&c->brake, &c->brakeIF, c->v.dt) < 0) return -1;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     c->trqB[k] = c->hasBrake ? c->brakeIF.Trq_tot[k] : 0.0;
     c->v.in.Tbrake[k] = c->trqB[k];
