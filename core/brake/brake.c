@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/clones.h"
+
 const cmBrakeKindInfo cm_brakeKinds[] = {
     {"PresDistrib", CMB_PRESDISTRIB},
     {"HydESP", CMB_HYDESP},
@@ -55,6 +57,7 @@ int cm_brakeCalc(cmBrake* b, tBrakeIF* bif, double dt) {
   if (b->kind == CMB_PRESDISTRIB && b->pd) rc = cm_brakePDEval(b->pd, bif, dt);
   else if (b->kind == CMB_HYDESP && b->hyd) rc = cm_brakeHydEval(b->hyd, bif, dt);
   if (rc < 0) return -1;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     bif->Trq_WB[k] *= b->amplify[k];
     bif->Trq_PB[k] = bif->Park * b->parkTrq[k];

@@ -12,6 +12,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "util/clones.h"
+
 void cm_brakePDParDefaults(cmBrakePDPar* p) {
   memset(p, 0, sizeof *p);
   p->base = CMB_PEDALPOS;
@@ -68,6 +70,7 @@ int cm_brakePDEval(cmBrakePD* b, tBrakeIF* bif, double dt) {
   }
   if (p->tBuildUp > 0.0) b->pLag += (u - b->pLag) * (1.0 - exp(-dt / p->tBuildUp));
   else b->pLag = u;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     bif->pWB[k] = b->pLag;
     bif->Trq_WB[k] = p->pWB2Trq[k] * bif->pWB[k];  /* EQ 54 */
