@@ -387,8 +387,11 @@ static void gearUpdate(cmPt* pt, int gear) {
 }
 
 /* the kinematics K and the mass matrix M (with its non-zero entries) of the gear ratio iG,
- * neutral and the wheel inertias Iw, into the cache; the kept A0 and factorizations go */
-static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
+ * neutral and the wheel inertias Iw, into the cache; the kept A0 and factorizations go.
+ * Out of line, as buildSystem: called only when the configuration changes, and inlined
+ * into cm_ptStep their set-up was hoisted into every step (-19 Ir/step on DM_DLC) */
+static __attribute__((noinline, cold)) void buildKinM(cmPt* pt, double iG, int neutral,
+                                                      const double Iw[4]) {
   const cmPtPrm* p = &pt->p;
   const cmPtEngine* e = &p->eng;
   cmPtCache* C = &pt->cache;
@@ -481,8 +484,9 @@ static void baseA0(const cmPtCache* C, double dt, double A[NF][NF]) {
 
 /* the system of one pass of the active set: A1 = A0 + c g g^T, a multiplier row and column
  * per sticking coupling, held coordinates fixed at 0; factorized into f */
-static void buildSystem(double A0[NF][NF], int n, int N, double c, const double* g,
-                        const cplSt* cs, int nc, const int* mode, cmPtFac* f) {
+static __attribute__((noinline)) void buildSystem(double A0[NF][NF], int n, int N, double c,
+                                                  const double* g, const cplSt* cs, int nc,
+                                                  const int* mode, cmPtFac* f) {
   double A[NA][NA];
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) A[i][j] = A0[i][j] + c * g[i] * g[j];
