@@ -6,7 +6,10 @@
 #include <math.h>
 #include <string.h>
 
-double cm_ptClutchLambda(const cmPtClutch* c, double pedal) {
+/* noinline: link-time optimization inlined it into cm_ptStep, where its code raised the
+ * register pressure of every step, also of the cars that never call it (with the other
+ * three of pt_clutch.c, pt_coupling.c, pt_gearbox.c: DM_DLC -44 Ir/step) */
+__attribute__((noinline)) double cm_ptClutchLambda(const cmPtClutch* c, double pedal) {
   /* EQ 38: normalized within ConnectPos .. DisconnectPos, clamped to [0, 1] */
   double span = c->disPos - c->conPos;
   if (!(pedal == pedal)) return 1.0;

@@ -29,7 +29,11 @@ double cm_ptCplVisco(const cmPtCpl* c, double dw, double* slope) {
   return cm_ptCplViscoHint(c, dw, slope, NULL);
 }
 
-double cm_ptCplViscoHint(const cmPtCpl* c, double dw, double* slope, int* hint) {
+/* noinline: link-time optimization inlined it into cm_ptStep, where its code raised the
+ * register pressure of every step, also of the cars that never call it (with the other
+ * three of pt_clutch.c, pt_coupling.c, pt_gearbox.c: DM_DLC -44 Ir/step) */
+__attribute__((noinline)) double cm_ptCplViscoHint(const cmPtCpl* c, double dw, double* slope,
+                                                   int* hint) {
   /* EQ 31: T = f(dw). A table given for dw >= 0 only is read as odd: T(-dw) = -T(dw) */
   double s = 0.0, t = 0.0;
   if (c->trq.n >= 1) {
@@ -47,7 +51,10 @@ double cm_ptCplViscoHint(const cmPtCpl* c, double dw, double* slope, int* hint) 
   return c->amp * t;
 }
 
-double cm_ptCplLockRatio(const cmPtCpl* c, double tcage) {
+/* noinline: link-time optimization inlined it into cm_ptStep, where its code raised the
+ * register pressure of every step, also of the cars that never call it (with the other
+ * three of pt_clutch.c, pt_coupling.c, pt_gearbox.c: DM_DLC -44 Ir/step) */
+__attribute__((noinline)) double cm_ptCplLockRatio(const cmPtCpl* c, double tcage) {
   double tb = tcage >= 0.0 ? c->tbDriven : c->tbDragged;   /* 8.2.1: driven / dragged */
   if (!(tb >= 1.0)) tb = 1.0;
   return (tb - 1.0) / (tb + 1.0);                          /* EQ 35 */

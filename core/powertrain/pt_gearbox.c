@@ -24,7 +24,11 @@ static double overGas(const cmPtGearBox* g, int k, const double* y, double x) {
   return y[n - 1];
 }
 
-int cm_ptGearAuto(const cmPtGearBox* g, int sel, int cur, double ref, double gas, int mayShift) {
+/* noinline: link-time optimization inlined it into cm_ptStep, where its code raised the
+ * register pressure of every step, also of the cars that never call it (with the other
+ * three of pt_clutch.c, pt_coupling.c, pt_gearbox.c: DM_DLC -44 Ir/step) */
+__attribute__((noinline)) int cm_ptGearAuto(const cmPtGearBox* g, int sel, int cur, double ref,
+                                            double gas, int mayShift) {
   if (sel == 0) return 0;
   if (sel < 0) return g->nBwd > 0 ? -1 : 0;
   if (cur <= 0 || cur > g->nFwd) return 1;          /* D engaged: first gear */
