@@ -201,7 +201,8 @@ double cm_dmSteerStep(cmDmDrv* d, double x, double y, double yaw, double v, cons
   return sw;
 }
 
-double cm_dmSinusAt(const cmDmSinus* s, double steer0, double tm) {
+/* noinline: see cm_dmRampAt (drivman.c) */
+__attribute__((noinline)) double cm_dmSinusAt(const cmDmSinus* s, double steer0, double tm) {
   double base = s->offset ? steer0 : 0.0;
   if (tm < s->t0) return steer0;
   double u = tm - s->t0;
@@ -209,7 +210,8 @@ double cm_dmSinusAt(const cmDmSinus* s, double steer0, double tm) {
   return base + s->amp * sin(2.0 * PI * u / s->period);
 }
 
-double cm_dmSweepAt(const cmDmSweep* w, double steer0, double tm) {
+/* noinline: see cm_dmRampAt (drivman.c) */
+__attribute__((noinline)) double cm_dmSweepAt(const cmDmSweep* w, double steer0, double tm) {
   double base = w->offset ? steer0 : 0.0;
   if (tm < w->t0) return steer0;
   double u = tm - w->t0;

@@ -59,7 +59,9 @@ void cm_dmFree(void* p) {
   free(dm);
 }
 
-double cm_dmRampAt(const cmDmRamp* r, double v0, double tm) {
+/* noinline (with owAt, cm_dmSinusAt, cm_dmSweepAt): inlined by link-time optimization into
+ * the step, the forms a maneuver may not use cost every step registers (DM_DLC -7 Ir) */
+__attribute__((noinline)) double cm_dmRampAt(const cmDmRamp* r, double v0, double tm) {
   double target = r->offset ? v0 + r->value : r->value;
   if (tm < r->t0 - DM_TEPS) return v0;
   if (r->ramp <= 0.0 || tm >= r->t0 + r->ramp) return target;
@@ -575,7 +577,7 @@ static void runEvals(cmDrivMan* dm, int c0, int n, double t) {
 
 /* the external input's Velocity at file time tf: linear between the rows, the end rows held
  * outside; the hint makes a forward run O(1) per cycle */
-static double owAt(cmDrivMan* dm, double tf) {
+static __attribute__((noinline)) double owAt(cmDrivMan* dm, double tf) {
   const double* t = dm->owT;
   int n = dm->owN, i = dm->owHint;
   if (tf <= t[0]) return dm->owV[0];
