@@ -349,7 +349,8 @@ static void startMan(cmDrivMan* dm, int k, double t, double s) {
 
 /* a condition holds: non-zero and not NAN (one evaluation of the cycle: the memories of
  * change, pulse, diff and integral advance) */
-static int condTrue(const cmDrivMan* dm, cmDmCond* c) {
+/* noinline: see cm_dmRampAt (DM_DLC, which has no conditions: -9 Ir/step) */
+static __attribute__((noinline)) int condTrue(const cmDrivMan* dm, cmDmCond* c) {
   double v = cm_exprStep(&c->ex, dm->dict, dm->dt);
   return v != 0.0 && !isnan(v);
 }
