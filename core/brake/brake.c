@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/clones.h"
+
 const cmBrakeKindInfo cm_brakeKinds[] = {
     {"PresDistrib", CMB_PRESDISTRIB},
     {"HydESP", CMB_HYDESP},
@@ -38,12 +40,12 @@ void cm_brakeIFInit(tBrakeIF* bif) {
 static double clip01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
 int cm_brakeCalc(cmBrake* b, tBrakeIF* bif, double dt) {
-  if (!isfinite(bif->Pedal) || !isfinite(bif->Park) || !isfinite(bif->pMC_in) ||
-      !isfinite(bif->BooSignal) || !(dt >= 0.0))
-    return -1;
-  /* the 16 valve signals at once: 0 x is 0 for finite x, NaN for inf and NaN; two sums
-   * (even and odd signals) that the compiler keeps in one vector register */
-  double z[2] = {0.0, 0.0};
+  if (!(dt >= 0.0)) return -1;
+  /* the four inputs and the 16 valve signals at once: 0 x is 0 for finite x, NaN for inf
+   * and NaN; two sums (even and odd) that the compiler keeps in one vector register */
+  double z[2] = {0.0 * bif->Pedal, 0.0 * bif->Park};
+  z[0] += 0.0 * bif->pMC_in;
+  z[1] += 0.0 * bif->BooSignal;
   for (int k = 0; k < 16; k += 2) {
     z[0] += 0.0 * bif->V[k];
     z[1] += 0.0 * bif->V[k + 1];
@@ -55,6 +57,7 @@ int cm_brakeCalc(cmBrake* b, tBrakeIF* bif, double dt) {
   if (b->kind == CMB_PRESDISTRIB && b->pd) rc = cm_brakePDEval(b->pd, bif, dt);
   else if (b->kind == CMB_HYDESP && b->hyd) rc = cm_brakeHydEval(b->hyd, bif, dt);
   if (rc < 0) return -1;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     bif->Trq_WB[k] *= b->amplify[k];
     bif->Trq_PB[k] = bif->Park * b->parkTrq[k];

@@ -387,8 +387,11 @@ static void gearUpdate(cmPt* pt, int gear) {
 }
 
 /* the kinematics K and the mass matrix M (with its non-zero entries) of the gear ratio iG,
- * neutral and the wheel inertias Iw, into the cache; the kept A0 and factorizations go */
-static void buildKinM(cmPt* pt, double iG, int neutral, const double Iw[4]) {
+ * neutral and the wheel inertias Iw, into the cache; the kept A0 and factorizations go.
+ * Out of line, as buildSystem: called only when the configuration changes, and inlined
+ * into cm_ptStep their set-up was hoisted into every step (-19 Ir/step on DM_DLC) */
+static __attribute__((noinline, cold)) void buildKinM(cmPt* pt, double iG, int neutral,
+                                                      const double Iw[4]) {
   const cmPtPrm* p = &pt->p;
   const cmPtEngine* e = &p->eng;
   cmPtCache* C = &pt->cache;
@@ -481,8 +484,9 @@ static void baseA0(const cmPtCache* C, double dt, double A[NF][NF]) {
 
 /* the system of one pass of the active set: A1 = A0 + c g g^T, a multiplier row and column
  * per sticking coupling, held coordinates fixed at 0; factorized into f */
-static void buildSystem(double A0[NF][NF], int n, int N, double c, const double* g,
-                        const cplSt* cs, int nc, const int* mode, cmPtFac* f) {
+static __attribute__((noinline)) void buildSystem(double A0[NF][NF], int n, int N, double c,
+                                                  const double* g, const cplSt* cs, int nc,
+                                                  const int* mode, cmPtFac* f) {
   double A[NA][NA];
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) A[i][j] = A0[i][j] + c * g[i] * g[j];
@@ -527,12 +531,12 @@ int cm_ptStep(cmPt* pt, const cmPtIn* in, char* err, size_t nerr) {
   if (!(dt > 0.0) || !isfinite(dt)) { snprintf(err, nerr, "step size must be > 0"); return -1; }
   /* all four wheels at once (0 x is 0 for finite x only), the message from the first bad one */
   int okIn = 1;
-  double finIn = 0.0;
-  for (int k = 0; k < 4; k++) {
-    okIn &= (in->Iwheel[k] > 0.0) & (in->Tbrake[k] >= 0.0);
-    finIn += 0.0 * in->tauTire[k] + 0.0 * in->dTauTire[k];
-  }
-  if (!okIn || !(finIn == 0.0))
+  for (int k = 0; k < 4; k++) okIn &= (in->Iwheel[k] > 0.0) & (in->Tbrake[k] >= 0.0);
+  /* the torques finite: their sum is (s - s is 0 for finite s; a sum of finite terms that
+   * overflows only sends the check to the loop below, which then finds nothing) */
+  double finIn = ((in->tauTire[0] + in->tauTire[1]) + (in->tauTire[2] + in->tauTire[3])) +
+                 ((in->dTauTire[0] + in->dTauTire[1]) + (in->dTauTire[2] + in->dTauTire[3]));
+  if (!okIn || !(finIn - finIn == 0.0))
     for (int k = 0; k < 4; k++) {
       if (!(in->Iwheel[k] > 0.0)) { snprintf(err, nerr, "wheel %d: spin inertia must be > 0", k); return -1; }
       if (!isfinite(in->tauTire[k]) || !isfinite(in->dTauTire[k]) || !(in->Tbrake[k] >= 0.0)) {

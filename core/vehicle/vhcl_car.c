@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util/clones.h"
 #include "util/fastatan2.h"
 
 static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
@@ -16,11 +17,18 @@ static const char* const POS[4] = {"FL", "FR", "RL", "RR"};
 /* ------------------------------------------------------------------ hooks */
 
 /* kinematics, and compliance from the loads of the last evaluation (carLoads): one
- * evaluation late, so the loads need no iteration inside the equations of motion */
+ * evaluation late, so the loads need no iteration inside the equations of motion. A prepared
+ * chain without compliance has constant derivatives: once cm_kcEval has written them into
+ * the equations' v.o.kc[k] (kcDer[k]), only the values are formed (nothing else writes
+ * v.o.kc) */
 static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, cmKcOut* out) {
   cmCar* c = ud;
+  const int own = out == &c->v.o.kc[k];
+  if (own && c->kcDer[k]) return cm_kcEvalValues(&c->kc[k], q0, q1, out);
   if (!load && c->hasCompliance) load = &c->kcLoad[k];
-  return cm_kcEval(&c->kc[k], q0, q1, load, out);
+  int rc = cm_kcEval(&c->kc[k], q0, q1, load, out);
+  if (own) c->kcDer[k] = rc == 0 && c->kc[k].prep && c->kc[k].ncom == 0;
+  return rc;
 }
 
 /* the loads the compliance models respond to (spec 5.4: forces and torques at the wheel
@@ -31,12 +39,14 @@ static int hookKin(void* ud, int k, double q0, double q1, const cmKcLoad* load, 
 static void carLoads(cmCar* c) {
   if (!c->hasCompliance) return;
   const cmVhclOut* o = &c->v.o;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     cmKcLoad* L = &c->kcLoad[k];
     memcpy(L->f, o->Ftire1[k], sizeof L->f);
     memcpy(L->m, o->Mtire1[k], sizeof L->m);
     L->fDamp = c->dampF[k];
   }
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     const cmKcLoad* opp = &c->kcLoad[k ^ 1];
     memcpy(c->kcLoad[k].fo, opp->f, sizeof opp->f);
@@ -50,6 +60,7 @@ static void hookSusp(void* ud, const cmKcOut kc[4], const double q0[4], const do
                      double Q[4]) {
   cmCar* c = ud;
   (void)q0;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     int ax = k / 2;
     const cmKcOut* o = &kc[k];
@@ -92,8 +103,7 @@ static void hookAero(void* ud, const double vair[3], double F[3], double M[3]) {
 /* the powertrain turns the wheels: tire torques and brakes in, spin rates out (8.1.3) */
 static int hookSpin(void* ud, const double tau[4], double dt, double om[4]) {
   cmCar* c = ud;
-  cmPtIn in;
-  memset(&in, 0, sizeof in);
+  cmPtIn in;                           /* every field set below */
   for (int k = 0; k < 4; k++) {
     in.tauTire[k] = tau[k];
     in.Tbrake[k] = c->trqB[k];
@@ -109,6 +119,7 @@ static int hookSpin(void* ud, const double tau[4], double dt, double om[4]) {
   in.dt = dt;
   char err[200];
   if (cm_ptStep(&c->pt, &in, err, sizeof err) < 0) return -1;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) om[k] = c->pt.o.rotv[k];
   return 0;
 }
@@ -169,6 +180,7 @@ void cm_carBindHooks(cmCar* c) {
   c->v.h.surface = c->road ? hookSurface : NULL;
   c->hasCompliance = 0;
   for (int k = 0; k < 4; k++) {
+    c->kcDer[k] = 0;          /* v.o.kc[k]'s derivatives written by the next evaluation */
     c->mu[k] = 1.0;
     memset(&c->kcLoad[k], 0, sizeof c->kcLoad[k]);
     if (c->kc[k].ncom > 0) c->hasCompliance = 1;
@@ -204,6 +216,8 @@ static int add(cmDict* d, const char* name, const char* unit, double* p, char* e
 static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t nerr) {
   (void)prefix;
   cmCar* c = self;
+  /* a run of values of the equations of motion registered as their storage (see outputs) */
+  cmVhclOut* o = &c->v.o;
   struct { const char* n; const char* u; double* p; } q[] = {
       {"Car.tx", "m", &c->tx},        {"Car.ty", "m", &c->ty},          {"Car.tz", "m", &c->tz},
       {"Car.vx", "m/s", &c->vx},      {"Car.vy", "m/s", &c->vy},        {"Car.vz", "m/s", &c->vz},
@@ -230,7 +244,7 @@ static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
     /* name = pre + position + post, e.g. Car.Fx + FL, Car.Spring + FL + .Frc */
     struct { const char* pre; const char* post; const char* u; double* p; } w[] = {
         {"Car.Fx", "", "N", &c->Fx[k]},            {"Car.Fy", "", "N", &c->Fy[k]},
-        {"Car.Fz", "", "N", &c->Fz[k]},            {"Car.LongSlip", "", "", &c->slip[k]},
+        {"Car.Fz", "", "N", &o->fz[k]},            {"Car.LongSlip", "", "", &c->slip[k]},
         {"Car.SlipAngle", "", "rad", &c->alpha[k]}, {"Car.WheelSpd_", "", "rad/s", &c->wspd[k]},
         {"Car.W", ".rot", "rad", &c->wrot[k]},     {"Car.Camber", "", "rad", &c->camber[k]},
         {"Car.Toe", "", "rad", &c->toe[k]},        {"Car.Spring", ".Frc", "N", &c->springF[k]},
@@ -242,10 +256,10 @@ static int carReg(void* self, cmDict* d, const char* prefix, char* err, size_t n
         {"Car.TrqAlign", "", "Nm", &c->trqAlign[k]}, {"Car.T", ".Trq.y", "Nm", &c->trqSpin[k]},
         {"Car.vx", "", "m/s", &c->vxP[k]},          {"Car.vy", "", "m/s", &c->vyP[k]},
         {"Car.W", ".Radius", "m", &c->wRadius[k]},
-        {"Car.C", ".GenFrc0", "N", &c->genFrc0[k]}, {"Car.C", ".GenInert0", "kg", &c->genInert0[k]},
-        {"Car.C", ".C.t_0.x", "m", &c->cwc[k][0]}, {"Car.C", ".C.t_0.y", "m", &c->cwc[k][1]},
-        {"Car.C", ".C.t_0.z", "m", &c->cwc[k][2]}, {"Car.C", ".P.t_0.x", "m", &c->cP[k][0]},
-        {"Car.C", ".P.t_0.y", "m", &c->cP[k][1]},  {"Car.C", ".P.t_0.z", "m", &c->cP[k][2]},
+        {"Car.C", ".GenFrc0", "N", &o->Qsusp[k]},  {"Car.C", ".GenInert0", "kg", &c->genInert0[k]},
+        {"Car.C", ".C.t_0.x", "m", &o->wc0[k][0]}, {"Car.C", ".C.t_0.y", "m", &o->wc0[k][1]},
+        {"Car.C", ".C.t_0.z", "m", &o->wc0[k][2]}, {"Car.C", ".P.t_0.x", "m", &o->P0[k][0]},
+        {"Car.C", ".P.t_0.y", "m", &o->P0[k][1]},  {"Car.C", ".P.t_0.z", "m", &o->P0[k][2]},
     };
     for (size_t i = 0; i < sizeof w / sizeof w[0]; i++) {
       snprintf(n, sizeof n, "%s%s%s", w[i].pre, POS[k], w[i].post);
@@ -281,21 +295,20 @@ static void carrierOutputs(cmCar* c, int k) {
   for (int j = 0; j < 3; j++) {
     c->cpose[k][j] = kc->t[j];
     c->cpose[k][3 + j] = kc->r[j];
-    c->cwc[k][j] = o->wc0[k][j];
-    c->cP[k][j] = o->P0[k][j];
   }
-  /* the kinematic part alone (no loads); the rest is compliance */
+  /* the kinematic part alone (no loads); the rest is compliance (outputs: both for all
+   * wheels at once without compliance) */
   cmKcOut kin;
-  if (c->hasCompliance && cm_kcEval(&c->kc[k], c->v.s.q0[k], c->v.in.q1[k], NULL, &kin) == 0) {
-    for (int j = 0; j < 3; j++) {
-      c->ckin[k][j] = kin.t[j];
-      c->ckin[k][3 + j] = kin.r[j];
-    }
-  } else {
-    memcpy(c->ckin[k], c->cpose[k], sizeof c->ckin[k]);
+  if (c->hasCompliance) {
+    if (cm_kcEval(&c->kc[k], c->v.s.q0[k], c->v.in.q1[k], NULL, &kin) == 0)
+      for (int j = 0; j < 3; j++) {
+        c->ckin[k][j] = kin.t[j];
+        c->ckin[k][3 + j] = kin.r[j];
+      }
+    else
+      memcpy(c->ckin[k], c->cpose[k], sizeof c->ckin[k]);
+    for (int j = 0; j < 6; j++) c->ccom[k][j] = c->cpose[k][j] - c->ckin[k][j];
   }
-  for (int j = 0; j < 6; j++) c->ccom[k][j] = c->cpose[k][j] - c->ckin[k][j];
-  c->genFrc0[k] = o->Qsusp[k];
   c->genInert0[k] = o->Mqq[k];
   c->dampL[k] = kc->l[CM_KC_LDAMP];
   c->bufL[k] = kc->l[CM_KC_LBUF];
@@ -326,13 +339,16 @@ static void outputs(cmCar* c) {
   c->pitchvel = s->u[4];
   c->yawrate = s->u[5];
   c->yaw = cmu_atan2(R[1][0], R[0][0]);
-  c->pitch = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
+  /* fmax(-1, fmin(1, x)) as comparisons (the same values, NaN included: it gives 1; the
+   * library calls cost more than the clamp) */
+  double sp = R[2][0] < 1.0 ? R[2][0] : 1.0;
+  c->pitch = -asin(sp > -1.0 ? sp : -1.0);
   c->roll = cmu_atan2(R[2][1], R[2][2]);
   c->sideslip = (c->vx == 0 && c->vy == 0) ? 0 : cmu_atan2(c->vy, fabs(c->vx));
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     c->Fx[k] = o->tout[k].F[0];
     c->Fy[k] = o->tout[k].F[1];
-    c->Fz[k] = o->fz[k];
     c->slip[k] = o->tout[k].slip;
     c->alpha[k] = o->tout[k].alpha;
     c->wspd[k] = s->om[k];
@@ -343,6 +359,14 @@ static void outputs(cmCar* c) {
     c->camber[k] = out * o->tin[k].camber;
     c->toe[k] = out * o->kc[k].r[2];
     carrierOutputs(c, k);
+  }
+  if (!c->hasCompliance) {
+    /* all kinematics: the pose, and pose - pose (+0, or NaN for a pose that is not finite),
+     * as whole arrays */
+    memcpy(c->ckin, c->cpose, sizeof c->ckin);
+    const double* a = &c->cpose[0][0];
+    double* d = &c->ccom[0][0];
+    for (int j = 0; j < 24; j++) d[j] = a[j] - a[j];
   }
   c->yawAcc = o->udot[5];
   for (int i = 0; i < 3; i++) c->aeroF[i] = o->Faero[i];
@@ -378,6 +402,7 @@ static int brakes(cmCar* c) {
   c->brakeIF.Pedal = c->dmBrake ? *c->dmBrake : 0.0;
   c->brakeIF.Park = c->dmBrakePark ? *c->dmBrakePark : 0.0;
   if (c->hasBrake && cm_brakeCalc(&c->brake, &c->brakeIF, c->v.dt) < 0) return -1;
+  CMU_UNROLL
   for (int k = 0; k < 4; k++) {
     c->trqB[k] = c->hasBrake ? c->brakeIF.Trq_tot[k] : 0.0;
     c->v.in.Tbrake[k] = c->trqB[k];
