@@ -18,10 +18,11 @@
 #include "dict.h"
 #include "util/table.h"
 
-/* spec 9.2 Listing 9.1, field for field */
+/* spec 9.2 Listing 9.1: all its fields, with its names and types, but not in its order:
+ * the doubles registered as Brake.* side by side (inputs, outputs, then the valves, whose
+ * last four are not quantities), so the run's NaN check reads them as one run (sim.c).
+ * No code outside cmsim sees this struct (no brake plug-ins), so the order is free. */
 typedef struct tBrakeIF {
-  /* the doubles registered as Brake.* side by side (inputs, outputs, then the valves, whose
-   * last four are not quantities): the run's NaN check reads them as one run (sim.c) */
   /* input quantities */
   double Pedal;               /* brake pedal actuation [0..1] */
   double Park;                /* park brake actuation [0..1] */
