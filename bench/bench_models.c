@@ -250,11 +250,17 @@ static void benchTire(void) {
   }
   printf("%-34s %8.1f ns per call (median of %d x %d; target < 1000 ns)\n",
          "MF 5.2 combined slip + transient", 1e9 * median(t, MREP), MREP, NCALL);
-  printf("%-34s %8.1f ns per tire (median of %d x %d; AVX2 clone %s)\n",
-         "MF 5.2 batch of 4 (BatchEval)", 1e9 * median(tb, MREP), MREP, NCALL,
-         cm_tireMF52HaveAvx2() ? "in use" : "not available");
-  printf("%-34s %8.1f ns per tire (median of %d x %d)\n", "MF 5.2 batch of 4, SSE2 kernel",
-         1e9 * median(tb1, MREP), MREP, NCALL);
+#if defined(__AVX2__)
+  const char* isa = "the whole build is AVX2 (ARCH)";     /* one copy of the kernel */
+  const char* base = "MF 5.2 batch of 4, isa 1 (AVX2 too)";
+#else
+  const char* isa = cm_tireMF52HaveAvx2() ? "AVX2 clone in use" : "AVX2 clone not available";
+  const char* base = "MF 5.2 batch of 4, SSE2 kernel";
+#endif
+  printf("%-34s %8.1f ns per tire (median of %d x %d; %s)\n", "MF 5.2 batch of 4 (BatchEval)",
+         1e9 * median(tb, MREP), MREP, NCALL, isa);
+  printf("%-34s %8.1f ns per tire (median of %d x %d)\n", base, 1e9 * median(tb1, MREP), MREP,
+         NCALL);
   printf("%-34s %8.1f ns per tire (median of %d x %d)\n", "MF 5.2 batch of 2 (paired kernel)",
          1e9 * median(tb2, MREP), MREP, NCALL);
   printf("%-34s %8.1f ns per call (median of %d x %d)\n", "MF 5.2 steady state only",
