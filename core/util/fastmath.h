@@ -145,16 +145,25 @@ CMU_FM_INLINE double cmu_fmAtanPoly(double t) {
   return t + t * z * (CMU_FM_A0 + z * (CMU_FM_A1 + z * CMU_FM_A2));
 }
 
-/* atan x = x + x^3 g(x^2) on |x| <= 1/4, without reduction */
+/* atan x = x + x^3 g(x^2) on |x| <= 1/4, without reduction; g by Horner from its highest
+ * coefficient (CMU_FM_G7 .. CMU_FM_G0; the lane forms elsewhere use the same) */
+#define CMU_FM_G7 0x1.832cd1c0d67b8p-5
+#define CMU_FM_G6 -0x1.0c76e1ede1b78p-4
+#define CMU_FM_G5 0x1.3ad6b411934cap-4
+#define CMU_FM_G4 -0x1.745b535dfbc67p-4
+#define CMU_FM_G3 0x1.c71c6aa40998ep-4
+#define CMU_FM_G2 -0x1.2492491d772adp-3
+#define CMU_FM_G1 0x1.999999999432bp-3
+#define CMU_FM_G0 -0x1.5555555555550p-2
 CMU_FM_INLINE double cmu_fmAtanMid(double x) {
-  double z = x * x, g = 0x1.832cd1c0d67b8p-5;
-  g = -0x1.0c76e1ede1b78p-4 + z * g;
-  g = 0x1.3ad6b411934cap-4 + z * g;
-  g = -0x1.745b535dfbc67p-4 + z * g;
-  g = 0x1.c71c6aa40998ep-4 + z * g;
-  g = -0x1.2492491d772adp-3 + z * g;
-  g = 0x1.999999999432bp-3 + z * g;
-  g = -0x1.5555555555550p-2 + z * g;
+  double z = x * x, g = CMU_FM_G7;
+  g = CMU_FM_G6 + z * g;
+  g = CMU_FM_G5 + z * g;
+  g = CMU_FM_G4 + z * g;
+  g = CMU_FM_G3 + z * g;
+  g = CMU_FM_G2 + z * g;
+  g = CMU_FM_G1 + z * g;
+  g = CMU_FM_G0 + z * g;
   return x + x * z * g;
 }
 
