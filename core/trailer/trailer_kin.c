@@ -137,14 +137,7 @@ static void evalY2(const cmTrKinLanes* L, const cmTrKin* k, int l0, const double
   tr2d p1 = a * (1 + x2 * (CMU_FM_A0 + x2 * (CMU_FM_A1 + x2 * CMU_FM_A2))), r1 = p1;
   tr2m small = a <= TR2(0x1p-6);
   if (!(small[0] & small[1])) {
-    tr2d m = TR2(CMU_FM_G7);                 /* cmu_fmAtanMid's g, lane-wise */
-    m = CMU_FM_G6 + x2 * m;
-    m = CMU_FM_G5 + x2 * m;
-    m = CMU_FM_G4 + x2 * m;
-    m = CMU_FM_G3 + x2 * m;
-    m = CMU_FM_G2 + x2 * m;
-    m = CMU_FM_G1 + x2 * m;
-    m = CMU_FM_G0 + x2 * m;
+    tr2d m = CMU_FM_ATANMID_G(x2);           /* cmu_fmAtanMid's g, lane-wise */
     tr2d p2 = a + a * x2 * m;
     r1 = (tr2d)(((tr2m)p1 & small) | ((tr2m)p2 & ~small));
   }

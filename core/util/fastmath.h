@@ -146,7 +146,7 @@ CMU_FM_INLINE double cmu_fmAtanPoly(double t) {
 }
 
 /* atan x = x + x^3 g(x^2) on |x| <= 1/4, without reduction; g by Horner from its highest
- * coefficient (CMU_FM_G7 .. CMU_FM_G0; the lane forms elsewhere use the same) */
+ * coefficient (CMU_FM_ATANMID_G: also for a vector z, as trailer_kin.c's lanes use it) */
 #define CMU_FM_G7 0x1.832cd1c0d67b8p-5
 #define CMU_FM_G6 -0x1.0c76e1ede1b78p-4
 #define CMU_FM_G5 0x1.3ad6b411934cap-4
@@ -155,15 +155,14 @@ CMU_FM_INLINE double cmu_fmAtanPoly(double t) {
 #define CMU_FM_G2 -0x1.2492491d772adp-3
 #define CMU_FM_G1 0x1.999999999432bp-3
 #define CMU_FM_G0 -0x1.5555555555550p-2
+#define CMU_FM_ATANMID_G(z)                                                                 \
+  (CMU_FM_G0 +                                                                              \
+   (z) * (CMU_FM_G1 +                                                                       \
+          (z) * (CMU_FM_G2 +                                                                \
+                 (z) * (CMU_FM_G3 +                                                         \
+                        (z) * (CMU_FM_G4 + (z) * (CMU_FM_G5 + (z) * (CMU_FM_G6 + (z) * CMU_FM_G7)))))))
 CMU_FM_INLINE double cmu_fmAtanMid(double x) {
-  double z = x * x, g = CMU_FM_G7;
-  g = CMU_FM_G6 + z * g;
-  g = CMU_FM_G5 + z * g;
-  g = CMU_FM_G4 + z * g;
-  g = CMU_FM_G3 + z * g;
-  g = CMU_FM_G2 + z * g;
-  g = CMU_FM_G1 + z * g;
-  g = CMU_FM_G0 + z * g;
+  double z = x * x, g = CMU_FM_ATANMID_G(z);
   return x + x * z * g;
 }
 
