@@ -19,15 +19,11 @@ OPT     ?= -O3 -g -fno-math-errno
 # fat objects so that libcmsim.a also links without it. The clang and sanitizer builds
 # leave it out (LTO= ).
 LTO     ?= -flto=auto -ffat-lto-objects
-# the host's vector unit: where this CPU has AVX2 (x86-64), everything is compiled for it
-# (three-operand VEX code, four doubles per instruction: -3 % instructions per step beyond
-# the AVX2 clones of the hot loops). Bit-identical results: -mavx2 does not enable FMA and
-# ISO C mode does not contract. The binary then needs an AVX2 CPU: ARCH= builds for the
-# x86-64 baseline (the clones still pick AVX2 at run time). make sanitize builds without,
-# so that the tests compare the tire kernel's baseline and AVX2 copies.
-ifeq ($(origin ARCH),undefined)
-ARCH    := $(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && echo -mavx2)
-endif
+# -mavx2 for all code (beyond the AVX2 clones of the hot loops) was measured in session 5:
+# 3 % fewer instructions per step and bit-identical, but 5-15 % SLOWER in wall time on this
+# machine (docs/PERFORMANCE.md), so the default stays the x86-64 baseline. ARCH adds
+# target options for an experiment (make clean first).
+ARCH    ?=
 CPPFLAGS += -Icore -Iparser -D_DEFAULT_SOURCE -DCMSIM_VERSION='"$(VERSION)"' \
             -DCMSIM_DATADIR='"$(CURDIR)/data"' -D_POSIX_C_SOURCE=200809L
 CFLAGS  ?=
