@@ -134,7 +134,6 @@ double cmu_lut1Eval(const cmuLut1* t, double x, int* hint) {
   return cmu_lut1OnSeg(t, lut1Seg(t, x, hint), x);
 }
 
-
 double cmu_lut1Slope(const cmuLut1* t, double x, int* hint) {
   if (t->n < 2) return t->n == 1 ? 0.0 : NAN;
   return cmu_lut1SlopeOnSeg(t, lut1Seg(t, x, hint), x);

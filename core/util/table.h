@@ -81,10 +81,8 @@ static inline int cmu_lut1SegHint(const cmuLut1* t, double x, int* hint) {
 /* cmu_lut1Eval with a hint (not NULL) for a slowly moving x: the hinted segment is tried
  * without the call; the same result */
 static inline double cmu_lut1EvalHint(const cmuLut1* t, double x, int* hint) {
-  int i = *hint;
-  if (t->n >= 2 && i >= 0 && i <= t->n - 2 && x >= t->x[i] && (i == t->n - 2 || x < t->x[i + 1]))
-    return cmu_lut1OnSeg(t, i, x);
-  return cmu_lut1Eval(t, x, hint);
+  if (t->n < 2) return cmu_lut1Eval(t, x, hint);
+  return cmu_lut1OnSeg(t, cmu_lut1SegHint(t, x, hint), x);
 }
 /* the slope cmu_lut1Slope gives for x on segment i (n >= 2) */
 static inline double cmu_lut1SlopeOnSeg(const cmuLut1* t, int i, double x) {
